@@ -1,0 +1,25 @@
+"""The error hierarchy shared by the whole toolkit.
+
+Every error the toolkit raises on purpose derives from :class:`ToolkitError`, so a
+command-line front end can catch one class and print one line.
+"""
+
+from __future__ import annotations
+
+__all__ = ["ExactnessError", "GeometryError", "NumberFormatError", "ToolkitError"]
+
+
+class ToolkitError(Exception):
+    """Root of every error raised on purpose by ``algorithms`` and ``verify``."""
+
+
+class NumberFormatError(ToolkitError, ValueError):
+    """A text number is outside the accepted grammar, or too long."""
+
+
+class ExactnessError(ToolkitError, TypeError):
+    """A value that is not exact (a float, say) reached an exact computation."""
+
+
+class GeometryError(ToolkitError, ValueError):
+    """A geometric construction was asked of degenerate input (e.g. two equal points)."""

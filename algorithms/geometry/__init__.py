@@ -1,0 +1,42 @@
+"""Exact plane geometry over Q(sqrt3): points, measurements, predicates, constructions."""
+
+from algorithms.geometry.constructive import centroid, convex_hull, midpoint
+from algorithms.geometry.measurement import (
+    cross,
+    diameter2,
+    dist2,
+    dot,
+    longest_side,
+    orientation,
+)
+from algorithms.geometry.point import Point, format_point, parse_point, point
+from algorithms.geometry.predicates import (
+    is_120_vertex,
+    is_between,
+    is_collinear,
+    is_equilateral,
+    isosceles_vertex,
+)
+from algorithms.geometry.similarity import Similarity
+
+__all__ = [
+    "Point",
+    "Similarity",
+    "centroid",
+    "convex_hull",
+    "cross",
+    "diameter2",
+    "dist2",
+    "dot",
+    "format_point",
+    "is_120_vertex",
+    "is_between",
+    "is_collinear",
+    "is_equilateral",
+    "isosceles_vertex",
+    "longest_side",
+    "midpoint",
+    "orientation",
+    "parse_point",
+    "point",
+]

@@ -1,0 +1,66 @@
+"""The algorithms of the paper, listed in one place.
+
+Each entry is a robogram: a pure function from what a robot observes, in its own
+frame, to the tuple of destinations it may choose among (one, for a deterministic
+rule; the adversary picks when there are several).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass
+
+from algorithms import gather42
+from algorithms.geometry.point import Point
+
+__all__ = ["ALGORITHMS", "AlgorithmSpec", "get_algorithm"]
+
+Robogram = Callable[[Point, Sequence[Point], "str | None"], tuple[Point, ...]]
+
+
+@dataclass(frozen=True, slots=True)
+class AlgorithmSpec:
+    """An algorithm of the paper and the readings (variants) of its text we implement."""
+
+    id: str
+    title: str
+    where: str
+    variants: Mapping[str, str]
+    default_variant: str
+    robogram: Robogram
+    #: The paper's own assumptions for this algorithm (informative; models may differ).
+    assumes: Mapping[str, object]
+
+    def destinations(
+        self, own: Point, others: Sequence[Point], variant: str | None = None
+    ) -> tuple[Point, ...]:
+        return self.robogram(own, others, variant)
+
+
+ALGORITHMS: Mapping[str, AlgorithmSpec] = {
+    "gather42": AlgorithmSpec(
+        id="gather42",
+        title="Algorithm 1, ComputeDestination: 4 robots, FSYNC, (4,2) defected view",
+        where="Section 4 and Algorithm 1",
+        variants=gather42.VARIANTS,
+        default_variant="pseudocode",
+        robogram=gather42.destinations,
+        assumes={
+            "n": 4,
+            "k": (2, 2),
+            "scheduler": "fsync",
+            "rigid": False,
+            "agreement": "none",
+        },
+    ),
+}
+
+
+def get_algorithm(algorithm_id: str) -> AlgorithmSpec:
+    """The registered algorithm with this id; KeyError names the known ids."""
+    try:
+        return ALGORITHMS[algorithm_id]
+    except KeyError:
+        raise KeyError(
+            f"unknown algorithm {algorithm_id!r}; known: {', '.join(sorted(ALGORITHMS))}"
+        ) from None

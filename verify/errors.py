@@ -1,0 +1,30 @@
+"""Errors of the execution layer; all derive from the toolkit's one root."""
+
+from __future__ import annotations
+
+from algorithms.errors import ToolkitError
+
+__all__ = ["IllegalChoice", "ModelError", "ToolkitError", "TraceFormatError", "UsageError"]
+
+
+class TraceFormatError(ToolkitError, ValueError):
+    """A trace file is unreadable or not of the documented shape.
+
+    ``where`` names the offending field, e.g. ``steps[2].moves[0].stop``.
+    """
+
+    def __init__(self, message: str, where: str | None = None) -> None:
+        self.where = where
+        super().__init__(f"{where}: {message}" if where else message)
+
+
+class IllegalChoice(TraceFormatError):
+    """An adversary choice the model does not allow (a view, a stop, a frame, ...)."""
+
+
+class ModelError(ToolkitError, ValueError):
+    """A model description that is not one of the supported models."""
+
+
+class UsageError(ToolkitError):
+    """The command line asked for something that cannot be done."""

@@ -1,0 +1,449 @@
+"""Trace files: an execution as values (initial state, adversary choices, states).
+
+The format is documented in ``docs/trace-format.md`` with a JSON Schema in
+``docs/trace.schema.json``. :func:`decode_trace` is the exact inverse of
+:func:`encode_trace` on valid data and rejects everything else with a
+:class:`~verify.errors.TraceFormatError` naming the offending field. Files are read
+without evaluating anything: numbers are strings of a strict grammar.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import tempfile
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from algorithms.errors import GeometryError, NumberFormatError
+from algorithms.field import QSqrt3, format_number, parse_number
+from algorithms.geometry.point import Point, format_point, parse_point
+from algorithms.geometry.similarity import Similarity
+from algorithms.registry import ALGORITHMS
+from verify.errors import ModelError, TraceFormatError
+from verify.model import Model
+from verify.semantics import ONE, Configuration, Move, Step
+
+__all__ = [
+    "EXPECT_KEYS",
+    "FORMAT",
+    "MAX_FILE_BYTES",
+    "MAX_ROBOTS",
+    "MAX_STEPS",
+    "Loop",
+    "Trace",
+    "decode_trace",
+    "encode_trace",
+    "load_json",
+    "read_trace",
+    "dumps",
+    "write_json_atomic",
+]
+
+FORMAT = "defected-view-trace"
+VERSION = 1
+MAX_FILE_BYTES = 32 * 1024 * 1024
+MAX_ROBOTS = 10_000
+MAX_STEPS = 1_000_000
+#: Expectations a trace may state about its own replay.
+EXPECT_KEYS = ("gathered", "gathered_at", "loop_valid", "never_gathers")
+
+_TOP_KEYS = {
+    "format",
+    "version",
+    "algorithm",
+    "model",
+    "initial",
+    "steps",
+    "states",
+    "loop",
+    "claim",
+    "expect",
+    "meta",
+}
+
+
+@dataclass(frozen=True, slots=True)
+class Loop:
+    """The final configuration repeats the one after step ``to`` up to a similarity.
+
+    ``robot_map[i] = j``: robot i after step ``to`` plays the role of robot j at the end,
+    i.e. ``final[j] = S(state_to[i])`` for one similarity S of the frame group.
+    """
+
+    to: int
+    robot_map: tuple[int, ...]
+
+
+@dataclass(frozen=True, slots=True)
+class Trace:
+    """An execution: what was run, under which model, and every adversary choice."""
+
+    algorithm: str
+    variant: str | None
+    model: Model
+    initial: Configuration
+    steps: tuple[Step, ...]
+    states: tuple[Configuration, ...] | None = None
+    loop: Loop | None = None
+    claim: str | None = None
+    expect: Mapping[str, Any] | None = None
+    meta: Mapping[str, Any] = field(default_factory=dict)
+
+
+# -- reading -------------------------------------------------------------------------
+def _reject_constant(name: str) -> Any:
+    raise TraceFormatError(f'{name} is not allowed; numbers are strings such as "1/2"')
+
+
+def _reject_float(text: str) -> Any:
+    raise TraceFormatError(
+        f'the JSON number {text[:40]} is not allowed; write exact numbers as strings such as "1/2"'
+    )
+
+
+def _no_duplicates(pairs: list[tuple[str, Any]]) -> dict[str, Any]:
+    out: dict[str, Any] = {}
+    for k, v in pairs:
+        if k in out:
+            raise TraceFormatError(f"duplicate key {k!r} in a JSON object")
+        out[k] = v
+    return out
+
+
+def _parse_int(text: str) -> int:
+    if len(text.lstrip("-")) > 18:
+        raise TraceFormatError(f"the JSON integer {text[:40]}... is too large")
+    return int(text)
+
+
+def load_json(path: str | os.PathLike[str]) -> Any:
+    """Read a JSON file strictly: size limit, UTF-8, no duplicate keys, no NaN or floats."""
+    p = Path(path)
+    try:
+        with p.open("rb") as fh:
+            data = fh.read(MAX_FILE_BYTES + 1)
+    except OSError as e:
+        raise TraceFormatError(f"cannot read file: {e.strerror or e}") from None
+    if len(data) > MAX_FILE_BYTES:
+        raise TraceFormatError(f"file is larger than the limit of {MAX_FILE_BYTES} bytes")
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError as e:
+        raise TraceFormatError(f"file is not UTF-8 text (byte {e.start})") from None
+    try:
+        return json.loads(
+            text,
+            object_pairs_hook=_no_duplicates,
+            parse_constant=_reject_constant,
+            parse_float=_reject_float,
+            parse_int=_parse_int,
+        )
+    except json.JSONDecodeError as e:
+        raise TraceFormatError(f"not valid JSON: {e.msg} at line {e.lineno} column {e.colno}") from None
+    except RecursionError:
+        raise TraceFormatError("JSON nested too deeply") from None
+
+
+def _obj(v: Any, where: str) -> dict[str, Any]:
+    if not isinstance(v, dict):
+        raise TraceFormatError(f"expected an object, got {_kind(v)}", where)
+    return v
+
+
+def _list(v: Any, where: str, limit: int | None = None) -> list[Any]:
+    if not isinstance(v, list):
+        raise TraceFormatError(f"expected a list, got {_kind(v)}", where)
+    if limit is not None and len(v) > limit:
+        raise TraceFormatError(f"list of {len(v)} items exceeds the limit of {limit}", where)
+    return v
+
+
+def _int(v: Any, where: str) -> int:
+    if type(v) is not int:
+        raise TraceFormatError(f"expected an integer, got {_kind(v)}", where)
+    return v
+
+
+def _bool(v: Any, where: str) -> bool:
+    if type(v) is not bool:
+        raise TraceFormatError(f"expected true or false, got {_kind(v)}", where)
+    return v
+
+
+def _str(v: Any, where: str) -> str:
+    if not isinstance(v, str):
+        raise TraceFormatError(f"expected a string, got {_kind(v)}", where)
+    return v
+
+
+def _kind(v: Any) -> str:
+    names = {dict: "an object", list: "a list", str: "a string", bool: "a boolean", int: "an integer"}
+    if v is None:
+        return "null"
+    text = json.dumps(v)[:40] if isinstance(v, (str, int, bool)) else ""
+    return f"{names.get(type(v), type(v).__name__)} {text}".rstrip()
+
+
+def _number(v: Any, where: str) -> QSqrt3:
+    try:
+        return parse_number(v)
+    except NumberFormatError as e:
+        raise TraceFormatError(str(e), where) from None
+
+
+def _point(v: Any, where: str) -> Point:
+    try:
+        return parse_point(v)
+    except NumberFormatError as e:
+        raise TraceFormatError(str(e), where) from None
+
+
+def _config(v: Any, where: str, n: int | None = None) -> Configuration:
+    items = _list(v, where, MAX_ROBOTS)
+    if n is not None and len(items) != n:
+        raise TraceFormatError(f"expected {n} positions (model.n), got {len(items)}", where)
+    return tuple(_point(p, f"{where}[{i}]") for i, p in enumerate(items))
+
+
+def _keys(obj: dict[str, Any], allowed: set[str], where: str) -> None:
+    extra = sorted(set(obj) - allowed)
+    if extra:
+        raise TraceFormatError(f"unknown field {extra[0]!r}", where)
+
+
+def _frame(v: Any, where: str) -> Similarity:
+    obj = _obj(v, where)
+    _keys(obj, {"m", "mirror"}, where)
+    if "m" not in obj:
+        raise TraceFormatError('a frame needs "m": [re, im], its rotation and scale', where)
+    m = _list(obj["m"], f"{where}.m")
+    if len(m) != 2:
+        raise TraceFormatError("expected two numbers [re, im]", f"{where}.m")
+    ma, mb = _number(m[0], f"{where}.m[0]"), _number(m[1], f"{where}.m[1]")
+    mirror = _bool(obj.get("mirror", False), f"{where}.mirror")
+    try:
+        return Similarity.linear(ma, mb, mirror)
+    except GeometryError as e:
+        raise TraceFormatError(str(e), where) from None
+
+
+def _move(v: Any, where: str, n: int) -> Move:
+    obj = _obj(v, where)
+    _keys(obj, {"robot", "view", "stop", "frame", "choice"}, where)
+    for key in ("robot", "view"):
+        if key not in obj:
+            raise TraceFormatError(f"missing field {key!r}", where)
+    robot = _int(obj["robot"], f"{where}.robot")
+    if not 0 <= robot < n:
+        raise TraceFormatError(f"robot {robot} does not exist (robots are 0..{n - 1})", f"{where}.robot")
+    view = tuple(_int(j, f"{where}.view[{x}]") for x, j in enumerate(_list(obj["view"], f"{where}.view", n)))
+    stop = _number(obj["stop"], f"{where}.stop") if "stop" in obj else ONE
+    frame = _frame(obj["frame"], f"{where}.frame") if obj.get("frame") is not None else None
+    choice = _int(obj["choice"], f"{where}.choice") if obj.get("choice") is not None else None
+    return Move(robot, view, stop, frame, choice)
+
+
+def _model(v: Any) -> Model:
+    obj = _obj(v, "model")
+    _keys(obj, {"scheduler", "n", "k", "rigid", "delta", "agreement"}, "model")
+    for key in ("scheduler", "n", "k", "rigid"):
+        if key not in obj:
+            raise TraceFormatError(f"missing field {key!r}", "model")
+    n = _int(obj["n"], "model.n")
+    if not 1 <= n <= MAX_ROBOTS:
+        raise TraceFormatError(f"n = {n} is outside 1..{MAX_ROBOTS}", "model.n")
+    k = _list(obj["k"], "model.k")
+    if len(k) != 2:
+        raise TraceFormatError("expected [kmin, kmax]", "model.k")
+    kk = (_int(k[0], "model.k[0]"), _int(k[1], "model.k[1]"))
+    delta = obj.get("delta")
+    try:
+        return Model(
+            scheduler=_str(obj["scheduler"], "model.scheduler"),
+            n=n,
+            k=kk,
+            rigid=_bool(obj["rigid"], "model.rigid"),
+            delta=_number(delta, "model.delta") if delta is not None else None,
+            agreement=_str(obj.get("agreement", "none"), "model.agreement"),
+        )
+    except ModelError as e:
+        raise TraceFormatError(str(e), "model") from None
+
+
+def decode_trace(data: Any) -> Trace:
+    """Build a Trace from parsed JSON, checking its shape (not yet its legality)."""
+    obj = _obj(data, "file")
+    if obj.get("format") != FORMAT:
+        raise TraceFormatError(f'expected "format": "{FORMAT}"', "format")
+    if obj.get("version") != VERSION:
+        raise TraceFormatError(
+            f"unsupported version {obj.get('version')!r} (this tool reads {VERSION})", "version"
+        )
+    _keys(obj, _TOP_KEYS, "file")
+    for key in ("algorithm", "model", "initial", "steps"):
+        if key not in obj:
+            raise TraceFormatError(f"missing field {key!r}", "file")
+    alg = _obj(obj["algorithm"], "algorithm")
+    _keys(alg, {"id", "variant"}, "algorithm")
+    alg_id = _str(alg.get("id"), "algorithm.id")
+    if alg_id not in ALGORITHMS:
+        raise TraceFormatError(
+            f"unknown algorithm {alg_id!r}; known: {', '.join(sorted(ALGORITHMS))}", "algorithm.id"
+        )
+    variant = alg.get("variant")
+    if variant is not None:
+        variant = _str(variant, "algorithm.variant")
+        if variant not in ALGORITHMS[alg_id].variants:
+            raise TraceFormatError(
+                f"unknown variant {variant!r} of {alg_id}; known: " + ", ".join(ALGORITHMS[alg_id].variants),
+                "algorithm.variant",
+            )
+    model = _model(obj["model"])
+    initial = _config(obj["initial"], "initial", model.n)
+    steps = []
+    for s, st in enumerate(_list(obj["steps"], "steps", MAX_STEPS)):
+        sobj = _obj(st, f"steps[{s}]")
+        _keys(sobj, {"moves"}, f"steps[{s}]")
+        if "moves" not in sobj:
+            raise TraceFormatError("missing field 'moves'", f"steps[{s}]")
+        moves = _list(sobj["moves"], f"steps[{s}].moves", model.n)
+        steps.append(Step(tuple(_move(m, f"steps[{s}].moves[{x}]", model.n) for x, m in enumerate(moves))))
+    states = None
+    if obj.get("states") is not None:
+        raw = _list(obj["states"], "states", MAX_STEPS)
+        states = tuple(_config(c, f"states[{i}]", model.n) for i, c in enumerate(raw))
+    loop = None
+    if obj.get("loop") is not None:
+        lobj = _obj(obj["loop"], "loop")
+        _keys(lobj, {"to", "robot_map", "similarity"}, "loop")
+        if "to" not in lobj:
+            raise TraceFormatError("missing field 'to'", "loop")
+        to = _int(lobj["to"], "loop.to")
+        rmap = lobj.get("robot_map", list(range(model.n)))
+        robot_map = tuple(
+            _int(j, f"loop.robot_map[{i}]") for i, j in enumerate(_list(rmap, "loop.robot_map", model.n))
+        )
+        loop = Loop(to, robot_map)
+    claim = _str(obj["claim"], "claim") if obj.get("claim") is not None else None
+    expect = None
+    if obj.get("expect") is not None:
+        expect = _obj(obj["expect"], "expect")
+        _keys(expect, set(EXPECT_KEYS), "expect")
+        for key in ("gathered", "loop_valid", "never_gathers"):
+            if key in expect:
+                _bool(expect[key], f"expect.{key}")
+        if expect.get("gathered_at") is not None:
+            _int(expect["gathered_at"], "expect.gathered_at")
+    meta = _obj(obj.get("meta", {}), "meta")
+    return Trace(alg_id, variant, model, initial, tuple(steps), states, loop, claim, expect, meta)
+
+
+def read_trace(path: str | os.PathLike[str]) -> Trace:
+    """Load and decode a trace file."""
+    return decode_trace(load_json(path))
+
+
+# -- writing -------------------------------------------------------------------------
+def _encode_frame(f: Similarity) -> dict[str, Any]:
+    return {"m": [format_number(f.ma), format_number(f.mb)], "mirror": f.mirror}
+
+
+def _encode_move(m: Move) -> dict[str, Any]:
+    out: dict[str, Any] = {"robot": m.robot, "view": list(m.view), "stop": format_number(m.stop)}
+    if m.frame is not None:
+        out["frame"] = _encode_frame(m.frame)
+    if m.choice is not None:
+        out["choice"] = m.choice
+    return out
+
+
+def encode_config(c: Sequence[Point]) -> list[list[str]]:
+    return [format_point(p) for p in c]
+
+
+def encode_trace(t: Trace) -> dict[str, Any]:
+    """The JSON form of a trace (all numbers as canonical strings)."""
+    m = t.model
+    model: dict[str, Any] = {
+        "scheduler": m.scheduler,
+        "n": m.n,
+        "k": list(m.k),
+        "rigid": m.rigid,
+        "delta": format_number(m.delta) if m.delta is not None else None,
+        "agreement": m.agreement,
+    }
+    out: dict[str, Any] = {
+        "format": FORMAT,
+        "version": VERSION,
+        "algorithm": {"id": t.algorithm, "variant": t.variant},
+        "model": model,
+        "initial": encode_config(t.initial),
+        "steps": [{"moves": [_encode_move(mv) for mv in s.moves]} for s in t.steps],
+    }
+    if t.states is not None:
+        out["states"] = [encode_config(c) for c in t.states]
+    if t.loop is not None:
+        out["loop"] = {"to": t.loop.to, "robot_map": list(t.loop.robot_map)}
+    if t.claim is not None:
+        out["claim"] = t.claim
+    if t.expect is not None:
+        out["expect"] = dict(t.expect)
+    if t.meta:
+        out["meta"] = dict(t.meta)
+    return out
+
+
+def _flat(v: Any) -> bool:
+    """A value printed on one line: a scalar, or a list/object of scalars and such lists."""
+    if isinstance(v, list):
+        return all(not isinstance(x, (list, dict)) or (isinstance(x, list) and _flat(x)) for x in v)
+    if isinstance(v, dict):
+        return all(not isinstance(x, dict) and _flat(x) for x in v.values())
+    return True
+
+
+def dumps(data: Any, indent: str = "") -> str:
+    """JSON text with short lists and moves on one line, the rest one item per line."""
+    one_line = json.dumps(data, ensure_ascii=False)
+    if (
+        _flat(data)
+        and (not isinstance(data, dict) or indent)
+        and len(one_line) <= 100
+        or not isinstance(data, (list, dict))
+    ):
+        return one_line
+    inner = indent + " "
+    if isinstance(data, list):
+        items = [inner + dumps(x, inner) for x in data]
+        return "[\n" + ",\n".join(items) + "\n" + indent + "]" if items else "[]"
+    if isinstance(data, dict):
+        items = [f"{inner}{json.dumps(k)}: {dumps(v, inner)}" for k, v in data.items()]
+        return "{\n" + ",\n".join(items) + "\n" + indent + "}" if items else "{}"
+    return one_line
+
+
+def write_json_atomic(path: str | os.PathLike[str], data: Any, overwrite: bool = False) -> None:
+    """Write JSON to ``path`` atomically: a temporary file in the same folder, then rename.
+
+    Without ``overwrite``, an existing file is never replaced (FileExistsError).
+    """
+    p = Path(path)
+    text = dumps(data) + "\n"
+    fd, tmp = tempfile.mkstemp(prefix=f".{p.name}.", suffix=".tmp", dir=p.parent or ".")
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8") as fh:
+            fh.write(text)
+            fh.flush()
+            os.fsync(fh.fileno())
+        if overwrite:
+            os.replace(tmp, p)
+        else:
+            os.link(tmp, p)  # fails if p exists; never clobbers a user's file
+            os.unlink(tmp)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
