@@ -1,8 +1,8 @@
 """Exact numbers of the field Q(sqrt3) = { a + b*sqrt3 : a, b rational }.
 
-Every construction the paper's algorithms make (midpoints, centroids, equilateral apexes,
-lines at 60 degrees) stays inside this field, so every equality and every sign the
-algorithms test is decided exactly.
+Every construction the paper's algorithms make (midpoints, centroids, equilateral
+apexes, lines at 60 degrees) stays inside this field, so every equality and every sign
+the algorithms test is decided exactly.
 
 >>> from algorithms.field import QSqrt3, SQRT3, parse_number
 >>> SQRT3 * SQRT3 == 3
@@ -16,6 +16,7 @@ True
 
 from __future__ import annotations
 
+import math
 import re
 from fractions import Fraction
 from typing import Union
@@ -43,161 +44,256 @@ Rational = Union[int, Fraction, "mpq"]
 
 _MPQ = type(mpq(0))
 _MPZ = type(mpz(0))
-_ZERO = mpq(0)
+_alloc = object.__new__
+_gcd = math.gcd
+# Results are kept as an integer triple over a common denominator and reduced only when
+# the denominator outgrows this bound (or when the value is hashed or printed): plain
+# int arithmetic without a gcd per operation is what makes the kernel fast.
+_REDUCE_ABOVE = 1 << 96
 
 
-def _rational(value: object, what: str = "value") -> mpq:
-    """Convert an exact rational (int, Fraction, gmpy2 mpq/mpz) to mpq; reject the rest."""
+def _ratio(value: object, what: str = "value") -> tuple[int, int]:
+    """(numerator, denominator > 0) of an exact rational; anything else is rejected."""
     kind = type(value)
-    if kind is _MPQ:
-        return value  # type: ignore[return-value]
-    if kind is int or kind is _MPZ:
-        return mpq(value)  # type: ignore[call-overload]
-    if kind is Fraction:
-        return mpq(value.numerator, value.denominator)  # type: ignore[attr-defined]
+    if kind is int:
+        return value, 1  # type: ignore[return-value]
+    if kind is Fraction or kind is _MPQ:
+        return int(value.numerator), int(value.denominator)  # type: ignore[attr-defined]
+    if kind is _MPZ:
+        return int(value), 1  # type: ignore[call-overload]
     if isinstance(value, bool):
         raise ExactnessError(f"{what} must be an exact number, got the bool {value!r}")
     if isinstance(value, float):
         raise ExactnessError(f"{what} must be exact (int, Fraction or QSqrt3), got the float {value!r}")
     if isinstance(value, (int, Fraction)):
-        return _rational(Fraction(value), what)
+        f = Fraction(value)
+        return f.numerator, f.denominator
     raise ExactnessError(f"{what} must be an exact number, got {value!r} of type {type(value).__name__}")
 
 
-def _new(a: mpq, b: mpq) -> QSqrt3:
-    """Build a QSqrt3 from two mpq without checks (the hot path of every operation)."""
-    r = object.__new__(QSqrt3)
-    r._a = a
-    r._b = b
+def _make(p: int, q: int, d: int) -> QSqrt3:
+    """The value (p + q*sqrt3) / d for d > 0, reduced if d is large."""
+    if d > _REDUCE_ABOVE:
+        g = _gcd(p, q, d)
+        if g > 1:
+            p //= g
+            q //= g
+            d //= g
+    r = _alloc(QSqrt3)
+    r._p = p
+    r._q = q
+    r._d = d
     return r
 
 
-def _sign(a: mpq, b: mpq) -> int:
-    """Sign of a + b*sqrt3.
+def _sign(p: int, q: int) -> int:
+    """Sign of p + q*sqrt3 for integers p, q.
 
-    When a and b have opposite signs the answer is the sign of the larger magnitude,
-    decided without roots by comparing a^2 with 3*b^2 (they cannot be equal: sqrt3 is
-    irrational, so a^2 = 3 b^2 forces a = b = 0).
+    When p and q have opposite signs the answer is the sign of the larger magnitude,
+    decided without roots by comparing p^2 with 3*q^2 (never equal unless p = q = 0,
+    since sqrt3 is irrational).
     """
-    if not b:
-        return (a > 0) - (a < 0)
-    sb = 1 if b > 0 else -1
-    if not a:
-        return sb
-    sa = 1 if a > 0 else -1
-    if sa == sb:
-        return sa
-    return sa if a * a > 3 * b * b else sb
+    if not q:
+        return (p > 0) - (p < 0)
+    sq = 1 if q > 0 else -1
+    if not p:
+        return sq
+    sp = 1 if p > 0 else -1
+    if sp == sq:
+        return sp
+    return sp if p * p > 3 * q * q else sq
 
 
 class QSqrt3:
     """An exact element a + b*sqrt3 of Q(sqrt3), with a and b rational.
 
-    Values are immutable (the two parts are written only when the value is made) and
-    hashable; a value with b = 0 equals, and hashes like, the rational a. Arithmetic
-    mixes with int, Fraction and gmpy2 rationals; a float operand raises
+    Stored as integers (p + q*sqrt3) / d with d > 0, not necessarily in lowest terms;
+    equality, order and hashing never depend on the representation. Values are
+    immutable (the parts are written only when the value is made) and hashable; a value
+    with b = 0 equals, and hashes like, the rational a. Arithmetic mixes with int,
+    Fraction and gmpy2 rationals; a float operand raises
     :class:`~algorithms.errors.ExactnessError` rather than silently losing exactness.
     """
 
-    __slots__ = ("_a", "_b")
-    _a: mpq
-    _b: mpq
+    __slots__ = ("_p", "_q", "_d")
+    _p: int
+    _q: int
+    _d: int
 
     def __new__(cls, a: Rational = 0, b: Rational = 0) -> QSqrt3:
-        return _new(_rational(a, "rational part"), _rational(b, "sqrt(3) part"))
+        an, ad = _ratio(a, "rational part")
+        bn, bd = _ratio(b, "sqrt(3) part")
+        d = ad * bd // _gcd(ad, bd)
+        return _make(an * (d // ad), bn * (d // bd), d)
 
     # -- parts -----------------------------------------------------------------------
     @property
     def a(self) -> Fraction:
         """The rational part, as a Fraction."""
-        return Fraction(int(self._a.numerator), int(self._a.denominator))
+        return Fraction(self._p, self._d)
 
     @property
     def b(self) -> Fraction:
         """The coefficient of sqrt3, as a Fraction."""
-        return Fraction(int(self._b.numerator), int(self._b.denominator))
+        return Fraction(self._q, self._d)
 
     def is_rational(self) -> bool:
         """True when the sqrt3 part is zero."""
-        return not self._b
+        return not self._q
 
     def conjugate(self) -> QSqrt3:
         """The Galois conjugate a - b*sqrt3."""
-        return _new(self._a, -self._b)
+        return _make(self._p, -self._q, self._d)
 
     def norm(self) -> Fraction:
         """The field norm a^2 - 3 b^2 (zero only for zero)."""
-        n = self._a * self._a - 3 * self._b * self._b
-        return Fraction(int(n.numerator), int(n.denominator))
+        return Fraction(self._p * self._p - 3 * self._q * self._q, self._d * self._d)
 
     def sign(self) -> int:
         """-1, 0 or 1, decided exactly."""
-        return _sign(self._a, self._b)
+        return _sign(self._p, self._q)
 
     # -- arithmetic ------------------------------------------------------------------
+    # Each operation handles a QSqrt3 operand first, then a plain int, and only then
+    # converts; these are the hot paths of every predicate, so object creation is inlined
+    # where no reduction can be needed.
     def __add__(self, other: object) -> QSqrt3:
         if type(other) is QSqrt3:
-            return _new(self._a + other._a, self._b + other._b)
-        return _new(self._a + _rational(other, "operand"), self._b)
+            d1 = self._d
+            d2 = other._d
+            if d1 == d2:
+                r = _alloc(QSqrt3)
+                r._p = self._p + other._p
+                r._q = self._q + other._q
+                r._d = d1
+                return r
+            d = d1 * d2
+            if d > _REDUCE_ABOVE:
+                return _make(self._p * d2 + other._p * d1, self._q * d2 + other._q * d1, d)
+            r = _alloc(QSqrt3)
+            r._p = self._p * d2 + other._p * d1
+            r._q = self._q * d2 + other._q * d1
+            r._d = d
+            return r
+        if type(other) is int:
+            return _make(self._p + other * self._d, self._q, self._d)
+        n, m = _ratio(other, "operand")
+        d = self._d
+        return _make(self._p * m + n * d, self._q * m, d * m)
 
     __radd__ = __add__
 
     def __sub__(self, other: object) -> QSqrt3:
         if type(other) is QSqrt3:
-            return _new(self._a - other._a, self._b - other._b)
-        return _new(self._a - _rational(other, "operand"), self._b)
+            d1 = self._d
+            d2 = other._d
+            if d1 == d2:
+                r = _alloc(QSqrt3)
+                r._p = self._p - other._p
+                r._q = self._q - other._q
+                r._d = d1
+                return r
+            d = d1 * d2
+            if d > _REDUCE_ABOVE:
+                return _make(self._p * d2 - other._p * d1, self._q * d2 - other._q * d1, d)
+            r = _alloc(QSqrt3)
+            r._p = self._p * d2 - other._p * d1
+            r._q = self._q * d2 - other._q * d1
+            r._d = d
+            return r
+        if type(other) is int:
+            return _make(self._p - other * self._d, self._q, self._d)
+        n, m = _ratio(other, "operand")
+        d = self._d
+        return _make(self._p * m - n * d, self._q * m, d * m)
 
     def __rsub__(self, other: object) -> QSqrt3:
-        return _new(_rational(other, "operand") - self._a, -self._b)
+        n, m = _ratio(other, "operand")
+        d = self._d
+        return _make(n * d - self._p * m, -self._q * m, d * m)
 
     def __mul__(self, other: object) -> QSqrt3:
-        a1 = self._a
-        b1 = self._b
+        p1 = self._p
+        q1 = self._q
         if type(other) is QSqrt3:
-            a2 = other._a
-            b2 = other._b
-            if not b2:
-                return _new(a1 * a2, b1 * a2) if b1 else _new(a1 * a2, _ZERO)
-            if not b1:
-                return _new(a1 * a2, a1 * b2)
-            return _new(a1 * a2 + 3 * (b1 * b2), a1 * b2 + b1 * a2)
-        r = _rational(other, "operand")
-        return _new(a1 * r, b1 * r)
+            p2 = other._p
+            q2 = other._q
+            d = self._d * other._d
+            if d > _REDUCE_ABOVE:
+                return _make(p1 * p2 + 3 * q1 * q2, p1 * q2 + q1 * p2, d)
+            r = _alloc(QSqrt3)
+            if not q2:
+                r._p = p1 * p2
+                r._q = q1 * p2
+            elif not q1:
+                r._p = p1 * p2
+                r._q = p1 * q2
+            else:
+                r._p = p1 * p2 + 3 * q1 * q2
+                r._q = p1 * q2 + q1 * p2
+            r._d = d
+            return r
+        if type(other) is int:
+            return _make(p1 * other, q1 * other, self._d)
+        n, m = _ratio(other, "operand")
+        return _make(p1 * n, q1 * n, self._d * m)
 
     __rmul__ = __mul__
 
     def __truediv__(self, other: object) -> QSqrt3:
         if type(other) is QSqrt3:
-            a2 = other._a
-            b2 = other._b
-            if not b2:
-                return _new(self._a / a2, self._b / a2)
-            n = a2 * a2 - 3 * (b2 * b2)
-            # x / y = x * conj(y) / norm(y)
-            a1 = self._a
-            b1 = self._b
-            return _new((a1 * a2 - 3 * (b1 * b2)) / n, (b1 * a2 - a1 * b2) / n)
-        r = _rational(other, "divisor")
-        return _new(self._a / r, self._b / r)
+            p2 = other._p
+            q2 = other._q
+            if not (p2 or q2):
+                raise ZeroDivisionError("division of a QSqrt3 by zero")
+            # x / y = x * conj(y) * d2 / (d1 * norm), norm = p2^2 - 3 q2^2 (nonzero)
+            p1 = self._p
+            q1 = self._q
+            n = p2 * p2 - 3 * q2 * q2
+            d2 = other._d
+            p = (p1 * p2 - 3 * q1 * q2) * d2
+            q = (q1 * p2 - p1 * q2) * d2
+            d = self._d * n
+            return _make(-p, -q, -d) if d < 0 else _make(p, q, d)
+        if type(other) is int and other > 0:
+            d = self._d * other
+            if d > _REDUCE_ABOVE:
+                return _make(self._p, self._q, d)
+            r = _alloc(QSqrt3)
+            r._p = self._p
+            r._q = self._q
+            r._d = d
+            return r
+        n, m = (other, 1) if type(other) is int else _ratio(other, "divisor")
+        if not n:
+            raise ZeroDivisionError("division of a QSqrt3 by zero")
+        if n < 0:
+            return _make(-self._p * m, -self._q * m, -self._d * n)
+        return _make(self._p * m, self._q * m, self._d * n)
 
     def __rtruediv__(self, other: object) -> QSqrt3:
-        return QSqrt3(_rational(other, "operand")) / self
+        n, m = _ratio(other, "operand")
+        return _make(n, 0, m) / self
 
     def __neg__(self) -> QSqrt3:
-        return _new(-self._a, -self._b)
+        r = _alloc(QSqrt3)
+        r._p = -self._p
+        r._q = -self._q
+        r._d = self._d
+        return r
 
     def __pos__(self) -> QSqrt3:
         return self
 
     def __abs__(self) -> QSqrt3:
-        return self if _sign(self._a, self._b) >= 0 else _new(-self._a, -self._b)
+        return self if _sign(self._p, self._q) >= 0 else -self
 
     def __pow__(self, exponent: int) -> QSqrt3:
         if type(exponent) is not int:
             raise ExactnessError(f"exponent must be an int, got {exponent!r}")
         if exponent < 0:
             return (1 / self) ** (-exponent)
-        result = _new(mpq(1), _ZERO)
+        result = _make(1, 0, 1)
         base = self
         while exponent:
             if exponent & 1:
@@ -207,16 +303,29 @@ class QSqrt3:
         return result
 
     # -- comparison ------------------------------------------------------------------
-    def _diff(self, other: object) -> tuple[mpq, mpq]:
+    def _diff(self, other: object) -> tuple[int, int]:
+        """Numerator (p, q) of self - other over a positive denominator."""
         if type(other) is QSqrt3:
-            return self._a - other._a, self._b - other._b
-        return self._a - _rational(other, "operand"), self._b
+            d1 = self._d
+            d2 = other._d
+            if d1 == d2:
+                return self._p - other._p, self._q - other._q
+            return self._p * d2 - other._p * d1, self._q * d2 - other._q * d1
+        if type(other) is int:
+            return self._p - other * self._d, self._q
+        n, m = _ratio(other, "operand")
+        return self._p * m - n * self._d, self._q * m
 
     def __eq__(self, other: object) -> bool:
         if type(other) is QSqrt3:
-            return self._a == other._a and self._b == other._b
+            d1 = self._d
+            d2 = other._d
+            if d1 == d2:
+                return self._p == other._p and self._q == other._q
+            return self._p * d2 == other._p * d1 and self._q * d2 == other._q * d1
         if isinstance(other, (int, Fraction, _MPQ, _MPZ)) and not isinstance(other, bool):
-            return not self._b and self._a == other
+            n, m = _ratio(other)
+            return not self._q and self._p * m == n * self._d
         if isinstance(other, float):
             raise ExactnessError(f"cannot compare an exact number with the float {other!r}")
         return NotImplemented
@@ -225,30 +334,45 @@ class QSqrt3:
         eq = self.__eq__(other)
         return eq if eq is NotImplemented else not eq
 
+    # The order tests inline the case of a rational difference (no sqrt3 part) before
+    # falling back to the full sign computation.
     def __lt__(self, other: object) -> bool:
-        return _sign(*self._diff(other)) < 0
+        if type(other) is QSqrt3 and self._d == other._d:
+            p = self._p - other._p
+            q = self._q - other._q
+        else:
+            p, q = self._diff(other)
+        return p < 0 if not q else _sign(p, q) < 0
 
     def __le__(self, other: object) -> bool:
-        return _sign(*self._diff(other)) <= 0
+        p, q = self._diff(other)
+        return p <= 0 if not q else _sign(p, q) < 0
 
     def __gt__(self, other: object) -> bool:
-        return _sign(*self._diff(other)) > 0
+        if type(other) is QSqrt3 and self._d == other._d:
+            p = self._p - other._p
+            q = self._q - other._q
+        else:
+            p, q = self._diff(other)
+        return p > 0 if not q else _sign(p, q) > 0
 
     def __ge__(self, other: object) -> bool:
-        return _sign(*self._diff(other)) >= 0
+        p, q = self._diff(other)
+        return p >= 0 if not q else _sign(p, q) > 0
 
     def __bool__(self) -> bool:
-        return bool(self._a) or bool(self._b)
+        return bool(self._p) or bool(self._q)
 
     def __hash__(self) -> int:
-        if not self._b:
-            return hash(self._a)
-        return hash((self._a, self._b))
+        if not self._q:
+            return hash(Fraction(self._p, self._d))
+        g = _gcd(self._p, self._q, self._d)
+        return hash((self._p // g, self._q // g, self._d // g))
 
     # -- conversion ------------------------------------------------------------------
     def __float__(self) -> float:
         """A float approximation, for plots and screening only; never for decisions."""
-        return float(self._a) + float(self._b) * 1.7320508075688772
+        return float(self.a) + float(self.b) * 1.7320508075688772
 
     def __repr__(self) -> str:
         return f"QSqrt3({format_number(self)!r})"
@@ -261,7 +385,7 @@ class QSqrt3:
 
 
 #: The number sqrt3 itself.
-SQRT3 = _new(mpq(0), mpq(1))
+SQRT3 = _make(0, 1, 1)
 
 
 def exact(value: object) -> QSqrt3:
@@ -272,7 +396,8 @@ def exact(value: object) -> QSqrt3:
     """
     if type(value) is QSqrt3:
         return value
-    return _new(_rational(value), _ZERO)
+    n, d = _ratio(value)
+    return _make(n, 0, d)
 
 
 # -- text form -----------------------------------------------------------------------
@@ -290,16 +415,17 @@ _NUMBER = re.compile(
 )
 
 
-def _parse_urat(text: str, whole: str) -> mpq:
-    num, _, den = text.partition("/")
-    d = mpz(den.strip()) if den else mpz(1)
-    if not d:
-        raise NumberFormatError(f"zero denominator in number {_excerpt(whole)}")
-    return mpq(mpz(num.strip()), d)
-
-
 def _excerpt(text: str) -> str:
     return repr(text) if len(text) <= 60 else repr(text[:57] + "...")
+
+
+def _parse_urat(text: str, whole: str) -> Fraction:
+    # gmpy2 converts digit strings of any length (int() stops at 4300 digits).
+    num, _, den = text.partition("/")
+    d = int(mpz(den.strip())) if den else 1
+    if not d:
+        raise NumberFormatError(f"zero denominator in number {_excerpt(whole)}")
+    return Fraction(int(mpz(num.strip())), d)
 
 
 def parse_number(text: object) -> QSqrt3:
@@ -317,7 +443,8 @@ def parse_number(text: object) -> QSqrt3:
     """
     if not isinstance(text, str):
         raise NumberFormatError(
-            f'a number must be a string such as "1/2 + sqrt(3)", got {text!r} of type {type(text).__name__}'
+            f'a number must be a string such as "1/2 + sqrt(3)", got {text!r:.60} '
+            f"of type {type(text).__name__}"
         )
     if len(text) > MAX_NUMBER_CHARS:
         raise NumberFormatError(f"number too long: {len(text)} characters (limit {MAX_NUMBER_CHARS})")
@@ -328,23 +455,26 @@ def parse_number(text: object) -> QSqrt3:
         )
     sign = -1 if m["neg"] else 1
     if m["s"] is not None:
-        a = _ZERO
+        a = Fraction(0)
         b_sign = sign
+        tag = "2"
     else:
         a = sign * _parse_urat(m["r"], text)
         if m["op"] is None:
-            return _new(a, _ZERO)
+            return QSqrt3(a)
         b_sign = 1 if m["op"] == "+" else -1
-    tag = "2" if m["s"] is not None else "1"
-    c = _parse_urat(m["c" + tag], text) if m["c" + tag] else mpq(1)
-    n = _parse_urat(m["n" + tag], text) if m["n" + tag] else mpq(1)
+        tag = "1"
+    c = _parse_urat(m["c" + tag], text) if m["c" + tag] else Fraction(1)
+    n = _parse_urat(m["n" + tag], text) if m["n" + tag] else Fraction(1)
     if not n:
         raise NumberFormatError(f"division by zero in number {_excerpt(text)}")
-    return _new(a, b_sign * c / n)
+    return QSqrt3(a, b_sign * c / n)
 
 
-def _format_rational(q: mpq) -> str:
-    return str(q.numerator) if q.denominator == 1 else f"{q.numerator}/{q.denominator}"
+def _format_rational(q: Fraction) -> str:
+    # gmpy2 prints integers of any length (str() of an int stops at 4300 digits).
+    num = str(mpz(q.numerator))
+    return num if q.denominator == 1 else f"{num}/{mpz(q.denominator)}"
 
 
 def format_number(x: QSqrt3 | Rational) -> str:
@@ -356,7 +486,7 @@ def format_number(x: QSqrt3 | Rational) -> str:
     '-1/3*sqrt(3)'
     """
     x = exact(x)
-    a, b = x._a, x._b
+    a, b = x.a, x.b
     if not b:
         return _format_rational(a)
     mag = abs(b)

@@ -48,6 +48,19 @@ def test_division_inverts_multiplication(x, y):
     assert (x / y) * y == x
     assert (x * y) / y == x
     assert y * (1 / y) == 1
+    # equal values built along different paths hash alike (unreduced representations)
+    assert hash((x * y) / y) == hash(x) and hash(y * (1 / y)) == hash(1)
+
+
+def test_long_chains_stay_exact_and_reduced():
+    x = QSqrt3(Fraction(1, 3), Fraction(2, 7))
+    y = x
+    for _ in range(300):
+        y = (y + SQRT3) / 2
+    for _ in range(300):
+        y = y * 2 - SQRT3
+    assert y == x and hash(y) == hash(x)
+    assert str(y) == "1/3 + 2/7*sqrt(3)"
 
 
 @given(qsqrt3(), qsqrt3(), qsqrt3())

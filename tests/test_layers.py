@@ -28,7 +28,8 @@ def test_algorithms_import_nothing_above_them(path):
 
 
 @pytest.mark.parametrize(
-    "path", sorted((ROOT / "verify").rglob("*.py")) + sorted((ROOT / "algorithms").rglob("*.py")),
+    "path",
+    sorted((ROOT / "verify").rglob("*.py")) + sorted((ROOT / "algorithms").rglob("*.py")),
     ids=lambda p: p.name,
 )
 def test_no_code_evaluation(path):
