@@ -170,3 +170,41 @@ def test_every_committed_counterexample_replays():
         r = replay_file(f)
         assert r.valid, (f, r.error)
         assert r.expect_met is True, f
+
+
+def test_co_located_robots_round():
+    # robots 0 and 1 share (0, 0); each sees both other points, an isosceles right triangle
+    config = (point(0, 0), point(0, 0), point(4, 0), point(0, 4))
+    step = Step((Move(0, (2, 3)), Move(1, (2, 3)), Move(2, (1, 3)), Move(3, (0, 2))))
+    out = apply_step(config, step, ALG, None, M42)
+    assert out.config == (point(2, 2),) * 4
+    assert out.destinations == {i: point(2, 2) for i in range(4)}
+
+
+def test_three_co_located_robots_see_one_point():
+    config = (point(0, 0), point(0, 0), point(0, 0), point(6, 0))
+    step = Step((Move(0, (3,)), Move(1, (3,)), Move(2, (3,)), Move(3, (1,))))
+    trace = Trace("gather42", None, M42, config, (step,))
+    r = replay_trace(trace)
+    assert r.valid and r.states == ((point(3, 0),) * 4,) and r.gathered_at == 1
+
+
+def test_initially_gathered_is_step_zero():
+    config = (point(1, 1),) * 4
+    step = Step(tuple(Move(i, ()) for i in range(4)))
+    r = replay_trace(Trace("gather42", None, M42, config, (step,)))
+    assert r.valid and r.gathered_at == 0 and r.states == (config,)
+
+
+def test_ssync_loop_must_be_fair():
+    # Robot 3 alone is activated and waits (it sees two vertices, a 120-degree vertex):
+    # the configuration repeats, but an execution where robots 0-2 never act is unfair.
+    ssync = Model("ssync", 4, (2, 2), False, exact(1) / 10)
+    fig10 = _figure10_trace()
+    t = Trace("gather42", None, ssync, fig10.initial, (Step((Move(3, (0, 1)),)),), loop=Loop(0, (0, 1, 2, 3)))
+    r = replay_trace(t)
+    assert r.valid and not r.loop.valid and "never activated" in r.loop.reason
+    # with the relabelling 0->1->2->0 robots 0-2 still never act: their cycle holds no active robot
+    t = Trace("gather42", None, ssync, fig10.initial, (Step((Move(3, (0, 1)),)),), loop=Loop(0, (1, 2, 0, 3)))
+    r = replay_trace(t)
+    assert not r.loop.valid and "[0, 1, 2]" in r.loop.reason

@@ -5,7 +5,8 @@ configuration after step J under a similarity S of the model's frame group (with
 robots relabelled), the adversary can repeat steps J+1..end forever: each robot's role
 passes to its relabelled twin, its frame is composed with S^-r so that it sees exactly
 what its twin saw, and so it computes the image of its twin's destination. What may
-break is the delta rule, since S^r scales every move; that is checked here.
+break is the delta rule, since S^r scales every move, and fairness: every robot must act
+infinitely often; both are checked here.
 """
 
 from __future__ import annotations
@@ -59,6 +60,30 @@ def find_similarity(
     return None
 
 
+def _never_active(steps: Sequence[Step], robot_map: Sequence[int]) -> list[int]:
+    """Robots that the repeated steps never activate, however often they are repeated.
+
+    In repetition r the role of robot i is played by robot robot_map^r(i), so robot j acts
+    infinitely often exactly when some robot of its cycle of the permutation acts in the
+    repeated steps (fairness of the infinite execution).
+    """
+    active = {m.robot for st in steps for m in st.moves}
+    idle: list[int] = []
+    seen: set[int] = set()
+    for start in range(len(robot_map)):
+        if start in seen:
+            continue
+        cycle = [start]
+        j = robot_map[start]
+        while j != start:
+            cycle.append(j)
+            j = robot_map[j]
+        seen.update(cycle)
+        if not active.intersection(cycle):
+            idle.extend(cycle)
+    return sorted(idle)
+
+
 def check_loop(
     states: Sequence[Configuration],
     steps: Sequence[Step],
@@ -86,6 +111,15 @@ def check_loop(
             to,
             "the similarity shrinks the configuration, so a repeated partial stop "
             "would eventually travel less than delta",
+            s,
+        )
+    idle = _never_active(steps[to:], robot_map)
+    if idle:
+        return LoopCheck(
+            False,
+            to,
+            f"robots {idle} are never activated in the repeated part, so the infinite "
+            "execution would not be fair",
             s,
         )
     never = not any(is_gathered(c) for c in states)
