@@ -10,7 +10,7 @@ from __future__ import annotations
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 
-from algorithms import gather42
+from algorithms import gather42, golines
 from algorithms.geometry.point import Point
 
 __all__ = ["ALGORITHMS", "AlgorithmSpec", "get_algorithm"]
@@ -51,6 +51,21 @@ ALGORITHMS: Mapping[str, AlgorithmSpec] = {
             "scheduler": "fsync",
             "rigid": False,
             "agreement": "none",
+        },
+    ),
+    "golines": AlgorithmSpec(
+        id="golines",
+        title="Algorithm 2, Go-Lines: N robots, ASYNC, (N,K) defected view, y-axis agreement",
+        where="Section 5 and Algorithm 2",
+        variants=golines.VARIANTS,
+        default_variant="pseudocode",
+        robogram=golines.destinations,
+        assumes={
+            "n": ">= 3",
+            "k": "[1, N-2]",
+            "scheduler": "async",
+            "rigid": False,
+            "agreement": "y-axis",
         },
     ),
 }

@@ -203,7 +203,7 @@ def test_ssync_loop_must_be_fair():
     fig10 = _figure10_trace()
     t = Trace("gather42", None, ssync, fig10.initial, (Step((Move(3, (0, 1)),)),), loop=Loop(0, (0, 1, 2, 3)))
     r = replay_trace(t)
-    assert r.valid and not r.loop.valid and "never activated" in r.loop.reason
+    assert r.valid and not r.loop.valid and "never act" in r.loop.reason
     # with the relabelling 0->1->2->0 robots 0-2 still never act: their cycle holds no active robot
     t = Trace("gather42", None, ssync, fig10.initial, (Step((Move(3, (0, 1)),)),), loop=Loop(0, (1, 2, 0, 3)))
     r = replay_trace(t)

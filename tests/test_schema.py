@@ -62,7 +62,10 @@ def test_schema_number_pattern_agrees_with_the_parser(text):
 
 
 json_values = st.recursive(
-    st.none() | st.booleans() | st.integers(-5, 10) | st.text(max_size=8)
+    st.none()
+    | st.booleans()
+    | st.integers(-5, 10)
+    | st.text(max_size=8)
     | st.sampled_from(["1/2", "sqrt(3)", "0", "-1", "1e3", "nan"]),
     lambda inner: st.lists(inner, max_size=4) | st.dictionaries(st.text(max_size=6), inner, max_size=4),
     max_leaves=12,

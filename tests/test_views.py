@@ -70,7 +70,7 @@ def test_illegal_views(view, message):
 @pytest.mark.parametrize(
     "kwargs, message",
     [
-        (dict(scheduler="async"), "scheduler"),
+        (dict(scheduler="centralized"), "scheduler"),
         (dict(k=(0, 2)), "k must be"),
         (dict(k=(3, 2)), "k must be"),
         (dict(k=(2, 4)), "k must be"),

@@ -12,12 +12,13 @@ from fractions import Fraction
 from algorithms.field import QSqrt3, exact
 from algorithms.geometry.similarity import Similarity
 from algorithms.registry import AlgorithmSpec
+from verify.asynchrony import AsyncState, End, Event, Look, MoveTo, apply_event, initial_state, may_end
 from verify.model import Model
 from verify.semantics import ONE, Configuration, Move, Step, apply_step, compute, observe
 from verify.trace import Trace
-from verify.views import legal_views
+from verify.views import random_view
 
-__all__ = ["random_frame", "random_step", "simulate"]
+__all__ = ["random_event", "random_frame", "random_step", "random_y_frame", "simulate", "simulate_async"]
 
 _PYTHAGOREAN = [(3, 4, 5), (5, 12, 13), (8, 15, 17), (7, 24, 25)]
 
@@ -58,7 +59,7 @@ def random_step(
         active = [i for i in range(n) if rng.random() < 0.5] or [rng.randrange(n)]
     moves = []
     for i in active:
-        view = rng.choice(list(legal_views(config, i, model)))
+        view = random_view(config, i, model, rng)
         frame = random_frame(rng) if rng.random() < 0.5 else None
         _, own, others = observe(config, i, view, frame, model)
         options = alg.destinations(own, others, variant)
@@ -98,4 +99,67 @@ def simulate(
         tuple(steps),
         tuple(states),
         meta={"generator": "verify.adversary.simulate", "seed": seed},
+    )
+
+
+#: Stop fractions the random ASYNC adversary advances to: a small set keeps the size of
+#: the exact coordinates in check over long runs.
+ASYNC_STOPS = tuple(exact(Fraction(k, 4)) for k in (1, 2, 3, 4))
+
+
+def random_y_frame(rng: random.Random) -> Similarity:
+    """A frame that keeps the y direction: positive scale, maybe mirrored in x."""
+    scale = exact(Fraction(rng.randint(1, 6), rng.randint(1, 6)))
+    mirror = rng.random() < 0.5
+    return Similarity.linear(-scale if mirror else scale, 0, mirror)
+
+
+def random_event(
+    state: AsyncState, model: Model, alg: AlgorithmSpec, variant: str | None, rng: random.Random
+) -> Event:
+    """One legal ASYNC event: a random robot looks, advances, or ends its cycle."""
+    i = rng.randrange(len(state.positions))
+    cycle = state.cycles[i]
+    if cycle is None:
+        view = random_view(state.positions, i, model, rng)
+        frame = None
+        if rng.random() < 0.3:
+            frame = random_y_frame(rng) if model.agreement == "y-axis" else random_frame(rng)
+        _, own, others = observe(state.positions, i, view, frame, model)
+        options = alg.destinations(own, others, variant)
+        return Look(i, view, frame, rng.randrange(len(options)) if len(options) > 1 else None)
+    if cycle.lam == 1 or (may_end(cycle, model) and rng.random() < 0.5):
+        return End(i)
+    ahead = [s for s in ASYNC_STOPS if s > cycle.lam]
+    return MoveTo(i, rng.choice(ahead))
+
+
+def simulate_async(
+    alg: AlgorithmSpec,
+    variant: str | None,
+    model: Model,
+    initial: Configuration,
+    events: int,
+    seed: int,
+    record_states: bool = True,
+) -> Trace:
+    """A random ASYNC execution of ``events`` events, states recorded."""
+    rng = random.Random(seed)
+    state = initial_state(initial)
+    chosen, states = [], []
+    for _ in range(events):
+        event = random_event(state, model, alg, variant, rng)
+        state = apply_event(state, event, alg, variant, model)
+        chosen.append(event)
+        if record_states:
+            states.append(state.positions)
+    return Trace(
+        alg.id,
+        variant,
+        model,
+        initial,
+        (),
+        tuple(states) if record_states else None,
+        meta={"generator": "verify.adversary.simulate_async", "seed": seed},
+        events=tuple(chosen),
     )

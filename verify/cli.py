@@ -36,16 +36,16 @@ DEFAULT_COUNTEREXAMPLES = Path(__file__).resolve().parent.parent / "counterexamp
 def _describe(r: ReplayResult) -> str:
     if not r.valid:
         return f"{r.file}: INVALID: {r.error}"
-    parts = [f"{r.steps} step{'s' if r.steps != 1 else ''}"]
+    parts = [f"{r.steps} {r.unit}{'s' if r.steps != 1 else ''}"]
     if r.gathered_at is not None:
-        parts.append(f"gathered after step {r.gathered_at}")
+        parts.append(f"gathered after {r.unit} {r.gathered_at}")
     else:
         parts.append("not gathered")
     if r.loop is not None:
         if r.loop.valid:
             scale2 = r.loop.scale2
             assert scale2 is not None
-            s = f"loop to step {r.loop.to} valid (similarity with scale^2 {format_number(scale2)})"
+            s = f"loop to {r.unit} {r.loop.to} valid (similarity with scale^2 {format_number(scale2)})"
             if r.loop.never_gathers:
                 s += ": an infinite execution that never gathers"
             parts.append(s)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import hashlib
 import json
 import re
@@ -17,7 +18,7 @@ __all__ = ["finding_name", "save_finding"]
 def finding_name(trace: Trace) -> str:
     """``<claim>-<hash>.json``: the hash covers the algorithm, model, initial state and steps."""
     data = encode_trace(trace)
-    key = {k: data[k] for k in ("algorithm", "model", "initial", "steps", "loop") if k in data}
+    key = {k: data[k] for k in ("algorithm", "model", "initial", "steps", "events", "loop") if k in data}
     digest = hashlib.sha256(json.dumps(key, sort_keys=True).encode()).hexdigest()[:12]
     claim = re.sub(r"[^a-z0-9.-]+", "-", (trace.claim or "execution").lower()).strip("-")
     return f"{claim}-{digest}.json"
@@ -31,18 +32,7 @@ def save_finding(trace: Trace, folder: str | Path) -> Path:
         raise TraceFormatError(f"refusing to save an invalid trace: {result.error}")
     if result.expect_met is False:
         raise TraceFormatError("refusing to save a trace whose expectation is not met")
-    recorded = Trace(
-        trace.algorithm,
-        trace.variant,
-        trace.model,
-        trace.initial,
-        trace.steps,
-        result.states,
-        trace.loop,
-        trace.claim,
-        trace.expect,
-        trace.meta,
-    )
+    recorded = dataclasses.replace(trace, states=result.states)
     path = Path(folder) / finding_name(recorded)
     if not path.exists():
         write_json_atomic(path, encode_trace(recorded))

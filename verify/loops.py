@@ -18,8 +18,9 @@ from dataclasses import dataclass
 from algorithms.errors import GeometryError
 from algorithms.field import QSqrt3
 from algorithms.geometry.similarity import Similarity
+from verify.asynchrony import Cycle
 from verify.model import Model
-from verify.semantics import Configuration, Step, is_gathered
+from verify.semantics import Configuration, is_gathered
 
 __all__ = ["LoopCheck", "check_loop", "find_similarity"]
 
@@ -60,14 +61,13 @@ def find_similarity(
     return None
 
 
-def _never_active(steps: Sequence[Step], robot_map: Sequence[int]) -> list[int]:
-    """Robots that the repeated steps never activate, however often they are repeated.
+def _never_acting(acting: set[int], robot_map: Sequence[int]) -> list[int]:
+    """Robots that never act, however often the repeated part is repeated.
 
     In repetition r the role of robot i is played by robot robot_map^r(i), so robot j acts
     infinitely often exactly when some robot of its cycle of the permutation acts in the
-    repeated steps (fairness of the infinite execution).
+    repeated part (fairness of the infinite execution).
     """
-    active = {m.robot for st in steps for m in st.moves}
     idle: list[int] = []
     seen: set[int] = set()
     for start in range(len(robot_map)):
@@ -79,33 +79,60 @@ def _never_active(steps: Sequence[Step], robot_map: Sequence[int]) -> list[int]:
             cycle.append(j)
             j = robot_map[j]
         seen.update(cycle)
-        if not active.intersection(cycle):
+        if not acting.intersection(cycle):
             idle.extend(cycle)
     return sorted(idle)
 
 
+def _cycles_match(
+    s: Similarity, base: Sequence[Cycle | None], final: Sequence[Cycle | None], robot_map: Sequence[int]
+) -> bool:
+    """Open ASYNC cycles correspond too: same progress, start and destination mapped by s."""
+    for i, cb in enumerate(base):
+        cf = final[robot_map[i]]
+        if (cb is None) != (cf is None):
+            return False
+        if (
+            cb is not None
+            and cf is not None
+            and not (cb.lam == cf.lam and s.apply(cb.start) == cf.start and s.apply(cb.dest) == cf.dest)
+        ):
+            return False
+    return True
+
+
 def check_loop(
-    states: Sequence[Configuration],
-    steps: Sequence[Step],
+    positions: Sequence[Configuration],
     to: int,
     robot_map: Sequence[int],
     model: Model,
+    *,
+    acting: set[int],
+    partial: bool,
+    cycles: Sequence[Sequence[Cycle | None]] | None = None,
 ) -> LoopCheck:
-    """Validate the lasso ``states[to] ~ states[-1]``; ``states[0]`` is the initial state."""
-    last = len(steps)
+    """Validate the lasso ``positions[to] ~ positions[-1]`` (``positions[0]`` is the start).
+
+    ``acting``: robots that act in the repeated part (active in a round, or ending a cycle
+    under ASYNC); ``partial``: whether a repeated move stops short of its destination;
+    ``cycles``: the open cycles after each event, for ASYNC.
+    """
+    last = len(positions) - 1
     n = model.n
+    unit = "event" if cycles is not None else "step"
     if not 0 <= to < last:
-        return LoopCheck(False, to, f"loop.to must be in 0..{last - 1} (a loop repeats at least one step)")
+        return LoopCheck(False, to, f"loop.to must be in 0..{last - 1} (a loop repeats at least one {unit})")
     if sorted(robot_map) != list(range(n)):
         return LoopCheck(False, to, f"loop.robot_map must be a permutation of 0..{n - 1}")
-    s = find_similarity(states[to], states[last], robot_map, model)
-    if s is None:
+    s = find_similarity(positions[to], positions[last], robot_map, model)
+    if s is None or (cycles is not None and not _cycles_match(s, cycles[to], cycles[last], robot_map)):
         return LoopCheck(
             False,
             to,
-            f"the final configuration is not a similar copy of the one after step {to} under this robot_map",
+            f"the final state is not a similar copy of the one after {unit} {to} under this robot_map"
+            + (" (frame group: y-axis preserving)" if model.agreement == "y-axis" else ""),
         )
-    if s.scale2() < 1 and any(m.stop != 1 for st in steps[to:] for m in st.moves):
+    if s.scale2() < 1 and partial:
         return LoopCheck(
             False,
             to,
@@ -113,14 +140,13 @@ def check_loop(
             "would eventually travel less than delta",
             s,
         )
-    idle = _never_active(steps[to:], robot_map)
+    idle = _never_acting(acting, robot_map)
     if idle:
         return LoopCheck(
             False,
             to,
-            f"robots {idle} are never activated in the repeated part, so the infinite "
-            "execution would not be fair",
+            f"robots {idle} never act in the repeated part, so the infinite execution would not be fair",
             s,
         )
-    never = not any(is_gathered(c) for c in states)
+    never = not any(is_gathered(c) for c in positions)
     return LoopCheck(True, to, None, s, never)

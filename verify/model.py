@@ -8,12 +8,19 @@ from algorithms.field import QSqrt3, exact
 from algorithms.geometry.similarity import Similarity
 from verify.errors import ModelError
 
-__all__ = ["AGREEMENTS", "SCHEDULERS", "Model"]
+__all__ = ["AGREEMENTS", "SCHEDULERS", "VIEW_RULES", "Model"]
 
-#: Round-based schedulers: every robot acts (fsync) or a nonempty subset does (ssync).
-SCHEDULERS = ("fsync", "ssync")
-#: Frame agreement among robots; "none" lets the adversary pick any similarity.
-AGREEMENTS = ("none",)
+#: fsync: every robot acts each round; ssync: a nonempty subset does; async: robots'
+#: Look, Move (possibly in several advances) and End events interleave freely.
+SCHEDULERS = ("fsync", "ssync", "async")
+#: Frame agreement among robots: "none" lets the adversary pick any similarity as a
+#: robot's frame; "y-axis" only those keeping the direction and orientation of y (x may
+#: be mirrored, scale and origin are free).
+AGREEMENTS = ("none", "y-axis")
+#: How K is counted. "others": a Look shows min(K, m) of the m distinct other positions
+#: (Section 2). "k-counts-self": the observer is one of the K (Section 6, "at most K
+#: robots (including itself)"), so min(K - 1, m) other positions are shown.
+VIEW_RULES = ("others", "k-counts-self")
 
 
 @dataclass(frozen=True, slots=True)
@@ -33,19 +40,21 @@ class Model:
     rigid: bool
     delta: QSqrt3 | None
     agreement: str = "none"
+    view_rule: str = "others"
 
     def __post_init__(self) -> None:
         if self.scheduler not in SCHEDULERS:
             raise ModelError(f"scheduler must be one of {', '.join(SCHEDULERS)}, got {self.scheduler!r}")
         if self.agreement not in AGREEMENTS:
             raise ModelError(f"agreement must be one of {', '.join(AGREEMENTS)}, got {self.agreement!r}")
+        if self.view_rule not in VIEW_RULES:
+            raise ModelError(f"view_rule must be one of {', '.join(VIEW_RULES)}, got {self.view_rule!r}")
         if type(self.n) is not int or self.n < 1:
             raise ModelError(f"n must be a positive integer, got {self.n!r}")
         kmin, kmax = self.k
-        if not (type(kmin) is int and type(kmax) is int and 1 <= kmin <= kmax <= max(1, self.n - 1)):
-            raise ModelError(
-                f"k must be [kmin, kmax] with 1 <= kmin <= kmax <= n-1 = {self.n - 1}, got {list(self.k)}"
-            )
+        top = self.n if self.view_rule == "k-counts-self" else max(1, self.n - 1)
+        if not (type(kmin) is int and type(kmax) is int and 1 <= kmin <= kmax <= top):
+            raise ModelError(f"k must be [kmin, kmax] with 1 <= kmin <= kmax <= {top}, got {list(self.k)}")
         if not self.rigid:
             if self.delta is None:
                 raise ModelError("a non-rigid model needs delta > 0")
@@ -57,4 +66,6 @@ class Model:
 
     def admits_frame(self, frame: Similarity) -> bool:
         """Whether the agreement allows ``frame`` as a robot's local coordinate system."""
-        return self.agreement == "none"  # no agreement: any similarity
+        if self.agreement == "y-axis":
+            return frame.preserves_y_axis()
+        return True  # no agreement: any similarity

@@ -9,12 +9,13 @@ from typing import Any
 
 from algorithms.field import format_number
 from algorithms.registry import get_algorithm
+from verify.asynchrony import Cycle, End, apply_event, initial_state
 from verify.errors import IllegalChoice, ToolkitError
 from verify.loops import LoopCheck, check_loop
 from verify.semantics import Configuration, apply_step, is_gathered
 from verify.trace import Trace, encode_config, read_trace
 
-__all__ = ["ReplayResult", "replay_file", "replay_trace", "run_steps"]
+__all__ = ["ReplayResult", "Run", "replay_file", "replay_trace", "run_steps"]
 
 
 @dataclass(frozen=True, slots=True)
@@ -29,6 +30,8 @@ class ReplayResult:
     gathered_at: int | None = None
     loop: LoopCheck | None = None
     expect_met: bool | None = None
+    #: What one of ``steps`` is: a round ("step") or an ASYNC "event".
+    unit: str = "step"
 
     def to_json(self) -> dict[str, Any]:
         loop: dict[str, Any] | None = None
@@ -58,21 +61,63 @@ class ReplayResult:
         }
 
 
-def run_steps(trace: Trace) -> tuple[Configuration, ...]:
-    """Execute the trace's steps; returns the initial state and the state after each step.
+@dataclass(frozen=True, slots=True)
+class Run:
+    """An executed trace: the state after every step or event (index 0 = initial)."""
 
-    Raises IllegalChoice (with the step's index) at the first choice the model forbids.
+    positions: tuple[Configuration, ...]
+    #: ASYNC only: the open cycle of each robot after every event.
+    cycles: tuple[tuple[Cycle | None, ...], ...] | None = None
+
+
+def run_steps(trace: Trace) -> Run:
+    """Execute the trace's steps or events, checking every choice against the model.
+
+    Raises IllegalChoice, naming the step or event, at the first choice the model forbids.
     """
     alg = get_algorithm(trace.algorithm)
+    if trace.events is not None:
+        state = initial_state(trace.initial)
+        positions, cycles = [state.positions], [state.cycles]
+        for x, event in enumerate(trace.events):
+            try:
+                state = apply_event(state, event, alg, trace.variant, trace.model)
+            except IllegalChoice as e:
+                raise IllegalChoice(str(e), f"events[{x}]") from None
+            positions.append(state.positions)
+            cycles.append(state.cycles)
+        return Run(tuple(positions), tuple(cycles))
     config = trace.initial
     states = [config]
-    for s, step in enumerate(trace.steps):
+    for x, step in enumerate(trace.steps):
         try:
             config = apply_step(config, step, alg, trace.variant, trace.model).config
         except IllegalChoice as e:
-            raise IllegalChoice(str(e), f"steps[{s}]") from None
+            raise IllegalChoice(str(e), f"steps[{x}]") from None
         states.append(config)
-    return tuple(states)
+    return Run(tuple(states))
+
+
+def _loop(trace: Trace, run: Run) -> LoopCheck:
+    """Validate the trace's loop against its run."""
+    assert trace.loop is not None
+    to, robot_map = trace.loop.to, trace.loop.robot_map
+    if run.cycles is None:
+        repeated = trace.steps[to:]
+        acting = {m.robot for st in repeated for m in st.moves}
+        partial = any(m.stop != 1 for st in repeated for m in st.moves)
+    else:
+        assert trace.events is not None
+        acting, partial = set(), False
+        for x in range(to, len(trace.events)):
+            event = trace.events[x]
+            if isinstance(event, End):
+                acting.add(event.robot)
+                c = run.cycles[x][event.robot]
+                partial = partial or (c is not None and c.lam != 1 and c.dest != c.start)
+    return check_loop(
+        run.positions, to, robot_map, trace.model, acting=acting, partial=partial, cycles=run.cycles
+    )
 
 
 def _first_mismatch(recorded: tuple[Configuration, ...], computed: tuple[Configuration, ...]) -> str | None:
@@ -98,20 +143,21 @@ def _expectations(expect: Mapping[str, Any], gathered_at: int | None, loop: Loop
 def replay_trace(trace: Trace, file: str = "<trace>") -> ReplayResult:
     """Replay a decoded trace; an illegal choice or a wrong state makes it invalid."""
     try:
-        computed = run_steps(trace)
+        run = run_steps(trace)
     except ToolkitError as e:
         return ReplayResult(file, False, str(e))
+    computed = run.positions
     after = computed[1:]
+    count = len(after)
     if trace.states is not None:
         bad = _first_mismatch(trace.states, after)
         if bad is not None:
-            return ReplayResult(file, False, bad, len(trace.steps))
+            return ReplayResult(file, False, bad, count)
     gathered_at = next((k for k, c in enumerate(computed) if is_gathered(c)), None)
-    loop = None
-    if trace.loop is not None:
-        loop = check_loop(computed, trace.steps, trace.loop.to, trace.loop.robot_map, trace.model)
+    loop = _loop(trace, run) if trace.loop is not None else None
     met = None if trace.expect is None else _expectations(trace.expect, gathered_at, loop)
-    return ReplayResult(file, True, None, len(trace.steps), after, gathered_at, loop, met)
+    unit = "event" if trace.events is not None else "step"
+    return ReplayResult(file, True, None, count, after, gathered_at, loop, met, unit)
 
 
 def replay_file(path: str | os.PathLike[str]) -> ReplayResult:

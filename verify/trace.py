@@ -22,6 +22,7 @@ from algorithms.field import QSqrt3, format_number, parse_number
 from algorithms.geometry.point import Point, format_point, parse_point
 from algorithms.geometry.similarity import Similarity
 from algorithms.registry import ALGORITHMS
+from verify.asynchrony import End, Event, Look, MoveTo
 from verify.errors import ModelError, TraceFormatError
 from verify.model import Model
 from verify.semantics import ONE, Configuration, Move, Step
@@ -57,6 +58,7 @@ _TOP_KEYS = {
     "model",
     "initial",
     "steps",
+    "events",
     "states",
     "loop",
     "claim",
@@ -91,6 +93,8 @@ class Trace:
     claim: str | None = None
     expect: Mapping[str, Any] | None = None
     meta: Mapping[str, Any] = field(default_factory=dict)
+    #: ASYNC traces: the events (``steps`` is then empty).
+    events: tuple[Event, ...] | None = None
 
 
 # -- reading -------------------------------------------------------------------------
@@ -246,9 +250,37 @@ def _move(v: Any, where: str, n: int) -> Move:
     return Move(robot, view, stop, frame, choice)
 
 
+def _event(v: Any, where: str, n: int) -> Event:
+    obj = _obj(v, where)
+    kinds = [k for k in ("look", "move", "end") if k in obj]
+    if len(kinds) != 1:
+        raise TraceFormatError('an event has exactly one of "look", "move", "end"', where)
+    kind = kinds[0]
+    robot = _int(obj[kind], f"{where}.{kind}")
+    if not 0 <= robot < n:
+        raise TraceFormatError(f"robot {robot} does not exist (robots are 0..{n - 1})", f"{where}.{kind}")
+    if kind == "look":
+        _keys(obj, {"look", "view", "frame", "choice"}, where)
+        if "view" not in obj:
+            raise TraceFormatError("missing field 'view'", where)
+        view = tuple(
+            _int(j, f"{where}.view[{x}]") for x, j in enumerate(_list(obj["view"], f"{where}.view", n))
+        )
+        frame = _frame(obj["frame"], f"{where}.frame") if obj.get("frame") is not None else None
+        choice = _int(obj["choice"], f"{where}.choice") if obj.get("choice") is not None else None
+        return Look(robot, view, frame, choice)
+    if kind == "move":
+        _keys(obj, {"move", "to"}, where)
+        if "to" not in obj:
+            raise TraceFormatError("missing field 'to'", where)
+        return MoveTo(robot, _number(obj["to"], f"{where}.to"))
+    _keys(obj, {"end"}, where)
+    return End(robot)
+
+
 def _model(v: Any) -> Model:
     obj = _obj(v, "model")
-    _keys(obj, {"scheduler", "n", "k", "rigid", "delta", "agreement"}, "model")
+    _keys(obj, {"scheduler", "n", "k", "rigid", "delta", "agreement", "view_rule"}, "model")
     for key in ("scheduler", "n", "k", "rigid"):
         if key not in obj:
             raise TraceFormatError(f"missing field {key!r}", "model")
@@ -268,6 +300,7 @@ def _model(v: Any) -> Model:
             rigid=_bool(obj["rigid"], "model.rigid"),
             delta=_number(delta, "model.delta") if delta is not None else None,
             agreement=_str(obj.get("agreement", "none"), "model.agreement"),
+            view_rule=_str(obj.get("view_rule", "others"), "model.view_rule"),
         )
     except ModelError as e:
         raise TraceFormatError(str(e), "model") from None
@@ -283,7 +316,7 @@ def decode_trace(data: Any) -> Trace:
             f"unsupported version {obj.get('version')!r} (this tool reads {VERSION})", "version"
         )
     _keys(obj, _TOP_KEYS, "file")
-    for key in ("algorithm", "model", "initial", "steps"):
+    for key in ("algorithm", "model", "initial"):
         if key not in obj:
             raise TraceFormatError(f"missing field {key!r}", "file")
     alg = _obj(obj["algorithm"], "algorithm")
@@ -303,14 +336,25 @@ def decode_trace(data: Any) -> Trace:
             )
     model = _model(obj["model"])
     initial = _config(obj["initial"], "initial", model.n)
-    steps = []
-    for s, st in enumerate(_list(obj["steps"], "steps", MAX_STEPS)):
-        sobj = _obj(st, f"steps[{s}]")
-        _keys(sobj, {"moves"}, f"steps[{s}]")
-        if "moves" not in sobj:
-            raise TraceFormatError("missing field 'moves'", f"steps[{s}]")
-        moves = _list(sobj["moves"], f"steps[{s}].moves", model.n)
-        steps.append(Step(tuple(_move(m, f"steps[{s}].moves[{x}]", model.n) for x, m in enumerate(moves))))
+    steps: list[Step] = []
+    events: list[Event] | None = None
+    if model.scheduler == "async":
+        if "steps" in obj or "events" not in obj:
+            raise TraceFormatError('an async trace lists "events", not "steps"', "file")
+        raw_events = _list(obj["events"], "events", MAX_STEPS)
+        events = [_event(e, f"events[{x}]", model.n) for x, e in enumerate(raw_events)]
+    else:
+        if "events" in obj or "steps" not in obj:
+            raise TraceFormatError(f'a {model.scheduler} trace lists "steps" (rounds), not "events"', "file")
+        for x, st in enumerate(_list(obj["steps"], "steps", MAX_STEPS)):
+            sobj = _obj(st, f"steps[{x}]")
+            _keys(sobj, {"moves"}, f"steps[{x}]")
+            if "moves" not in sobj:
+                raise TraceFormatError("missing field 'moves'", f"steps[{x}]")
+            moves = _list(sobj["moves"], f"steps[{x}].moves", model.n)
+            steps.append(
+                Step(tuple(_move(m, f"steps[{x}].moves[{y}]", model.n) for y, m in enumerate(moves)))
+            )
     states = None
     if obj.get("states") is not None:
         raw = _list(obj["states"], "states", MAX_STEPS)
@@ -338,7 +382,19 @@ def decode_trace(data: Any) -> Trace:
         if expect.get("gathered_at") is not None:
             _int(expect["gathered_at"], "expect.gathered_at")
     meta = _obj(obj.get("meta", {}), "meta")
-    return Trace(alg_id, variant, model, initial, tuple(steps), states, loop, claim, expect, meta)
+    return Trace(
+        alg_id,
+        variant,
+        model,
+        initial,
+        tuple(steps),
+        states,
+        loop,
+        claim,
+        expect,
+        meta,
+        tuple(events) if events is not None else None,
+    )
 
 
 def read_trace(path: str | os.PathLike[str]) -> Trace:
@@ -360,6 +416,19 @@ def _encode_move(m: Move) -> dict[str, Any]:
     return out
 
 
+def _encode_event(e: Event) -> dict[str, Any]:
+    if isinstance(e, Look):
+        out: dict[str, Any] = {"look": e.robot, "view": list(e.view)}
+        if e.frame is not None:
+            out["frame"] = _encode_frame(e.frame)
+        if e.choice is not None:
+            out["choice"] = e.choice
+        return out
+    if isinstance(e, MoveTo):
+        return {"move": e.robot, "to": format_number(e.to)}
+    return {"end": e.robot}
+
+
 def encode_config(c: Sequence[Point]) -> list[list[str]]:
     return [format_point(p) for p in c]
 
@@ -375,14 +444,19 @@ def encode_trace(t: Trace) -> dict[str, Any]:
         "delta": format_number(m.delta) if m.delta is not None else None,
         "agreement": m.agreement,
     }
+    if m.view_rule != "others":
+        model["view_rule"] = m.view_rule
     out: dict[str, Any] = {
         "format": FORMAT,
         "version": VERSION,
         "algorithm": {"id": t.algorithm, "variant": t.variant},
         "model": model,
         "initial": encode_config(t.initial),
-        "steps": [{"moves": [_encode_move(mv) for mv in s.moves]} for s in t.steps],
     }
+    if t.events is not None:
+        out["events"] = [_encode_event(e) for e in t.events]
+    else:
+        out["steps"] = [{"moves": [_encode_move(mv) for mv in s.moves]} for s in t.steps]
     if t.states is not None:
         out["states"] = [encode_config(c) for c in t.states]
     if t.loop is not None:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import random
 from collections.abc import Iterator, Sequence
 from itertools import combinations
 
@@ -9,7 +10,7 @@ from algorithms.geometry.point import Point
 from verify.errors import IllegalChoice
 from verify.model import Model
 
-__all__ = ["check_view", "legal_view_sizes", "legal_views", "positions_seen_by"]
+__all__ = ["check_view", "legal_view_sizes", "legal_views", "positions_seen_by", "random_view"]
 
 
 def positions_seen_by(config: Sequence[Point], i: int) -> dict[Point, list[int]]:
@@ -25,7 +26,8 @@ def positions_seen_by(config: Sequence[Point], i: int) -> dict[Point, list[int]]
 def legal_view_sizes(m: int, model: Model) -> set[int]:
     """Numbers of distinct positions a legal view shows when m are available."""
     kmin, kmax = model.k
-    return {min(k, m) for k in range(kmin, kmax + 1)}
+    own = 1 if model.view_rule == "k-counts-self" else 0
+    return {min(k - own, m) for k in range(kmin, kmax + 1)}
 
 
 def check_view(config: Sequence[Point], i: int, view: Sequence[int], model: Model) -> None:
@@ -53,6 +55,17 @@ def check_view(config: Sequence[Point], i: int, view: Sequence[int], model: Mode
             f"K in [{model.k[0]}, {model.k[1]}] it must be shown "
             + " or ".join(str(s) for s in sorted(sizes))
         )
+
+
+def random_view(config: Sequence[Point], i: int, model: Model, rng: random.Random) -> tuple[int, ...]:
+    """A uniformly random size, then a uniformly random legal view of that size.
+
+    Samples without listing every view (there are C(m, K) of them).
+    """
+    where = positions_seen_by(config, i)
+    size = rng.choice(sorted(legal_view_sizes(len(where), model)))
+    chosen = rng.sample(sorted(where), size)
+    return tuple(sorted(rng.choice(where[p]) for p in chosen))
 
 
 def legal_views(config: Sequence[Point], i: int, model: Model) -> Iterator[tuple[int, ...]]:

@@ -1,0 +1,138 @@
+"""Algorithm 2 of the paper, the Go-Lines "Movement Algorithm for Robot r_i".
+
+N robots, (N,K) defected view, agreement on the direction and orientation of the y axis
+(north = +y); x may be mirrored, and origin and unit differ between robots. The
+robogram maps what a robot sees, in its own frame, to the tuple of destinations it may
+take; where the paper lets the robot pick ("selects one of these points arbitrarily",
+a tie in Nearest) the tuple has several points and the adversary chooses.
+
+Geometry used throughout, for a robot at (x0, y0) whose topmost observed line is y = Y
+(h = Y - y0 > 0):
+
+- the two Go-lines are the rays from the robot at 60 and 120 degrees to the horizontal,
+  i.e. directions (1/2, sqrt3/2) and (-1/2, sqrt3/2); they meet the top line at
+  x0 - h/sqrt3 and x0 + h/sqrt3;
+- the perpendicular dropped from a point at abscissa xc onto the robot's horizontal line
+  meets the Go-line on its side at (xc, y0 + sqrt3 * |xc - x0|).
+
+Variants (see ``docs/algorithm2.md`` for the text behind each):
+
+- ``pseudocode`` (default): the pseudocode of Algorithm 2, branch order and contents;
+- ``prose``: the Case B(2.1) and B(2.2.a/b/c) descriptions of Section 5.
+
+>>> from algorithms.geometry import point
+>>> destinations(point(0, 0), (point(0, 3),))       # straight up the vertical axis
+(Point(x=QSqrt3('0'), y=QSqrt3('3')),)
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+from algorithms.field import SQRT3, QSqrt3
+from algorithms.geometry.point import Point
+
+__all__ = ["VARIANTS", "destinations"]
+
+VARIANTS: dict[str, str] = {
+    "pseudocode": "Algorithm 2's pseudocode: branch order and contents as printed",
+    "prose": "Section 5's case descriptions B(2.1) and B(2.2.a)-(c)",
+}
+
+_INV_SQRT3 = SQRT3 / 3
+
+
+def _abs(v: QSqrt3) -> QSqrt3:
+    return -v if v < 0 else v
+
+
+def _on_go_line(own: Point, xc: QSqrt3) -> Point:
+    """Where the perpendicular through abscissa xc meets the Go-line on its side."""
+    return Point(xc, own.y + SQRT3 * _abs(xc - own.x))
+
+
+def _nearest(own: Point, candidates: Sequence[Point]) -> tuple[Point, ...]:
+    """Nearest(d, d'): the candidates closest to own (both on a tie)."""
+
+    def d2(p: Point) -> QSqrt3:
+        dx, dy = p.x - own.x, p.y - own.y
+        return dx * dx + dy * dy
+
+    best = min(d2(p) for p in candidates)
+    return _ordered({p for p in candidates if d2(p) == best})
+
+
+def _ordered(points: set[Point] | Sequence[Point]) -> tuple[Point, ...]:
+    """Allowed destinations in a fixed order (by local x, then y): ``choice`` indexes it."""
+    return tuple(sorted(set(points)))
+
+
+def _top_line(own: Point, others: Sequence[Point]) -> tuple[Point, ...]:
+    """Destinations of a robot that sees nothing above its own line (Case B(1))."""
+    if any(p.y < own.y for p in others):
+        return (own,)  # B(1.1): something seen below: wait
+    # B(1.2): everything seen is on its line ("sees all robot positions on the topmost
+    # line" is read as: sees nothing below; an oblivious robot cannot know more).
+    left = any(p.x < own.x for p in others)
+    right = any(p.x > own.x for p in others)
+    if left and right:
+        return (own,)  # (i) internal: wait
+    # (ii) external: the other external visible position is the farthest one seen.
+    far = max(others, key=lambda p: _abs(p.x - own.x))
+    side = _abs(far.x - own.x)
+    apex = Point((own.x + far.x) / 2, own.y + side * SQRT3 / 2)  # strictly above the line
+    return (apex,)
+
+
+def destinations(own: Point, others: Sequence[Point], variant: str | None = None) -> tuple[Point, ...]:
+    """Allowed destinations of a robot at ``own`` observing the distinct points ``others``.
+
+    ``others`` are the observed positions other than ``own``, in the robot's local frame
+    (y axis shared with every robot); the result is in the same frame.
+    """
+    if variant not in (None, "pseudocode", "prose"):
+        raise KeyError(variant)
+    prose = variant == "prose"
+    if not others:
+        return (own,)  # Case A: nothing else seen: stop
+    top_y = max(p.y for p in others)
+    if not top_y > own.y:
+        return _top_line(own, others)
+    # Case B(2): the robot is below its topmost observed line L1.
+    x0 = own.x
+    h = top_y - own.y
+    g_left = x0 - h * _INV_SQRT3  # Go-line intersections with L1
+    g_right = x0 + h * _INV_SQRT3
+    at_left, at_right = Point(g_left, top_y), Point(g_right, top_y)
+    tops = sorted(p.x for p in others if p.y == top_y)
+    if len(tops) == 1:  # B(2.1)
+        xj = tops[0]
+        if xj == x0:
+            return (Point(xj, top_y),)  # on the vertical axis: go straight up
+        if prose and xj < g_left:
+            return (at_left,)  # outside the Go-lines: the nearest intersection with L1
+        if prose and xj > g_right:
+            return (at_right,)
+        # inside the Go-lines (prose), or always (pseudocode): perpendicular from p_j
+        # onto the robot's line, intersected with the Go-line on p_j's side.
+        return (_on_go_line(own, xj),)
+    xmin, xmax = tops[0], tops[-1]
+    left_between = xmin <= g_left <= xmax
+    right_between = xmin <= g_right <= xmax
+    corners = _nearest(own, [_on_go_line(own, xmin), _on_go_line(own, xmax)])
+    if prose:  # B(2.2.a), (b), (c)
+        if left_between and right_between:
+            return _ordered([at_left, at_right])
+        if left_between:
+            return (at_left,)
+        if right_between:
+            return (at_right,)
+        return corners
+    # pseudocode order
+    if not any(g_left <= x <= g_right for x in tops):  # all points outside the Go-lines
+        return _ordered([at_left, at_right])  # "along one of the Go-Lines"
+    if left_between != right_between:  # exactly one Go-line meets L1 between them
+        return (at_left,) if left_between else (at_right,)
+    if left_between and right_between:
+        return _ordered([at_left, at_right])
+    return corners
