@@ -16,6 +16,7 @@ True
 
 from __future__ import annotations
 
+import decimal
 import math
 import re
 from fractions import Fraction
@@ -31,6 +32,7 @@ __all__ = [
     "QSqrt3",
     "Rational",
     "exact",
+    "brief",
     "format_number",
     "parse_number",
 ]
@@ -120,7 +122,9 @@ class QSqrt3:
     _q: int
     _d: int
 
-    def __new__(cls, a: Rational = 0, b: Rational = 0) -> QSqrt3:
+    def __new__(cls, a: Rational | QSqrt3 = 0, b: Rational | QSqrt3 = 0) -> QSqrt3:
+        if type(a) is QSqrt3 or type(b) is QSqrt3:
+            return exact(a) + exact(b) * SQRT3
         an, ad = _ratio(a, "rational part")
         bn, bd = _ratio(b, "sqrt(3) part")
         d = ad * bd // _gcd(ad, bd)
@@ -371,8 +375,19 @@ class QSqrt3:
 
     # -- conversion ------------------------------------------------------------------
     def __float__(self) -> float:
-        """A float approximation, for plots and screening only; never for decisions."""
-        return float(self.a) + float(self.b) * 1.7320508075688772
+        """The nearest float, for plots and screening only; never for decisions.
+
+        Computed in decimal arithmetic with enough digits that the two parts cannot
+        cancel each other out: the result has the exact sign and full float precision.
+        """
+        p, q, d = self._p, self._q, self._d
+        if not q:
+            return float(Fraction(p, d))
+        digits = len(str(mpz(abs(p)))) + len(str(mpz(abs(q)))) + len(str(mpz(d))) + 40
+        with decimal.localcontext() as ctx:
+            ctx.prec = digits
+            value = (decimal.Decimal(p) + decimal.Decimal(q) * decimal.Decimal(3).sqrt()) / decimal.Decimal(d)
+            return float(value)
 
     def __repr__(self) -> str:
         return f"QSqrt3({format_number(self)!r})"
@@ -401,17 +416,23 @@ def exact(value: object) -> QSqrt3:
 
 
 # -- text form -----------------------------------------------------------------------
-_UINT = r"[0-9]+"
-_URAT = rf"{_UINT}(?: */ *{_UINT})?"
+# Possessive quantifiers (*+, ++) never give back what they matched, so a rejected
+# input costs linear time, not the quadratic backtracking of plain " *" runs.
+_SP = " *+"
+_UINT = r"[0-9]++"
+_URAT = rf"{_UINT}(?:{_SP}/{_SP}{_UINT})?"
 
 
 def _sqrt_term(tag: str) -> str:
-    return rf"(?:(?P<c{tag}>{_URAT}) *\* *)?sqrt\( *3 *\)(?: */ *(?P<n{tag}>{_UINT}))?"
+    return (
+        rf"(?:(?P<c{tag}>{_URAT}){_SP}\*{_SP})?sqrt\({_SP}3{_SP}\)"
+        rf"(?:{_SP}/{_SP}(?P<n{tag}>{_UINT}))?"
+    )
 
 
 _NUMBER = re.compile(
-    rf" *(?P<neg>-)? *(?:(?P<r>{_URAT})(?: *(?P<op>[+-]) *{_sqrt_term('1')})?"
-    rf"|(?P<s>{_sqrt_term('2')})) *"
+    rf"{_SP}(?P<neg>-)?{_SP}(?:(?P<r>{_URAT})(?:{_SP}(?P<op>[+-]){_SP}{_sqrt_term('1')})?"
+    rf"|(?P<s>{_sqrt_term('2')})){_SP}"
 )
 
 
@@ -494,3 +515,9 @@ def format_number(x: QSqrt3 | Rational) -> str:
     if not a:
         return sq if b > 0 else f"-{sq}"
     return f"{_format_rational(a)} {'+' if b > 0 else '-'} {sq}"
+
+
+def brief(x: QSqrt3 | Rational, limit: int = 60) -> str:
+    """The canonical text of x, shortened with "..." beyond ``limit`` characters (messages)."""
+    text = format_number(x)
+    return text if len(text) <= limit else f"{text[: limit // 2]}...{text[-limit // 2 :]}"

@@ -147,3 +147,37 @@ def test_console_script_runs():
     )
     assert proc.returncode == 0, proc.stderr
     assert "never gathers" in proc.stdout
+
+
+STRUCTURAL = {
+    "version-true": (json.dumps(GOOD).replace('"version": 1', '"version": true'), "unsupported version"),
+    "loop-to-negative": (mutate(_set(["loop", "to"], -1)), "loop.to: must be in 0..0"),
+    "loop-to-past-end": (mutate(_set(["loop", "to"], 1)), "loop.to: must be in 0..0"),
+    "loop-map-not-permutation": (mutate(_set(["loop", "robot_map"], [0, 0, 0, 0])), "permutation"),
+    "loop-map-negative": (mutate(_set(["loop", "robot_map"], [-1, 0, 1, 2])), "permutation"),
+    "loop-similarity-field": (mutate(_set(["loop", "similarity"], "garbage")), "unknown field 'similarity'"),
+    "rigid-negative-delta": (
+        mutate(lambda d: d["model"].update(rigid=True, delta="-1")),
+        "delta must be positive",
+    ),
+}
+
+
+@pytest.mark.parametrize("name", sorted(STRUCTURAL))
+def test_structurally_invalid_files_exit_2(tmp_path, name):
+    text, expected = STRUCTURAL[name]
+    f = tmp_path / f"{name}.json"
+    f.write_text(text)
+    code, _, err = run("replay", str(f))
+    assert code == 2 and expected in err, err
+
+
+def test_a_loop_that_does_not_hold_is_an_unmet_expectation(tmp_path):
+    def wrong_map(d):
+        d["loop"]["robot_map"] = [3, 1, 2, 0]
+        del d["expect"]
+
+    f = tmp_path / "x.json"
+    f.write_text(mutate(wrong_map))
+    code, out, _ = run("replay", str(f))
+    assert code == 1 and "loop INVALID" in out and "EXPECTATION NOT MET" in out

@@ -208,3 +208,37 @@ def test_ssync_loop_must_be_fair():
     t = Trace("gather42", None, ssync, fig10.initial, (Step((Move(3, (0, 1)),)),), loop=Loop(0, (1, 2, 0, 3)))
     r = replay_trace(t)
     assert not r.loop.valid and "[0, 1, 2]" in r.loop.reason
+
+
+def test_findings_are_never_written_unreadable(tmp_path):
+    from verify.errors import TraceFormatError
+    from verify.findings import save_finding
+
+    # a stop fraction of 1/3^9000 is exact but longer than a trace file may hold
+    model = Model("fsync", 2, (1, 1), True, None)
+    lam_model = Model("fsync", 2, (1, 1), False, exact(Fraction(1, 3**22000)))
+    lam = exact(Fraction(2, 3**22000))  # travels exactly delta along a segment of 1/2
+    trace = Trace(
+        "gather42",
+        None,
+        lam_model,
+        (point(0, 0), point(1, 0)),
+        (Step((Move(0, (1,), lam), Move(1, (0,), lam))),),
+        claim="demo",
+    )
+    assert replay_trace(trace).valid
+    with pytest.raises(TraceFormatError, match="more than the 10000"):
+        save_finding(trace, tmp_path)
+    assert list(tmp_path.iterdir()) == []
+    # any string survives a round trip, even a lone surrogate
+    odd = Trace(
+        "gather42",
+        None,
+        model,
+        (point(0, 0), point(1, 0)),
+        (Step((Move(0, (1,)), Move(1, (0,)))),),
+        claim="x\ud800y",
+        meta={"note": "\u00e9\ud800"},
+    )
+    path = save_finding(odd, tmp_path)
+    assert replay_file(path).valid

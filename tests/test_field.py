@@ -140,3 +140,24 @@ def test_pickle_round_trip(x):
 def test_norm_is_multiplicative(i, j):
     x, y = QSqrt3(i, 1), QSqrt3(1, j)
     assert (x * y).norm() == x.norm() * y.norm()
+
+
+@given(qsqrt3(fractions))
+def test_float_has_the_exact_sign_and_full_precision(x):
+    f = float(x)
+    assert (f > 0) - (f < 0) == x.sign()
+    reference = float(x.a) + float(x.b) * math.sqrt(3)
+    if x.a * x.b >= 0:  # no cancellation: the naive sum is accurate too
+        assert math.isclose(f, reference, rel_tol=1e-12, abs_tol=1e-300)
+
+
+def test_float_survives_cancellation():
+    tiny = (2 - SQRT3) ** 40  # about 1.3e-23, written as a huge a minus a huge b*sqrt3
+    assert math.isclose(float(tiny), (2 - math.sqrt(3)) ** 40, rel_tol=1e-9)
+    x = exact(173205080756888270) - 100000000000000312 * SQRT3
+    assert x.sign() == 1 and float(x) > 0
+
+
+def test_constructor_accepts_exact_parts():
+    assert QSqrt3(SQRT3, 2) == 3 * SQRT3
+    assert QSqrt3(exact(Fraction(1, 2))) == Fraction(1, 2)

@@ -14,7 +14,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from algorithms.field import QSqrt3, exact
+from algorithms.field import QSqrt3, brief, exact
 from algorithms.geometry.point import Point
 from algorithms.geometry.similarity import Similarity
 from algorithms.registry import AlgorithmSpec
@@ -116,9 +116,11 @@ def apply_event(
     if isinstance(event, MoveTo):
         lam = event.to
         if lam > 1:
-            raise IllegalChoice(f"robot {i} moves to {lam}, past its destination (at most 1)")
+            raise IllegalChoice(f"robot {i} moves to {brief(lam)}, past its destination (at most 1)")
         if lam < cycle.lam:
-            raise IllegalChoice(f"robot {i} moves backwards, from {cycle.lam} to {lam} of its way")
+            raise IllegalChoice(
+                f"robot {i} moves backwards, from {brief(cycle.lam)} to {brief(lam)} of its way"
+            )
         s, d = cycle.start, cycle.dest
         pos = d if lam == 1 else Point(s.x + lam * (d.x - s.x), s.y + lam * (d.y - s.y))
         positions = list(state.positions)
@@ -126,9 +128,10 @@ def apply_event(
         cycles[i] = Cycle(s, d, lam)
         return AsyncState(tuple(positions), tuple(cycles))
     if not may_end(cycle, model):
-        raise IllegalChoice(
-            f"robot {i} ends its cycle at {cycle.lam} of its way, before travelling delta = "
-            f"{model.delta}" + (" (rigid model: it must reach its destination)" if model.rigid else "")
-        )
+        if model.rigid:
+            why = "before reaching its destination (rigid model)"
+        else:
+            why = f"before travelling delta = {brief(model.delta)}"  # type: ignore[arg-type]
+        raise IllegalChoice(f"robot {i} ends its cycle at {brief(cycle.lam)} of its way, {why}")
     cycles[i] = None
     return AsyncState(state.positions, tuple(cycles))

@@ -29,7 +29,9 @@ class Model:
 
     ``k = (kmin, kmax)``: each Look shows exactly min(K, m) distinct other positions for
     some K in [kmin, kmax], where m is the number of distinct positions occupied by the
-    other robots, not counting the observer's own point. Non-rigid moves stop at any
+    other robots, not counting the observer's own point. kmax may reach n-1 (every other
+    robot seen) although the paper's range ends at N-2, so the defect-free model can be run
+    as a baseline. Non-rigid moves stop at any
     fraction lam in (0, 1] of the way, with lam < 1 allowed only when the robot has
     travelled at least ``delta``.
     """
@@ -63,6 +65,8 @@ class Model:
                 raise ModelError(f"delta must be positive, got {self.delta}")
         elif self.delta is not None:
             object.__setattr__(self, "delta", exact(self.delta))
+            if self.delta <= 0:  # type: ignore[operator]
+                raise ModelError(f"delta must be positive, got {self.delta}")
 
     def admits_frame(self, frame: Similarity) -> bool:
         """Whether the agreement allows ``frame`` as a robot's local coordinate system."""

@@ -155,7 +155,11 @@ def replay_trace(trace: Trace, file: str = "<trace>") -> ReplayResult:
             return ReplayResult(file, False, bad, count)
     gathered_at = next((k for k, c in enumerate(computed) if is_gathered(c)), None)
     loop = _loop(trace, run) if trace.loop is not None else None
-    met = None if trace.expect is None else _expectations(trace.expect, gathered_at, loop)
+    # A loop is itself a claim of the file: an invalid one is an unmet expectation.
+    expect = dict(trace.expect or {})
+    if trace.loop is not None:
+        expect.setdefault("loop_valid", True)
+    met = _expectations(expect, gathered_at, loop) if expect else None
     unit = "event" if trace.events is not None else "step"
     return ReplayResult(file, True, None, count, after, gathered_at, loop, met, unit)
 

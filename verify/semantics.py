@@ -12,7 +12,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 from dataclasses import dataclass
 
-from algorithms.field import QSqrt3, exact
+from algorithms.field import QSqrt3, brief, exact
 from algorithms.geometry.point import Point
 from algorithms.geometry.similarity import Similarity
 from algorithms.registry import AlgorithmSpec
@@ -124,11 +124,11 @@ def compute(
 def check_stop(own: Point, dest: Point, stop: QSqrt3, model: Model, robot: int) -> None:
     """The non-rigid move contract: reach the target, or travel at least delta."""
     if not (0 < stop <= 1):  # type: ignore[operator]
-        raise IllegalChoice(f"stop {stop} of robot {robot} is outside (0, 1]")
+        raise IllegalChoice(f"stop {brief(stop)} of robot {robot} is outside (0, 1]")
     if stop == 1:
         return
     if model.rigid:
-        raise IllegalChoice(f"robot {robot} stops at {stop} < 1 in a rigid model")
+        raise IllegalChoice(f"robot {robot} stops at {brief(stop)} < 1 in a rigid model")
     dx = dest.x - own.x
     dy = dest.y - own.y
     travelled2 = stop * stop * (dx * dx + dy * dy)
@@ -136,8 +136,8 @@ def check_stop(own: Point, dest: Point, stop: QSqrt3, model: Model, robot: int) 
     assert delta is not None
     if travelled2 < delta * delta:
         raise IllegalChoice(
-            f"robot {robot} stops at {stop} of its way, travelling less than delta = {delta} "
-            f"(squared distance {travelled2} < {delta * delta})"
+            f"robot {robot} stops at {brief(stop)} of its way, travelling less than delta = {brief(delta)} "
+            f"(squared distance {brief(travelled2)} < {brief(delta * delta)})"
         )
 
 

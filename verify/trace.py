@@ -18,8 +18,8 @@ from pathlib import Path
 from typing import Any
 
 from algorithms.errors import GeometryError, NumberFormatError
-from algorithms.field import QSqrt3, format_number, parse_number
-from algorithms.geometry.point import Point, format_point, parse_point
+from algorithms.field import MAX_NUMBER_CHARS, QSqrt3, format_number, parse_number
+from algorithms.geometry.point import Point, parse_point
 from algorithms.geometry.similarity import Similarity
 from algorithms.registry import ALGORITHMS
 from verify.asynchrony import End, Event, Look, MoveTo
@@ -311,7 +311,7 @@ def decode_trace(data: Any) -> Trace:
     obj = _obj(data, "file")
     if obj.get("format") != FORMAT:
         raise TraceFormatError(f'expected "format": "{FORMAT}"', "format")
-    if obj.get("version") != VERSION:
+    if type(obj.get("version")) is not int or obj.get("version") != VERSION:
         raise TraceFormatError(
             f"unsupported version {obj.get('version')!r} (this tool reads {VERSION})", "version"
         )
@@ -362,14 +362,23 @@ def decode_trace(data: Any) -> Trace:
     loop = None
     if obj.get("loop") is not None:
         lobj = _obj(obj["loop"], "loop")
-        _keys(lobj, {"to", "robot_map", "similarity"}, "loop")
+        _keys(lobj, {"to", "robot_map"}, "loop")
         if "to" not in lobj:
             raise TraceFormatError("missing field 'to'", "loop")
         to = _int(lobj["to"], "loop.to")
+        count = len(events) if events is not None else len(steps)
+        if not 0 <= to < count:
+            unit = "event" if events is not None else "step"
+            raise TraceFormatError(
+                f"must be in 0..{count - 1}: a loop repeats at least one {unit} after state {to}",
+                "loop.to",
+            )
         rmap = lobj.get("robot_map", list(range(model.n)))
         robot_map = tuple(
             _int(j, f"loop.robot_map[{i}]") for i, j in enumerate(_list(rmap, "loop.robot_map", model.n))
         )
+        if sorted(robot_map) != list(range(model.n)):
+            raise TraceFormatError(f"must be a permutation of 0..{model.n - 1}", "loop.robot_map")
         loop = Loop(to, robot_map)
     claim = _str(obj["claim"], "claim") if obj.get("claim") is not None else None
     expect = None
@@ -404,11 +413,11 @@ def read_trace(path: str | os.PathLike[str]) -> Trace:
 
 # -- writing -------------------------------------------------------------------------
 def _encode_frame(f: Similarity) -> dict[str, Any]:
-    return {"m": [format_number(f.ma), format_number(f.mb)], "mirror": f.mirror}
+    return {"m": [_fmt(f.ma), _fmt(f.mb)], "mirror": f.mirror}
 
 
 def _encode_move(m: Move) -> dict[str, Any]:
-    out: dict[str, Any] = {"robot": m.robot, "view": list(m.view), "stop": format_number(m.stop)}
+    out: dict[str, Any] = {"robot": m.robot, "view": list(m.view), "stop": _fmt(m.stop)}
     if m.frame is not None:
         out["frame"] = _encode_frame(m.frame)
     if m.choice is not None:
@@ -425,12 +434,24 @@ def _encode_event(e: Event) -> dict[str, Any]:
             out["choice"] = e.choice
         return out
     if isinstance(e, MoveTo):
-        return {"move": e.robot, "to": format_number(e.to)}
+        return {"move": e.robot, "to": _fmt(e.to)}
     return {"end": e.robot}
 
 
+def _fmt(x: QSqrt3) -> str:
+    """A number's canonical text, refused if too long to be read back (never write a file
+    that replay would reject)."""
+    text = format_number(x)
+    if len(text) > MAX_NUMBER_CHARS:
+        raise TraceFormatError(
+            f"a number of this execution has {len(text)} characters, more than the "
+            f"{MAX_NUMBER_CHARS} a trace file may hold"
+        )
+    return text
+
+
 def encode_config(c: Sequence[Point]) -> list[list[str]]:
-    return [format_point(p) for p in c]
+    return [[_fmt(p.x), _fmt(p.y)] for p in c]
 
 
 def encode_trace(t: Trace) -> dict[str, Any]:
@@ -441,7 +462,7 @@ def encode_trace(t: Trace) -> dict[str, Any]:
         "n": m.n,
         "k": list(m.k),
         "rigid": m.rigid,
-        "delta": format_number(m.delta) if m.delta is not None else None,
+        "delta": _fmt(m.delta) if m.delta is not None else None,
         "agreement": m.agreement,
     }
     if m.view_rule != "others":
@@ -481,7 +502,8 @@ def _flat(v: Any) -> bool:
 
 def dumps(data: Any, indent: str = "") -> str:
     """JSON text with short lists and moves on one line, the rest one item per line."""
-    one_line = json.dumps(data, ensure_ascii=False)
+    # ASCII only: \u escapes keep any string (even a lone surrogate) writable as UTF-8.
+    one_line = json.dumps(data)
     if (
         _flat(data)
         and (not isinstance(data, dict) or indent)
