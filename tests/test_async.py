@@ -194,3 +194,29 @@ def test_async_loop_with_open_cycles():
     waits = (Look(0, (2,)), End(0))  # robot 0 sees robot 2 below it: it waits
     r = replay_trace(Trace("golines", None, model, config, (), events=waits, loop=Loop(0, (0, 1, 2))))
     assert r.valid and not r.loop.valid and "never act" in r.loop.reason
+
+
+@pytest.mark.parametrize(
+    "events, message",
+    [
+        (
+            [{"look": 0, "view": [1]}, {"move": 0, "to": "1/100"}, {"end": 0}],
+            "events[2]: robot 0 ends its cycle at 1/100",
+        ),
+        (
+            [{"look": 0, "view": [1]}, {"move": 0, "to": "1/2"}, {"move": 0, "to": "1/3"}],
+            "events[2]: robot 0 moves backwards",
+        ),
+        ([{"look": 0, "view": [1]}, {"look": 0, "view": [1]}], "events[1]: robot 0 looks while"),
+        ([{"look": 0, "view": [1, 2, 3]}], "events[0]: robot 0 is shown 3 positions"),
+        ([{"look": 0, "view": [1], "frame": {"m": ["0", "1"]}}], "breaks the 'y-axis' agreement"),
+    ],
+)
+def test_illegal_async_files_exit_2_with_one_line(tmp_path, events, message):
+    data = encode_trace(Trace("golines", None, M, CONFIG, (), events=()))
+    data["events"] = events
+    f = tmp_path / "bad.json"
+    f.write_text(json.dumps(data))
+    out, err = io.StringIO(), io.StringIO()
+    assert main(["replay", str(f)], out, err) == 2
+    assert err.getvalue().count("\n") == 1 and message in err.getvalue(), err.getvalue()
