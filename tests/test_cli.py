@@ -106,7 +106,8 @@ def test_replay_json_output():
     code, out, _ = run("replay", "--json", str(FIG10))
     assert code == 0
     obj = json.loads(out)
-    assert set(obj) == {"file", "valid", "error", "steps", "states", "gathered_at", "loop", "expect_met"}
+    assert set(obj) == {"file", "valid", "error", "steps", "states", "gathered_at", "loop", "expect_met", "violations"}
+    assert obj["violations"] == [{"claim": "theorem-1", "step": 0, "detail": "a valid loop: the execution repeats for ever and never gathers"}]
     assert obj["valid"] and obj["gathered_at"] is None and obj["expect_met"] is True
     assert obj["loop"]["valid"] and obj["loop"]["never_gathers"]
     assert obj["states"] == [[["1/2", "1/2*sqrt(3)"], ["-1", "0"], ["1/2", "-1/2*sqrt(3)"], ["0", "0"]]]

@@ -8,11 +8,11 @@ from dataclasses import dataclass
 from typing import Any
 
 from algorithms.field import format_number
-from algorithms.registry import get_algorithm
-from verify.asynchrony import Cycle, End, apply_event, initial_state
-from verify.errors import IllegalChoice, ToolkitError
-from verify.loops import LoopCheck, check_loop
-from verify.semantics import Configuration, apply_step, is_gathered
+from verify.errors import ToolkitError
+from verify.execution import Run, loop_check, run_steps
+from verify.loops import LoopCheck
+from verify.properties import Violation, violations
+from verify.semantics import Configuration, is_gathered
 from verify.trace import Trace, encode_config, read_trace
 
 __all__ = ["ReplayResult", "Run", "replay_file", "replay_trace", "run_steps"]
@@ -32,6 +32,8 @@ class ReplayResult:
     expect_met: bool | None = None
     #: What one of ``steps`` is: a round ("step") or an ASYNC "event".
     unit: str = "step"
+    #: Claims of the paper this execution breaks (those whose model admits it).
+    violations: tuple[Violation, ...] = ()
 
     def to_json(self) -> dict[str, Any]:
         loop: dict[str, Any] | None = None
@@ -58,66 +60,8 @@ class ReplayResult:
             "gathered_at": self.gathered_at,
             "loop": loop,
             "expect_met": self.expect_met,
+            "violations": [v.to_json() for v in self.violations],
         }
-
-
-@dataclass(frozen=True, slots=True)
-class Run:
-    """An executed trace: the state after every step or event (index 0 = initial)."""
-
-    positions: tuple[Configuration, ...]
-    #: ASYNC only: the open cycle of each robot after every event.
-    cycles: tuple[tuple[Cycle | None, ...], ...] | None = None
-
-
-def run_steps(trace: Trace) -> Run:
-    """Execute the trace's steps or events, checking every choice against the model.
-
-    Raises IllegalChoice, naming the step or event, at the first choice the model forbids.
-    """
-    alg = get_algorithm(trace.algorithm)
-    if trace.events is not None:
-        state = initial_state(trace.initial)
-        positions, cycles = [state.positions], [state.cycles]
-        for x, event in enumerate(trace.events):
-            try:
-                state = apply_event(state, event, alg, trace.variant, trace.model)
-            except IllegalChoice as e:
-                raise IllegalChoice(str(e), f"events[{x}]") from None
-            positions.append(state.positions)
-            cycles.append(state.cycles)
-        return Run(tuple(positions), tuple(cycles))
-    config = trace.initial
-    states = [config]
-    for x, step in enumerate(trace.steps):
-        try:
-            config = apply_step(config, step, alg, trace.variant, trace.model).config
-        except IllegalChoice as e:
-            raise IllegalChoice(str(e), f"steps[{x}]") from None
-        states.append(config)
-    return Run(tuple(states))
-
-
-def _loop(trace: Trace, run: Run) -> LoopCheck:
-    """Validate the trace's loop against its run."""
-    assert trace.loop is not None
-    to, robot_map = trace.loop.to, trace.loop.robot_map
-    if run.cycles is None:
-        repeated = trace.steps[to:]
-        acting = {m.robot for st in repeated for m in st.moves}
-        partial = any(m.stop != 1 for st in repeated for m in st.moves)
-    else:
-        assert trace.events is not None
-        acting, partial = set(), False
-        for x in range(to, len(trace.events)):
-            event = trace.events[x]
-            if isinstance(event, End):
-                acting.add(event.robot)
-                c = run.cycles[x][event.robot]
-                partial = partial or (c is not None and c.lam != 1 and c.dest != c.start)
-    return check_loop(
-        run.positions, to, robot_map, trace.model, acting=acting, partial=partial, cycles=run.cycles
-    )
 
 
 def _first_mismatch(recorded: tuple[Configuration, ...], computed: tuple[Configuration, ...]) -> str | None:
@@ -154,14 +98,15 @@ def replay_trace(trace: Trace, file: str = "<trace>") -> ReplayResult:
         if bad is not None:
             return ReplayResult(file, False, bad, count)
     gathered_at = next((k for k, c in enumerate(computed) if is_gathered(c)), None)
-    loop = _loop(trace, run) if trace.loop is not None else None
+    loop = loop_check(trace, run) if trace.loop is not None else None
     # A loop is itself a claim of the file: an invalid one is an unmet expectation.
     expect = dict(trace.expect or {})
     if trace.loop is not None:
         expect.setdefault("loop_valid", True)
     met = _expectations(expect, gathered_at, loop) if expect else None
     unit = "event" if trace.events is not None else "step"
-    return ReplayResult(file, True, None, count, after, gathered_at, loop, met, unit)
+    found = tuple(violations(trace, run, loop))
+    return ReplayResult(file, True, None, count, after, gathered_at, loop, met, unit, found)
 
 
 def replay_file(path: str | os.PathLike[str]) -> ReplayResult:

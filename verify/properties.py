@@ -1,0 +1,348 @@
+"""Exact checkers of the paper's claims over an executed trace.
+
+Each property reads the run step by step (or event by event) and returns the places
+where the claim fails, as :class:`Violation` values. Invariants (the span never grows,
+destinations lie in the observed hull, ...) fail at a step; eventual properties (the
+robots gather) fail on a valid lasso that never gathers.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+
+from algorithms.field import SQRT3, QSqrt3, brief
+from algorithms.geometry import (
+    Point,
+    convex_hull,
+    cross,
+    diameter2,
+    dist2,
+    is_collinear,
+    isosceles_vertex,
+    is_equilateral,
+    midpoint,
+)
+from algorithms.registry import get_algorithm
+from verify.asynchrony import End, Look
+from verify.loops import LoopCheck
+from verify.model import Model
+from verify.execution import Run
+from verify.semantics import compute, is_gathered
+from verify.trace import Trace
+
+__all__ = ["PROPERTIES", "MoveRecord", "Violation", "move_records", "violations"]
+
+
+@dataclass(frozen=True, slots=True)
+class Violation:
+    """Where a claim fails in a trace: a step (round or event index) and what happened."""
+
+    claim: str
+    step: int | None
+    detail: str
+
+    def to_json(self) -> dict[str, object]:
+        return {"claim": self.claim, "step": self.step, "detail": self.detail}
+
+
+@dataclass(frozen=True, slots=True)
+class MoveRecord:
+    """One completed Look-Compute-Move cycle of one robot."""
+
+    robot: int
+    step: int  # the step (round) or the event index of its End, counted from 1
+    start: Point
+    seen: tuple[Point, ...]  # the other positions it observed (global coordinates)
+    dest: Point
+    end: Point
+
+
+def move_records(trace: Trace, run: Run) -> list[MoveRecord]:
+    """Every completed cycle of the run, with what the robot saw and where it went."""
+    alg = get_algorithm(trace.algorithm)
+    out: list[MoveRecord] = []
+    if trace.events is None:
+        for k, step in enumerate(trace.steps):
+            config = run.positions[k]
+            for m in step.moves:
+                dest = compute(config, m, alg, trace.variant, trace.model)
+                seen = tuple(config[j] for j in m.view)
+                out.append(MoveRecord(m.robot, k + 1, config[m.robot], seen, dest, run.positions[k + 1][m.robot]))
+        return out
+    assert run.cycles is not None
+    looked: dict[int, tuple[Point, tuple[Point, ...]]] = {}
+    for x, e in enumerate(trace.events):
+        if isinstance(e, Look):
+            config = run.positions[x]
+            looked[e.robot] = (config[e.robot], tuple(config[j] for j in e.view))
+        elif isinstance(e, End):
+            start, seen = looked.pop(e.robot)
+            cycle = run.cycles[x][e.robot]
+            assert cycle is not None
+            out.append(MoveRecord(e.robot, x + 1, start, seen, cycle.dest, run.positions[x + 1][e.robot]))
+    return out
+
+
+# -- helpers ---------------------------------------------------------------------------
+def _in_closed_hull(p: Point, pts: Sequence[Point]) -> bool:
+    hull = convex_hull(pts)
+    if len(hull) == 1:
+        return p == hull[0]
+    if len(hull) == 2:
+        a, b = hull
+        return not cross(a, b, p) and min(a, b) <= p <= max(a, b)
+    return all(cross(hull[i], hull[(i + 1) % len(hull)], p) >= 0 for i in range(len(hull)))
+
+
+def _width(config: Sequence[Point]) -> QSqrt3:
+    xs = [p.x for p in config]
+    return max(xs) - min(xs)
+
+
+def _extremal(config: Sequence[Point]) -> tuple[QSqrt3, QSqrt3]:
+    """The extremal lines of a configuration: y - sqrt3 x <= c1 and y + sqrt3 x <= c2."""
+    return max(p.y - SQRT3 * p.x for p in config), max(p.y + SQRT3 * p.x for p in config)
+
+
+def _apex(c1: QSqrt3, c2: QSqrt3) -> Point:
+    """T, where the extremal lines y - sqrt3 x = c1 and y + sqrt3 x = c2 meet."""
+    return Point((c2 - c1) / (2 * SQRT3), (c1 + c2) / 2)
+
+
+def _never_gathers(loop: LoopCheck | None) -> bool:
+    return loop is not None and loop.valid and loop.never_gathers
+
+
+def _triangles(config: Sequence[Point]) -> list[tuple[Point, Point, Point]]:
+    a, b, c, d = config
+    return [(a, b, c), (a, b, d), (a, c, d), (b, c, d)]
+
+
+# -- the properties ----------------------------------------------------------------------
+Checker = Callable[[Trace, Run, list[MoveRecord], LoopCheck | None], list[Violation]]
+
+
+def _span_non_increasing(claim: str) -> Checker:
+    def check(trace: Trace, run: Run, records: list[MoveRecord], loop: LoopCheck | None) -> list[Violation]:
+        out = []
+        for k in range(1, len(run.positions)):
+            before, after = diameter2(run.positions[k - 1]), diameter2(run.positions[k])
+            if after > before:
+                out.append(Violation(claim, k, f"span^2 grows from {brief(before)} to {brief(after)}"))
+        return out
+
+    return check
+
+
+def _span_strict(trace: Trace, run: Run, records: list[MoveRecord], loop: LoopCheck | None) -> list[Violation]:
+    out = []
+    for k in range(1, len(run.positions)):
+        prev = run.positions[k - 1]
+        if not is_gathered(prev) and not diameter2(run.positions[k]) < diameter2(prev):
+            out.append(Violation("lemma-5/strict", k, f"span^2 stays at {brief(diameter2(prev))}"))
+    return out
+
+
+def _hull(trace: Trace, run: Run, records: list[MoveRecord], loop: LoopCheck | None) -> list[Violation]:
+    return [
+        Violation("hull", r.step, f"robot {r.robot}'s destination {r.dest} is outside the hull of what it saw")
+        for r in records
+        if not _in_closed_hull(r.dest, (r.start,) + r.seen)
+    ]
+
+
+def _lemma1_same_midpoint(trace: Trace, run: Run, records: list[MoveRecord], loop: LoopCheck | None) -> list[Violation]:
+    out = []
+    for k in range(1, len(run.positions)):
+        config = run.positions[k - 1]
+        pts = sorted(set(config))
+        if len(pts) < 2 or not all(is_collinear(pts[0], pts[1], p) for p in pts[2:]):
+            continue
+        dests = [r.dest for r in records if r.step == k]
+        if len(dests) == len(config) and len(set(dests)) == len(dests):
+            out.append(Violation("lemma-1/same-midpoint", k, "collinear robots compute pairwise different destinations"))
+    return out
+
+
+def _convex_position_no_isosceles(config: Sequence[Point]) -> bool:
+    if len(config) != 4 or len(set(config)) != 4:
+        return False
+    if len(convex_hull(config)) != 4:
+        return False
+    return not any(isosceles_vertex(*t) or is_equilateral(*t) for t in _triangles(config))
+
+
+def _lemma3(trace: Trace, run: Run, records: list[MoveRecord], loop: LoopCheck | None) -> list[Violation]:
+    out = []
+    for k in range(1, len(run.positions)):
+        config = run.positions[k - 1]
+        if not _convex_position_no_isosceles(config):
+            continue
+        hull = convex_hull(config)
+        diagonals = [(hull[0], hull[2]), (hull[1], hull[3])]
+        longest = max(dist2(*d) for d in diagonals)
+        targets = {midpoint(*d) for d in diagonals if dist2(*d) == longest}
+        hits = sum(1 for r in records if r.step == k and r.dest in targets)
+        if hits < 2:
+            out.append(Violation(
+                "lemma-3", k, f"{hits} robot(s) go to the midpoint of the longest diagonal (at least 2 claimed)"
+            ))
+    return out
+
+
+def _lemma4(trace: Trace, run: Run, records: list[MoveRecord], loop: LoopCheck | None) -> list[Violation]:
+    out = []
+    for k in range(1, len(run.positions)):
+        config = run.positions[k - 1]
+        if len(config) != 4 or len(set(config)) != 4 or len(convex_hull(config)) < 3:
+            continue
+        hull = convex_hull(config)
+        if not all(_in_closed_hull(p, hull) and any(
+                not cross(hull[i], hull[(i + 1) % len(hull)], p) for i in range(len(hull))) for p in config):
+            continue  # some robot is strictly inside the hull
+        dests = [r.dest for r in records if r.step == k]
+        if len(dests) == 4 and len(set(dests)) == 4:
+            out.append(Violation("lemma-4/as-stated", k, "robots on the hull compute four different destinations"))
+    return out
+
+
+def _lemma6(trace: Trace, run: Run, records: list[MoveRecord], loop: LoopCheck | None) -> list[Violation]:
+    delta = trace.model.delta
+    if delta is None:
+        return []
+    for k, config in enumerate(run.positions):
+        if len(set(config)) == len(config) and diameter2(config) <= delta * delta:
+            later = run.positions[k : k + 4]
+            if _never_gathers(loop):
+                return [Violation("lemma-6", k, "all robots single and within delta, and the execution never gathers")]
+            if len(later) == 4 and not any(is_gathered(c) for c in later):
+                return [Violation("lemma-6", k, "all robots single and within delta, not gathered 3 rounds later")]
+    return []
+
+
+def _gathers(claim: str, collinear_start: bool = False) -> Checker:
+    def check(trace: Trace, run: Run, records: list[MoveRecord], loop: LoopCheck | None) -> list[Violation]:
+        if collinear_start:
+            pts = sorted(set(trace.initial))
+            if len(pts) > 2 and not all(is_collinear(pts[0], pts[1], p) for p in pts[2:]):
+                return []
+        if _never_gathers(loop):
+            assert loop is not None
+            return [Violation(claim, loop.to, "a valid loop: the execution repeats for ever and never gathers")]
+        return []
+
+    return check
+
+
+def _y_gain(claim: str, literal: bool) -> Checker:
+    def check(trace: Trace, run: Run, records: list[MoveRecord], loop: LoopCheck | None) -> list[Violation]:
+        delta = trace.model.delta
+        out = []
+        for r in records:
+            if not any(q.y > r.start.y for q in r.seen):
+                continue  # on its topmost observed line
+            gain = r.end.y - r.start.y
+            if literal and delta is not None:
+                bad = not (gain > 0 and 4 * gain * gain >= 3 * delta * delta)
+                need = "at least delta*sqrt(3)/2"
+            else:
+                bad = not gain > 0
+                need = "a positive gain"
+            if bad:
+                out.append(Violation(
+                    claim, r.step, f"robot {r.robot}, below its top line, gains {brief(gain)} in y ({need} claimed)"
+                ))
+        return out
+
+    return check
+
+
+def _width_non_increasing(trace: Trace, run: Run, records: list[MoveRecord], loop: LoopCheck | None) -> list[Violation]:
+    out = []
+    for k in range(1, len(run.positions)):
+        before, after = _width(run.positions[k - 1]), _width(run.positions[k])
+        if after > before:
+            out.append(Violation("lemma-8", k, f"horizontal width grows from {brief(before)} to {brief(after)}"))
+    return out
+
+
+def _inside_extremal_lines(
+    trace: Trace, run: Run, records: list[MoveRecord], loop: LoopCheck | None
+) -> list[Violation]:
+    c1, c2 = _extremal(trace.initial)
+    for k, config in enumerate(run.positions):
+        for i, p in enumerate(config):
+            if p.y - SQRT3 * p.x > c1 or p.y + SQRT3 * p.x > c2:
+                return [Violation("no-cross-T", k, f"robot {i} at {p} is outside the initial extremal lines")]
+    return []
+
+
+def _at_T(trace: Trace, run: Run, records: list[MoveRecord], loop: LoopCheck | None) -> list[Violation]:
+    t = _apex(*_extremal(trace.initial))
+    if _never_gathers(loop):
+        assert loop is not None
+        return [Violation("lemma-9", loop.to, f"a valid loop that never gathers (T = {t})")]
+    for k, config in enumerate(run.positions):
+        if is_gathered(config):
+            if config[0] != t:
+                return [Violation("lemma-9", k, f"gathered at {config[0]}, not at T = {t}")]
+            return []
+    return []
+
+
+def paper_model_alg1(model: Model) -> bool:
+    """Executions Algorithm 1's claims speak of: 4 robots, FSYNC, adversarial (4,2) view.
+
+    Rigid traces count: reaching the target is always a legal non-rigid move.
+    """
+    return (model.scheduler, model.n, model.k, model.view_rule) == ("fsync", 4, (2, 2), "others")
+
+
+def paper_model_alg2(model: Model) -> bool:
+    """Executions Algorithm 2's claims speak of: N >= 3, K in [1, N-2], y-axis agreement.
+
+    FSYNC and SSYNC executions count: each is also a legal ASYNC execution.
+    """
+    return (
+        model.n >= 3
+        and model.k[1] <= model.n - 2
+        and model.view_rule == "others"
+        and model.agreement == "y-axis"
+    )
+
+
+APPLIES = {"gather42": paper_model_alg1, "golines": paper_model_alg2}
+
+#: claim id -> (algorithm it applies to, checker). Claims without a trace property (such
+#: as Lemma 2, a statement about point sets) are not listed.
+PROPERTIES: dict[str, tuple[str, Checker]] = {
+    "lemma-1/same-midpoint": ("gather42", _lemma1_same_midpoint),
+    "lemma-1/gathers": ("gather42", _gathers("lemma-1/gathers", collinear_start=True)),
+    "lemma-3": ("gather42", _lemma3),
+    "lemma-4/as-stated": ("gather42", _lemma4),
+    "lemma-5/non-increasing": ("gather42", _span_non_increasing("lemma-5/non-increasing")),
+    "lemma-5/strict": ("gather42", _span_strict),
+    "lemma-6": ("gather42", _lemma6),
+    "theorem-1": ("gather42", _gathers("theorem-1")),
+    "hull": ("gather42", _hull),
+    "lemma-7/literal": ("golines", _y_gain("lemma-7/literal", literal=True)),
+    "lemma-7/progress": ("golines", _y_gain("lemma-7/progress", literal=False)),
+    "lemma-8": ("golines", _width_non_increasing),
+    "lemma-9": ("golines", _at_T),
+    "no-cross-T": ("golines", _inside_extremal_lines),
+    "theorem-2": ("golines", _gathers("theorem-2")),
+}
+
+
+def violations(trace: Trace, run: Run, loop: LoopCheck | None, claims: Sequence[str] | None = None) -> list[Violation]:
+    """Violations of every registered property whose algorithm and model the trace runs."""
+    applies = APPLIES.get(trace.algorithm)
+    if applies is None or not applies(trace.model):
+        return []
+    records = move_records(trace, run)
+    out: list[Violation] = []
+    for claim, (alg, checker) in PROPERTIES.items():
+        if alg == trace.algorithm and (claims is None or claim in claims):
+            out.extend(checker(trace, run, records, loop))
+    return out
