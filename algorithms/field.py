@@ -464,16 +464,13 @@ def parse_number(text: object) -> QSqrt3:
     """
     if not isinstance(text, str):
         raise NumberFormatError(
-            f'a number must be a string such as "1/2 + sqrt(3)", got {text!r:.60} '
-            f"of type {type(text).__name__}"
+            f'a number must be a string such as "1/2 + sqrt(3)", got {text!r:.60} of type {type(text).__name__}'
         )
     if len(text) > MAX_NUMBER_CHARS:
         raise NumberFormatError(f"number too long: {len(text)} characters (limit {MAX_NUMBER_CHARS})")
     m = _NUMBER.fullmatch(text)
     if m is None:
-        raise NumberFormatError(
-            f"not a number of the form a, p/q, c*sqrt(3), a + b*sqrt(3): {_excerpt(text)}"
-        )
+        raise NumberFormatError(f"not a number of the form a, p/q, c*sqrt(3), a + b*sqrt(3): {_excerpt(text)}")
     sign = -1 if m["neg"] else 1
     if m["s"] is not None:
         a = Fraction(0)

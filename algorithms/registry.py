@@ -31,9 +31,7 @@ class AlgorithmSpec:
     #: The paper's own assumptions for this algorithm (informative; models may differ).
     assumes: Mapping[str, object]
 
-    def destinations(
-        self, own: Point, others: Sequence[Point], variant: str | None = None
-    ) -> tuple[Point, ...]:
+    def destinations(self, own: Point, others: Sequence[Point], variant: str | None = None) -> tuple[Point, ...]:
         return self.robogram(own, others, variant)
 
 
@@ -76,6 +74,4 @@ def get_algorithm(algorithm_id: str) -> AlgorithmSpec:
     try:
         return ALGORITHMS[algorithm_id]
     except KeyError:
-        raise KeyError(
-            f"unknown algorithm {algorithm_id!r}; known: {', '.join(sorted(ALGORITHMS))}"
-        ) from None
+        raise KeyError(f"unknown algorithm {algorithm_id!r}; known: {', '.join(sorted(ALGORITHMS))}") from None

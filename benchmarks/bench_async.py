@@ -50,9 +50,7 @@ def main() -> None:
 
     rng = random.Random(args.seed)
     n = args.n
-    initial = tuple(
-        point(Fraction(rng.randint(0, 1000), 10), Fraction(rng.randint(0, 1000), 10)) for _ in range(n)
-    )
+    initial = tuple(point(Fraction(rng.randint(0, 1000), 10), Fraction(rng.randint(0, 1000), 10)) for _ in range(n))
     model = Model("async", n, (1, n - 2), False, exact(1) / 10, "y-axis")
     alg = get_algorithm("golines")
 
@@ -77,8 +75,7 @@ def main() -> None:
     ys = [float(p.y) for p in state.positions]
     print(f"N = {n}, K in [1, {n - 2}], {args.events} events, seed {args.seed}")
     print(
-        f"simulate: {t_sim / args.events * 1e6:.0f} us/event; exact replay: "
-        f"{t_replay / args.events * 1e6:.0f} us/event"
+        f"simulate: {t_sim / args.events * 1e6:.0f} us/event; exact replay: {t_replay / args.events * 1e6:.0f} us/event"
     )
     print("largest coefficient (bits) after k events: " + ", ".join(f"{k}: {b}" for k, b in growth))
     print(

@@ -152,15 +152,11 @@ class SymNum:
 
 def to_sympy(x: QSqrt3) -> SymNum:
     a, b = x.a, x.b
-    return SymNum(
-        sympy.Rational(a.numerator, a.denominator) + sympy.Rational(b.numerator, b.denominator) * _S3
-    )
+    return SymNum(sympy.Rational(a.numerator, a.denominator) + sympy.Rational(b.numerator, b.denominator) * _S3)
 
 
 def convert(obs, num):
-    return [
-        (Point(num(o.x), num(o.y)), tuple(Point(num(p.x), num(p.y)) for p in others)) for o, others in obs
-    ]
+    return [(Point(num(o.x), num(o.y)), tuple(Point(num(p.x), num(p.y)) for p in others)) for o, others in obs]
 
 
 # -- timing -------------------------------------------------------------------------

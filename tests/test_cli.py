@@ -5,6 +5,7 @@ from __future__ import annotations
 import copy
 import io
 import json
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -106,8 +107,24 @@ def test_replay_json_output():
     code, out, _ = run("replay", "--json", str(FIG10))
     assert code == 0
     obj = json.loads(out)
-    assert set(obj) == {"file", "valid", "error", "steps", "states", "gathered_at", "loop", "expect_met", "violations"}
-    assert obj["violations"] == [{"claim": "theorem-1", "step": 0, "detail": "a valid loop: the execution repeats for ever and never gathers"}]
+    assert set(obj) == {
+        "file",
+        "valid",
+        "error",
+        "steps",
+        "states",
+        "gathered_at",
+        "loop",
+        "expect_met",
+        "violations",
+    }
+    assert obj["violations"] == [
+        {
+            "claim": "theorem-1",
+            "step": 0,
+            "detail": "a valid loop: the execution repeats for ever and never gathers",
+        }
+    ]
     assert obj["valid"] and obj["gathered_at"] is None and obj["expect_met"] is True
     assert obj["loop"]["valid"] and obj["loop"]["never_gathers"]
     assert obj["states"] == [[["1/2", "1/2*sqrt(3)"], ["-1", "0"], ["1/2", "-1/2*sqrt(3)"], ["0", "0"]]]
@@ -120,11 +137,14 @@ def test_unmet_expectation_exits_1(tmp_path):
     assert code == 1 and "EXPECTATION NOT MET" in out
 
 
-def test_all_matches_golden_output():
-    code, out, _ = run("all")
+def test_all_replay_summary_matches_golden_output(tmp_path):
+    folder = tmp_path / "counterexamples"
+    shutil.copytree(ROOT / "counterexamples", folder)
+    code, out, _ = run("all", "--dir", str(folder), "--budget", "0.1")
     assert code == 0
+    summary = out[: out.index("Checking ")].replace(str(folder), "counterexamples")
     golden = (ROOT / "tests" / "golden" / "verify_all.txt").read_text()
-    assert out.replace(str(ROOT / "counterexamples"), "counterexamples") == golden
+    assert summary == golden
 
 
 def test_usage_errors_exit_2():

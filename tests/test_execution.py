@@ -36,8 +36,7 @@ def test_fsync_round_exact_positions():
 
 def test_partial_stop_and_delta_rule():
     step = Step(
-        (Move(0, (1, 3), exact(Fraction(1, 2))),)
-        + tuple(Move(i, ((i + 1) % 4, (i + 3) % 4)) for i in range(1, 4))
+        (Move(0, (1, 3), exact(Fraction(1, 2))),) + tuple(Move(i, ((i + 1) % 4, (i + 3) % 4)) for i in range(1, 4))
     )
     out = apply_step(SQUARE, step, ALG, None, M42)
     assert out.config[0] == point(1, 1)
@@ -83,9 +82,7 @@ def test_frames_do_not_change_the_global_destination():
     frame = Similarity.linear(SQRT3 / 2, exact(1) / 2 * 3, mirror=True)
     plain = Step(tuple(Move(i, ((i + 1) % 4, (i + 2) % 4)) for i in range(4)))
     framed = Step(tuple(Move(i, ((i + 1) % 4, (i + 2) % 4), frame=frame) for i in range(4)))
-    assert (
-        apply_step(SQUARE, plain, ALG, None, M42).config == apply_step(SQUARE, framed, ALG, None, M42).config
-    )
+    assert apply_step(SQUARE, plain, ALG, None, M42).config == apply_step(SQUARE, framed, ALG, None, M42).config
 
 
 @given(configurations(), st.integers(0, 10**6), st.sampled_from(["fsync", "ssync"]))

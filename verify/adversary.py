@@ -114,9 +114,7 @@ def random_y_frame(rng: random.Random) -> Similarity:
     return Similarity.linear(-scale if mirror else scale, 0, mirror)
 
 
-def random_event(
-    state: AsyncState, model: Model, alg: AlgorithmSpec, variant: str | None, rng: random.Random
-) -> Event:
+def random_event(state: AsyncState, model: Model, alg: AlgorithmSpec, variant: str | None, rng: random.Random) -> Event:
     """One legal ASYNC event: a random robot looks, advances, or ends its cycle."""
     i = rng.randrange(len(state.positions))
     cycle = state.cycles[i]

@@ -118,9 +118,7 @@ def apply_event(
         if lam > 1:
             raise IllegalChoice(f"robot {i} moves to {brief(lam)}, past its destination (at most 1)")
         if lam < cycle.lam:
-            raise IllegalChoice(
-                f"robot {i} moves backwards, from {brief(cycle.lam)} to {brief(lam)} of its way"
-            )
+            raise IllegalChoice(f"robot {i} moves backwards, from {brief(cycle.lam)} to {brief(lam)} of its way")
         s, d = cycle.start, cycle.dest
         pos = d if lam == 1 else Point(s.x + lam * (d.x - s.x), s.y + lam * (d.y - s.y))
         positions = list(state.positions)

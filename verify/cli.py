@@ -11,8 +11,11 @@ from pathlib import Path
 from typing import TextIO
 
 from algorithms.field import format_number
+from verify.check import DEFAULT_BUDGET, CheckResult, Verdict, check_claim
+from verify.claims import CLAIMS, Claim, resolve
 from verify.errors import ToolkitError, UsageError
 from verify.replay import ReplayResult, replay_file
+from verify.report import load_results, write_report
 
 __all__ = ["main"]
 
@@ -23,14 +26,15 @@ EXIT_INTERNAL = 3
 
 EXIT_CODES = """\
 exit codes:
-  0  success: every file is valid and meets its expectation
-  1  a valid file whose stated expectation ("expect") is not met
+  0  success: every file is valid and meets its expectation; every check ran to a verdict
+  1  a valid file whose stated expectation ("expect") is not met; with --strict, a refuted claim
   2  usage or input error: bad arguments, or an invalid or unreadable file
   3  internal error of the tool (a bug; please report it)
 """
 
-#: Where ``verify all`` looks for committed findings by default.
-DEFAULT_COUNTEREXAMPLES = Path(__file__).resolve().parent.parent / "counterexamples"
+#: The repository: ``verify all`` reads counterexamples/ and writes paper_checks.md here.
+REPO_ROOT = Path(__file__).resolve().parent.parent
+DEFAULT_COUNTEREXAMPLES = REPO_ROOT / "counterexamples"
 
 
 def _describe(r: ReplayResult) -> str:
@@ -74,10 +78,7 @@ def cmd_replay(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
     return _exit_code(results)
 
 
-def cmd_all(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
-    folder = Path(args.dir) if args.dir else DEFAULT_COUNTEREXAMPLES
-    if not folder.is_dir():
-        raise UsageError(f"no such folder: {folder}")
+def _replay_summary(folder: Path, stdout: TextIO) -> list[ReplayResult]:
     files = sorted(folder.glob("*.json"))
     results = [replay_file(f) for f in files]
     print(f"Replaying {len(files)} counterexample file(s) in {folder}", file=stdout)
@@ -91,7 +92,97 @@ def cmd_all(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
         f"execution(s), {n_unmet} expectation(s) not met",
         file=stdout,
     )
-    return _exit_code(results)
+    return results
+
+
+def _claims(names: Sequence[str]) -> list[Claim]:
+    out: list[Claim] = []
+    for name in names:
+        try:
+            out.extend(c for c in resolve(name) if c not in out)
+        except KeyError:
+            raise UsageError(
+                f"unknown claim {name!r}; `verify list` shows the claims (ids, or e.g. lemma-5, lemma-2.1)"
+            ) from None
+    return out
+
+
+def _result_line(r: CheckResult) -> str:
+    variant = r.variant or "-"
+    return f"{r.claim:<24} {variant:<11} {r.verdict.value:<12} {r.method}: {r.evidence}"
+
+
+def _run_checks(claims: Sequence[Claim], args: argparse.Namespace, stdout: TextIO) -> list[CheckResult]:
+    results: list[CheckResult] = []
+    for c in claims:
+        for r in check_claim(c, args.budget, args.seed, Path(args.dir) if args.dir else DEFAULT_COUNTEREXAMPLES):
+            results.append(r)
+            if args.json:
+                print(json.dumps(r.to_json()), file=stdout)
+            else:
+                print(_result_line(r), file=stdout)
+    return results
+
+
+def _verdict_code(results: Sequence[CheckResult], strict: bool) -> int:
+    if strict and any(r.verdict is Verdict.REFUTED for r in results):
+        return EXIT_FOUND
+    return EXIT_OK
+
+
+def cmd_list(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
+    for c in CLAIMS:
+        if args.json:
+            print(
+                json.dumps(
+                    {
+                        "claim": c.id,
+                        "where": c.where,
+                        "quote": c.quote,
+                        "reading": c.reading,
+                        "algorithm": c.algorithm,
+                        "variants": list(c.variants),
+                        "model": c.model,
+                        "method": c.method,
+                    }
+                ),
+                file=stdout,
+            )
+        else:
+            print(f"{c.id:<24} {c.where:<48} {c.method}", file=stdout)
+    return EXIT_OK
+
+
+def cmd_check(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
+    results = _run_checks(_claims(args.claims), args, stdout)
+    return _verdict_code(results, args.strict)
+
+
+def cmd_all(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
+    folder = Path(args.dir) if args.dir else DEFAULT_COUNTEREXAMPLES
+    if not folder.is_dir():
+        raise UsageError(f"no such folder: {folder}")
+    replays = _replay_summary(folder, stdout)
+    print(f"Checking {len(CLAIMS)} claims (budget {args.budget:g} s per search, seed {args.seed})", file=stdout)
+    results = _run_checks(CLAIMS, args, stdout)
+    if not args.dir:
+        write_report(results, REPO_ROOT)
+        print(f"Wrote {REPO_ROOT / 'paper_checks.md'}", file=stdout)
+    counts = {v: sum(r.verdict is v for r in results) for v in Verdict}
+    print("Verdicts: " + ", ".join(f"{v.value} {n}" for v, n in counts.items()), file=stdout)
+    if any(not r.valid for r in replays):
+        return EXIT_ERROR
+    return _verdict_code(results, args.strict)
+
+
+def cmd_report(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
+    try:
+        results = load_results(REPO_ROOT)
+    except (OSError, ValueError, KeyError) as e:
+        raise UsageError(f"no stored results to report ({e}); run `verify all` first") from None
+    write_report(results, REPO_ROOT)
+    print(f"Wrote {REPO_ROOT / 'paper_checks.md'} from {len(results)} stored results", file=stdout)
+    return EXIT_OK
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -116,19 +207,57 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--json", action="store_true", help="one JSON object per file on stdout")
     p.set_defaults(func=cmd_replay)
     p = sub.add_parser(
-        "all",
-        help="the main job: replay every committed counterexample and summarise",
+        "list",
+        help="list the claims of the paper that are checked",
         epilog=EXIT_CODES,
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
-    p.add_argument("--dir", help="folder of trace files (default: the repository's counterexamples/)")
+    p.add_argument("--json", action="store_true", help="one JSON object per claim")
+    p.set_defaults(func=cmd_list)
+
+    def checking(p: argparse.ArgumentParser) -> None:
+        p.add_argument(
+            "--budget",
+            type=float,
+            default=DEFAULT_BUDGET,
+            metavar="SECONDS",
+            help=f"time for each bounded search (default {DEFAULT_BUDGET:g})",
+        )
+        p.add_argument("--seed", type=int, default=0, help="seed of the random searches (default 0)")
+        p.add_argument("--json", action="store_true", help="one JSON object per claim and variant")
+        p.add_argument("--strict", action="store_true", help="exit 1 when a claim is refuted")
+        p.add_argument("--dir", help="folder of counterexample files (default: the repository's)")
+
+    p = sub.add_parser(
+        "check",
+        help="check claims: verdict, method and evidence for each",
+        description="Check each named claim (an id such as lemma-2 or lemma-5/strict, a lemma with "
+        "several readings such as lemma-5, or an alias such as lemma-2.1).",
+        epilog=EXIT_CODES,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    p.add_argument("claims", nargs="+", metavar="CLAIM")
+    checking(p)
+    p.set_defaults(func=cmd_check)
+    p = sub.add_parser(
+        "all",
+        help="the main job: replay the counterexamples, check every claim, write paper_checks.md",
+        epilog=EXIT_CODES,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    checking(p)
     p.set_defaults(func=cmd_all)
+    p = sub.add_parser(
+        "report",
+        help="rewrite paper_checks.md from the stored results (paper_checks.json), without checking",
+        epilog=EXIT_CODES,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    p.set_defaults(func=cmd_report)
     return parser
 
 
-def main(
-    argv: Sequence[str] | None = None, stdout: TextIO | None = None, stderr: TextIO | None = None
-) -> int:
+def main(argv: Sequence[str] | None = None, stdout: TextIO | None = None, stderr: TextIO | None = None) -> int:
     """Run the command line; returns the exit code (only the console script exits)."""
     out = stdout or sys.stdout
     err = stderr or sys.stderr

@@ -68,6 +68,4 @@ def loop_check(trace: Trace, run: Run) -> LoopCheck:
                 acting.add(event.robot)
                 c = run.cycles[x][event.robot]
                 partial = partial or (c is not None and c.lam != 1 and c.dest != c.start)
-    return check_loop(
-        run.positions, to, robot_map, trace.model, acting=acting, partial=partial, cycles=run.cycles
-    )
+    return check_loop(run.positions, to, robot_map, trace.model, acting=acting, partial=partial, cycles=run.cycles)

@@ -19,15 +19,15 @@ from algorithms.geometry import (
     diameter2,
     dist2,
     is_collinear,
-    isosceles_vertex,
     is_equilateral,
+    isosceles_vertex,
     midpoint,
 )
 from algorithms.registry import get_algorithm
 from verify.asynchrony import End, Look
+from verify.execution import Run
 from verify.loops import LoopCheck
 from verify.model import Model
-from verify.execution import Run
 from verify.semantics import compute, is_gathered
 from verify.trace import Trace
 
@@ -161,7 +161,9 @@ def _lemma1_same_midpoint(trace: Trace, run: Run, records: list[MoveRecord], loo
             continue
         dests = [r.dest for r in records if r.step == k]
         if len(dests) == len(config) and len(set(dests)) == len(dests):
-            out.append(Violation("lemma-1/same-midpoint", k, "collinear robots compute pairwise different destinations"))
+            out.append(
+                Violation("lemma-1/same-midpoint", k, "collinear robots compute pairwise different destinations")
+            )
     return out
 
 
@@ -185,9 +187,13 @@ def _lemma3(trace: Trace, run: Run, records: list[MoveRecord], loop: LoopCheck |
         targets = {midpoint(*d) for d in diagonals if dist2(*d) == longest}
         hits = sum(1 for r in records if r.step == k and r.dest in targets)
         if hits < 2:
-            out.append(Violation(
-                "lemma-3", k, f"{hits} robot(s) go to the midpoint of the longest diagonal (at least 2 claimed)"
-            ))
+            out.append(
+                Violation(
+                    "lemma-3",
+                    k,
+                    f"{hits} robot(s) go to the midpoint of the longest diagonal (at least 2 claimed)",
+                )
+            )
     return out
 
 
@@ -198,8 +204,10 @@ def _lemma4(trace: Trace, run: Run, records: list[MoveRecord], loop: LoopCheck |
         if len(config) != 4 or len(set(config)) != 4 or len(convex_hull(config)) < 3:
             continue
         hull = convex_hull(config)
-        if not all(_in_closed_hull(p, hull) and any(
-                not cross(hull[i], hull[(i + 1) % len(hull)], p) for i in range(len(hull))) for p in config):
+        if not all(
+            _in_closed_hull(p, hull) and any(not cross(hull[i], hull[(i + 1) % len(hull)], p) for i in range(len(hull)))
+            for p in config
+        ):
             continue  # some robot is strictly inside the hull
         dests = [r.dest for r in records if r.step == k]
         if len(dests) == 4 and len(set(dests)) == 4:
@@ -235,7 +243,13 @@ def _gathers(claim: str, collinear_start: bool = False) -> Checker:
     return check
 
 
-def _y_gain(claim: str, literal: bool) -> Checker:
+def _y_gain(claim: str, bounded: bool) -> Checker:
+    """Vertical progress of completed cycles of robots below their topmost observed line.
+
+    ``bounded``: the gain is at least sin(60 degrees) times the guaranteed travel
+    min(delta, |d - s|); otherwise: the gain is positive.
+    """
+
     def check(trace: Trace, run: Run, records: list[MoveRecord], loop: LoopCheck | None) -> list[Violation]:
         delta = trace.model.delta
         out = []
@@ -243,16 +257,22 @@ def _y_gain(claim: str, literal: bool) -> Checker:
             if not any(q.y > r.start.y for q in r.seen):
                 continue  # on its topmost observed line
             gain = r.end.y - r.start.y
-            if literal and delta is not None:
-                bad = not (gain > 0 and 4 * gain * gain >= 3 * delta * delta)
-                need = "at least delta*sqrt(3)/2"
+            if bounded:
+                way = dist2(r.start, r.dest)
+                travel2 = way if delta is None or way < delta * delta else delta * delta
+                bad = gain < 0 or 4 * gain * gain < 3 * travel2
+                need = "at least sqrt(3)/2 * min(delta, |d - s|)"
             else:
                 bad = not gain > 0
                 need = "a positive gain"
             if bad:
-                out.append(Violation(
-                    claim, r.step, f"robot {r.robot}, below its top line, gains {brief(gain)} in y ({need} claimed)"
-                ))
+                out.append(
+                    Violation(
+                        claim,
+                        r.step,
+                        f"robot {r.robot}, below its top line, gains {brief(gain)} in y ({need} claimed)",
+                    )
+                )
         return out
 
     return check
@@ -304,12 +324,7 @@ def paper_model_alg2(model: Model) -> bool:
 
     FSYNC and SSYNC executions count: each is also a legal ASYNC execution.
     """
-    return (
-        model.n >= 3
-        and model.k[1] <= model.n - 2
-        and model.view_rule == "others"
-        and model.agreement == "y-axis"
-    )
+    return model.n >= 3 and model.k[1] <= model.n - 2 and model.view_rule == "others" and model.agreement == "y-axis"
 
 
 APPLIES = {"gather42": paper_model_alg1, "golines": paper_model_alg2}
@@ -326,8 +341,8 @@ PROPERTIES: dict[str, tuple[str, Checker]] = {
     "lemma-6": ("gather42", _lemma6),
     "theorem-1": ("gather42", _gathers("theorem-1")),
     "hull": ("gather42", _hull),
-    "lemma-7/literal": ("golines", _y_gain("lemma-7/literal", literal=True)),
-    "lemma-7/progress": ("golines", _y_gain("lemma-7/progress", literal=False)),
+    "lemma-7/progress": ("golines", _y_gain("lemma-7/progress", bounded=False)),
+    "lemma-7/bounded": ("golines", _y_gain("lemma-7/bounded", bounded=True)),
     "lemma-8": ("golines", _width_non_increasing),
     "lemma-9": ("golines", _at_T),
     "no-cross-T": ("golines", _inside_extremal_lines),

@@ -103,9 +103,7 @@ def _reject_constant(name: str) -> Any:
 
 
 def _reject_float(text: str) -> Any:
-    raise TraceFormatError(
-        f'the JSON number {text[:40]} is not allowed; write exact numbers as strings such as "1/2"'
-    )
+    raise TraceFormatError(f'the JSON number {text[:40]} is not allowed; write exact numbers as strings such as "1/2"')
 
 
 def _no_duplicates(pairs: list[tuple[str, Any]]) -> dict[str, Any]:
@@ -263,9 +261,7 @@ def _event(v: Any, where: str, n: int) -> Event:
         _keys(obj, {"look", "view", "frame", "choice"}, where)
         if "view" not in obj:
             raise TraceFormatError("missing field 'view'", where)
-        view = tuple(
-            _int(j, f"{where}.view[{x}]") for x, j in enumerate(_list(obj["view"], f"{where}.view", n))
-        )
+        view = tuple(_int(j, f"{where}.view[{x}]") for x, j in enumerate(_list(obj["view"], f"{where}.view", n)))
         frame = _frame(obj["frame"], f"{where}.frame") if obj.get("frame") is not None else None
         choice = _int(obj["choice"], f"{where}.choice") if obj.get("choice") is not None else None
         return Look(robot, view, frame, choice)
@@ -312,9 +308,7 @@ def decode_trace(data: Any) -> Trace:
     if obj.get("format") != FORMAT:
         raise TraceFormatError(f'expected "format": "{FORMAT}"', "format")
     if type(obj.get("version")) is not int or obj.get("version") != VERSION:
-        raise TraceFormatError(
-            f"unsupported version {obj.get('version')!r} (this tool reads {VERSION})", "version"
-        )
+        raise TraceFormatError(f"unsupported version {obj.get('version')!r} (this tool reads {VERSION})", "version")
     _keys(obj, _TOP_KEYS, "file")
     for key in ("algorithm", "model", "initial"):
         if key not in obj:
@@ -323,9 +317,7 @@ def decode_trace(data: Any) -> Trace:
     _keys(alg, {"id", "variant"}, "algorithm")
     alg_id = _str(alg.get("id"), "algorithm.id")
     if alg_id not in ALGORITHMS:
-        raise TraceFormatError(
-            f"unknown algorithm {alg_id!r}; known: {', '.join(sorted(ALGORITHMS))}", "algorithm.id"
-        )
+        raise TraceFormatError(f"unknown algorithm {alg_id!r}; known: {', '.join(sorted(ALGORITHMS))}", "algorithm.id")
     variant = alg.get("variant")
     if variant is not None:
         variant = _str(variant, "algorithm.variant")
@@ -352,9 +344,7 @@ def decode_trace(data: Any) -> Trace:
             if "moves" not in sobj:
                 raise TraceFormatError("missing field 'moves'", f"steps[{x}]")
             moves = _list(sobj["moves"], f"steps[{x}].moves", model.n)
-            steps.append(
-                Step(tuple(_move(m, f"steps[{x}].moves[{y}]", model.n) for y, m in enumerate(moves)))
-            )
+            steps.append(Step(tuple(_move(m, f"steps[{x}].moves[{y}]", model.n) for y, m in enumerate(moves))))
     states = None
     if obj.get("states") is not None:
         raw = _list(obj["states"], "states", MAX_STEPS)
@@ -374,9 +364,7 @@ def decode_trace(data: Any) -> Trace:
                 "loop.to",
             )
         rmap = lobj.get("robot_map", list(range(model.n)))
-        robot_map = tuple(
-            _int(j, f"loop.robot_map[{i}]") for i, j in enumerate(_list(rmap, "loop.robot_map", model.n))
-        )
+        robot_map = tuple(_int(j, f"loop.robot_map[{i}]") for i, j in enumerate(_list(rmap, "loop.robot_map", model.n)))
         if sorted(robot_map) != list(range(model.n)):
             raise TraceFormatError(f"must be a permutation of 0..{model.n - 1}", "loop.robot_map")
         loop = Loop(to, robot_map)

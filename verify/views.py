@@ -41,9 +41,7 @@ def check_view(config: Sequence[Point], i: int, view: Sequence[int], model: Mode
             raise IllegalChoice(f"robot {i} cannot list itself in its own view")
         p = config[j]
         if p == config[i]:
-            raise IllegalChoice(
-                f"robot {j} stands on robot {i}'s own point {p}, which is not another position"
-            )
+            raise IllegalChoice(f"robot {j} stands on robot {i}'s own point {p}, which is not another position")
         if p in seen:
             raise IllegalChoice(f"robots {seen[p]} and {j} share the point {p}; a view shows a point once")
         seen[p] = j
@@ -52,8 +50,7 @@ def check_view(config: Sequence[Point], i: int, view: Sequence[int], model: Mode
     if len(seen) not in sizes:
         raise IllegalChoice(
             f"robot {i} is shown {len(seen)} positions; with {m} other positions and "
-            f"K in [{model.k[0]}, {model.k[1]}] it must be shown "
-            + " or ".join(str(s) for s in sorted(sizes))
+            f"K in [{model.k[0]}, {model.k[1]}] it must be shown " + " or ".join(str(s) for s in sorted(sizes))
         )
 
 

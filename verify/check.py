@@ -1,0 +1,255 @@
+"""Checking a claim: the method it names, an honest verdict, and the evidence for it.
+
+Verdicts: ``proved`` (an exact decision procedure covered the whole claim), ``refuted``
+(a counterexample file under ``counterexamples/`` that replays exactly and shows the
+violation), ``not-refuted`` (a bounded search found nothing; the evidence says what was
+searched) and ``unknown`` (a solver gave up, or the claim has no checker yet).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import enum
+import functools
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from algorithms.field import exact
+from verify.claims import Claim
+from verify.exhaustive import collinear_same_destination
+from verify.findings import save_finding
+from verify.model import Model
+from verify.replay import ReplayResult, replay_file
+from verify.search import random_search
+from verify.smt import lemma2, lemma4_scalene
+
+__all__ = ["DEFAULT_BUDGET", "CheckResult", "Verdict", "check_claim"]
+
+DEFAULT_BUDGET = 2.0  # seconds per bounded search
+ROOT = Path(__file__).resolve().parent.parent
+COUNTEREXAMPLES = ROOT / "counterexamples"
+
+
+class Verdict(enum.Enum):
+    PROVED = "proved"
+    REFUTED = "refuted"
+    NOT_REFUTED = "not-refuted"
+    UNKNOWN = "unknown"
+
+
+@dataclass(frozen=True, slots=True)
+class CheckResult:
+    """The verdict on one claim under one variant of its algorithm."""
+
+    claim: str
+    variant: str | None
+    verdict: Verdict
+    method: str
+    evidence: str
+    command: str
+    counterexample: str | None = None
+    stats: dict[str, Any] = field(default_factory=dict)
+
+    def to_json(self) -> dict[str, Any]:
+        return {
+            "claim": self.claim,
+            "variant": self.variant,
+            "verdict": self.verdict.value,
+            "method": self.method,
+            "evidence": self.evidence,
+            "command": self.command,
+            "counterexample": self.counterexample,
+            "stats": self.stats,
+        }
+
+    @classmethod
+    def from_json(cls, d: dict[str, Any]) -> CheckResult:
+        return cls(
+            d["claim"],
+            d["variant"],
+            Verdict(d["verdict"]),
+            d["method"],
+            d["evidence"],
+            d["command"],
+            d.get("counterexample"),
+            d.get("stats", {}),
+        )
+
+
+@functools.lru_cache(maxsize=4)
+def _replayed(folder: str) -> tuple[tuple[str, ReplayResult, str | None, str], ...]:
+    """Every committed counterexample, replayed once: (path, result, variant, algorithm)."""
+    from verify.trace import read_trace
+
+    out = []
+    for path in sorted(Path(folder).glob("*.json")):
+        result = replay_file(path)
+        if result.valid:
+            trace = read_trace(path)
+            out.append((str(path), result, trace.variant, trace.algorithm))
+    return tuple(out)
+
+
+def _rel(path: str | Path) -> str:
+    p = Path(path).resolve()
+    try:
+        return str(p.relative_to(ROOT))
+    except ValueError:
+        return str(p)
+
+
+def _committed(claim: Claim, variant: str | None, folder: Path) -> CheckResult | None:
+    default = variant in (None, "pseudocode")
+    for path, result, trace_variant, alg in _replayed(str(folder)):
+        if alg != claim.algorithm or (trace_variant in (None, "pseudocode")) != default:
+            continue
+        if not default and trace_variant != variant:
+            continue
+        hits = [v for v in result.violations if v.claim == claim.id]
+        if hits:
+            where = f"{'event' if result.unit == 'event' else 'step'} {hits[0].step}"
+            return CheckResult(
+                claim.id,
+                variant,
+                Verdict.REFUTED,
+                "counterexample replayed exactly",
+                f"{hits[0].detail} ({where})",
+                f"verify replay {_rel(path)}",
+                _rel(path),
+            )
+    return None
+
+
+def _default_model() -> Model:
+    return Model("fsync", 4, (2, 2), False, exact(1) / 10)
+
+
+def check_claim(
+    claim: Claim,
+    budget: float = DEFAULT_BUDGET,
+    seed: int = 0,
+    folder: Path = COUNTEREXAMPLES,
+    save: bool = True,
+) -> list[CheckResult]:
+    """Check ``claim`` under each variant it names (once if it names none)."""
+    return [_check(claim, v, budget, seed, folder, save) for v in (claim.variants or (None,))]
+
+
+def _check(claim: Claim, variant: str | None, budget: float, seed: int, folder: Path, save: bool) -> CheckResult:
+    cmd = f"verify check {claim.id}"
+    if claim.method.startswith("smt:"):
+        prover = lemma2 if claim.method == "smt:lemma-2" else lemma4_scalene
+        out = prover(max(budget, 60.0))
+        stats = {"queries": out.queries, "seconds": round(out.seconds, 3)}
+        if out.status == "proved":
+            split = "choice of the longest side of each of the 4 triangles"
+            if claim.method != "smt:lemma-2":
+                split += " and of the triangle each robot is shown"
+            return CheckResult(
+                claim.id,
+                variant,
+                Verdict.PROVED,
+                "z3, complete case split",
+                f"every {split} that would break the claim is unsat over the six squared distances taken as "
+                f"free positive reals (a relaxation of every configuration of 4 points): {out.queries} "
+                "queries, each unsat",
+                cmd,
+                None,
+                stats,
+            )
+        return CheckResult(
+            claim.id,
+            variant,
+            Verdict.UNKNOWN,
+            "z3, complete case split",
+            f"z3: {out.detail}",
+            cmd,
+            None,
+            stats,
+        )
+    if claim.method == "exhaustive:collinear":
+        t0 = time.perf_counter()
+        ex = collinear_same_destination(_default_model(), variant)
+        stats = {"cases": ex.cases, "seconds": round(time.perf_counter() - t0, 3)}
+        if ex.holds:
+            return CheckResult(
+                claim.id,
+                variant,
+                Verdict.PROVED,
+                "exhaustive enumeration",
+                ex.detail + " (the collinear branch depends only on the order of the points)",
+                cmd,
+                None,
+                stats,
+            )
+        assert ex.counterexample is not None
+        path = save_finding(dataclasses.replace(ex.counterexample, claim=claim.id), folder) if save else None
+        return CheckResult(
+            claim.id,
+            variant,
+            Verdict.REFUTED,
+            "exhaustive enumeration",
+            ex.detail,
+            f"verify replay {_rel(path)}" if path else cmd,
+            _rel(path) if path else None,
+            stats,
+        )
+    if claim.method == "simulation":
+        return CheckResult(
+            claim.id,
+            variant,
+            Verdict.UNKNOWN,
+            "simulation (not yet implemented)",
+            "a statement about the paper's experiments; they are not reproduced yet",
+            cmd,
+        )
+    committed = _committed(claim, variant, folder)
+    if committed is not None:
+        return committed
+    found = random_search(claim.id, claim.algorithm or "", variant, budget, seed)
+    if found.found is not None and save:
+        path = save_finding(found.found, folder)
+        _replayed.cache_clear()
+        result = _committed(claim, variant, folder)
+        if result is not None:
+            return CheckResult(
+                result.claim,
+                variant,
+                Verdict.REFUTED,
+                "random search, counterexample replayed",
+                result.evidence,
+                result.command,
+                result.counterexample,
+                found.stats,
+            )
+        return CheckResult(
+            claim.id,
+            variant,
+            Verdict.UNKNOWN,
+            "random search",
+            f"a violation was found but its saved file {_rel(path)} does not replay it",
+            cmd,
+        )
+    s = found.stats
+    unit = "rounds" if "rounds" in s else "events"
+    return CheckResult(
+        claim.id,
+        variant,
+        Verdict.NOT_REFUTED,
+        "random search (bounded)",
+        f"no violation in {s['runs']} random executions ({s[unit]} {unit}, {s['per_run']} each, seed {seed}, "
+        f"{s['seconds']} s); {s['gathered_runs']} of them gathered"
+        + (
+            ". A random run refutes an eventual property only through a loop, which it does not look for"
+            if claim.id in _EVENTUAL
+            else ""
+        ),
+        cmd + f" --seed {seed}",
+        None,
+        s,
+    )
+
+
+_EVENTUAL = {"lemma-1/gathers", "theorem-1", "theorem-2", "lemma-9", "lemma-6"}

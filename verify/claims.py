@@ -1,0 +1,283 @@
+"""The claims of the paper, listed in one place, each with the reading we check.
+
+A claim of the paper that is ambiguous, or has an evident typo, appears once per reading
+(``lemma-5/non-increasing`` and ``lemma-5/strict``). Each entry records the paper's
+wording and where it is, the formal reading, the algorithm and the variants of it it is
+checked under, the model, and the method.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+__all__ = ["ALIASES", "CLAIMS", "Claim", "resolve"]
+
+ALG1_MODEL = "FSYNC, N = 4, adversarial (4,2) view, non-rigid (delta > 0), no agreement"
+ALG2_MODEL = "ASYNC, N >= 3, adversarial (N,K) view with K in [1, N-2] per Look, non-rigid, y-axis agreement"
+
+
+@dataclass(frozen=True, slots=True)
+class Claim:
+    """One checkable reading of a statement of the paper."""
+
+    id: str
+    where: str
+    quote: str
+    reading: str
+    algorithm: str | None
+    variants: tuple[str, ...]
+    model: str
+    #: How it is checked: "smt:<name>", "exhaustive:<name>", "search" (bounded random
+    #: executions, checked step by step), or "simulation" (the paper's experiments).
+    method: str
+
+
+_A1 = ("pseudocode",)
+_A2 = ("pseudocode", "prose")
+
+CLAIMS: tuple[Claim, ...] = (
+    Claim(
+        "lemma-1/same-midpoint",
+        "Section 4.3, Lemma 1",
+        "If robots are collinear, then at least two robots compute the same midpoint",
+        "for every configuration of 4 collinear robots (co-located robots allowed, not all on one point) "
+        "and every legal view assignment, two robots compute the same destination",
+        "gather42",
+        _A1,
+        ALG1_MODEL,
+        "exhaustive:collinear",
+    ),
+    Claim(
+        "lemma-1/gathers",
+        "Section 4.3, Lemma 1",
+        "and all the collinear robots gather at a single point in a finite number of rounds",
+        "every execution from a collinear configuration gathers after finitely many rounds",
+        "gather42",
+        _A1,
+        ALG1_MODEL,
+        "search",
+    ),
+    Claim(
+        "lemma-2",
+        "Section 4.3, Lemma 2",
+        "A convex hull of 4 distinct robot positions that does not contain any isosceles or equilateral "
+        "triangle, then such a configuration has at most 3 longest lines.",
+        "for 4 distinct points no three of which form an isosceles or equilateral triangle, the longest sides "
+        "of the 4 triangles they form are at most 3 distinct segments",
+        None,
+        (),
+        "a statement about point sets (no execution)",
+        "smt:lemma-2",
+    ),
+    Claim(
+        "lemma-3",
+        "Section 4.3, Lemma 3",
+        "If all the robots are single and located at the vertex of the convex hull, then at least two robots "
+        "compute the midpoint on the longest diagonal line.",
+        "4 single robots at the vertices of their convex hull, no observed triangle isosceles or equilateral "
+        "(the setting of the proof): in every round at least two robots go to the midpoint of the longest diagonal",
+        "gather42",
+        _A1,
+        ALG1_MODEL,
+        "search",
+    ),
+    Claim(
+        "lemma-4/as-stated",
+        "Section 4.3, Lemma 4",
+        "If all the robots are single and located on the convex hull, then at least two robots compute the "
+        "midpoint on the same longest line.",
+        "4 single robots, all on the boundary of their convex hull: in every round two robots compute the same "
+        "destination",
+        "gather42",
+        _A1,
+        ALG1_MODEL,
+        "search",
+    ),
+    Claim(
+        "lemma-4/scalene",
+        "Section 4.3, Lemma 4 (with the hypothesis of Lemma 3's proof)",
+        "By a similar argument to Lemma 3, we can prove this Lemma.",
+        "4 distinct points, no three forming an isosceles or equilateral triangle: whatever triangle each robot "
+        "is shown (one containing itself), two robots go to the midpoint of the same longest side",
+        "gather42",
+        _A1,
+        ALG1_MODEL,
+        "smt:lemma-4/scalene",
+    ),
+    Claim(
+        "lemma-5/non-increasing",
+        "Section 4.3, Lemma 5",
+        "The geometric span G(t) of all the robot positions monotonically decreases, i.e., for any t' > t, "
+        "the span G(t) <= G(t').",
+        "the printed inequality is reversed (a typo); reading 1: the span never increases, G(t+1) <= G(t)",
+        "gather42",
+        _A1,
+        ALG1_MODEL,
+        "search",
+    ),
+    Claim(
+        "lemma-5/strict",
+        "Section 4.3, Lemma 5",
+        "The geometric span G(t) of all the robot positions monotonically decreases",
+        "reading 2: the span strictly decreases in every round that starts ungathered",
+        "gather42",
+        _A1,
+        ALG1_MODEL,
+        "search",
+    ),
+    Claim(
+        "lemma-6",
+        "Section 4.3, Lemma 6",
+        "Assume that all the robots are single. If the distance between every robot position is less than or "
+        "equal to delta, then gathering can be achieved in at most three rounds.",
+        "for every execution, if at some round all robots are single and pairwise within delta, they are "
+        "gathered at most three rounds later",
+        "gather42",
+        _A1,
+        ALG1_MODEL,
+        "search",
+    ),
+    Claim(
+        "theorem-1",
+        "Section 4.3, Theorem 1",
+        "Algorithm 1 gathers all synchronized robots in finite time under the adversarial (4,2)-defected view model.",
+        "every fair execution gathers after finitely many rounds (refuted by a valid lasso that never gathers)",
+        "gather42",
+        _A1,
+        ALG1_MODEL,
+        "search",
+    ),
+    Claim(
+        "hull",
+        "Section 4.1, High-Level Idea",
+        "All computed destinations lie within the convex hull of the observed positions",
+        "every destination lies in the closed convex hull of the robot's own and observed positions",
+        "gather42",
+        _A1,
+        ALG1_MODEL,
+        "search",
+    ),
+    Claim(
+        "lemma-7/progress",
+        "Section 5.3, Lemma 7 (2.1)",
+        "Go-Lines ensures the guaranteed vertical progress of active robots along the upward direction",
+        "every completed cycle of a robot that saw a position above its own line raises it (y strictly grows)",
+        "golines",
+        _A2,
+        ALG2_MODEL,
+        "search",
+    ),
+    Claim(
+        "lemma-7/bounded",
+        "Section 5.3, Lemma 7 (2.1)",
+        "it moves at least delta along the 60 degree line, so in each move y-coordinate of r_i's location "
+        "increases by at least delta*sqrt(3)/2 units",
+        "every completed cycle of a robot that saw a position above its own line raises it by at least "
+        "sqrt(3)/2 * min(delta, |d - s|): the non-rigid guarantee, travelled at 60 degrees or steeper "
+        "(read literally, 'at least delta*sqrt(3)/2' fails whenever the destination is nearer than delta)",
+        "golines",
+        _A2,
+        ALG2_MODEL,
+        "search",
+    ),
+    Claim(
+        "lemma-8",
+        "Section 5.3, Lemma 8 (2.2)",
+        "Horizontal width HW() of robot positions decreases monotonically, HW(t+1) <= HW(t).",
+        "the horizontal width (max x - min x) never increases, after any event",
+        "golines",
+        _A2,
+        ALG2_MODEL,
+        "search",
+    ),
+    Claim(
+        "lemma-9",
+        "Section 5.3, Lemma 9 (2.3)",
+        "If the distance between extremal points on L1(t0) is d, then all the robots definitely gather at the "
+        "intersection T of both extremal lines, located at Y_new = Y_max(0) + sqrt(3)/2 d.",
+        "every fair execution gathers, and at T, the meeting point of the initial extremal lines",
+        "golines",
+        _A2,
+        ALG2_MODEL,
+        "search",
+    ),
+    Claim(
+        "no-cross-T",
+        "Section 5.3, proofs of Lemmas 8 and 9",
+        "The Algorithm is designed in such a way that non-extremal robots never move outside the extremal line. "
+        "... The Algorithm guarantees that no robot moves across T.",
+        "every robot stays in the closed region below both extremal lines of the initial configuration",
+        "golines",
+        _A2,
+        ALG2_MODEL,
+        "search",
+    ),
+    Claim(
+        "theorem-2",
+        "Section 5.3, Theorem 2",
+        "In the adversarial (N, K) defected view model (N >= 3), Algorithm 2 solves gathering for asynchronous "
+        "robots without multiplicity detection, provided they have agreement on the vertical axis.",
+        "every fair execution gathers in finite time (refuted by a valid lasso that never gathers)",
+        "golines",
+        _A2,
+        ALG2_MODEL,
+        "search",
+    ),
+    Claim(
+        "sim-42-collinear",
+        "Section 6.1",
+        "The horizontal span decreases monotonically and almost linearly across synchronous rounds",
+        "on the paper's random (4,2) collinear runs, the horizontal span decreases every round, about linearly",
+        "gather42",
+        _A1,
+        "FSYNC (4,2), pseudorandom initial configuration and views",
+        "simulation",
+    ),
+    Claim(
+        "sim-42-area",
+        "Section 6.1",
+        "The area of the convex hull decreases monotonically across synchronous rounds",
+        "on the paper's random (4,2) non-collinear runs, the hull area decreases every round",
+        "gather42",
+        _A1,
+        "FSYNC (4,2), pseudorandom initial configuration and views",
+        "simulation",
+    ),
+    Claim(
+        "sim-nk-horizontal",
+        "Section 6.2",
+        "Horizontal convergence remains tightly bounded (approximately 500-650 steps) and exhibits only mild "
+        "growth with increasing N.",
+        "average steps until the horizontal width is below 0.1, N = 5, 7, ..., 49, 5 seeds: between about 500 "
+        "and 650, growing mildly with N",
+        "golines",
+        _A2,
+        "ASYNC, K in [1, N-2] per activation, pseudorandom scheduler",
+        "simulation",
+    ),
+    Claim(
+        "sim-nk-vertical",
+        "Section 6.2",
+        "Vertical convergence shows a more pronounced dependence on swarm size, reaching several thousand steps "
+        "for larger values of N.",
+        "average steps until the vertical span is below 0.1, 17 seeds: several thousand for large N",
+        "golines",
+        _A2,
+        "ASYNC, K in [1, N-2] per activation, pseudorandom scheduler",
+        "simulation",
+    ),
+)
+
+
+#: The paper numbers the lemmas of Section 5 both 7-9 and 2.1-2.3.
+ALIASES = {"lemma-2.1": "lemma-7", "lemma-2.2": "lemma-8", "lemma-2.3": "lemma-9"}
+
+
+def resolve(name: str) -> list[Claim]:
+    """The claims a name stands for: an id, an alias (``lemma-2.1``), or a claim of the
+    paper with several readings (``lemma-5`` gives each reading of Lemma 5)."""
+    name = ALIASES.get(name, name)
+    found = [c for c in CLAIMS if c.id == name] or [c for c in CLAIMS if c.id.split("/")[0] == name]
+    if not found:
+        raise KeyError(name)
+    return found
