@@ -11,7 +11,6 @@ from __future__ import annotations
 import dataclasses
 import enum
 import functools
-import time
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -27,7 +26,7 @@ from verify.smt import lemma2, lemma4_scalene
 
 __all__ = ["DEFAULT_BUDGET", "CheckResult", "Verdict", "check_claim"]
 
-DEFAULT_BUDGET = 2.0  # seconds per bounded search
+DEFAULT_BUDGET = 5.0  # seconds at most per bounded search (200 seeded runs)
 ROOT = Path(__file__).resolve().parent.parent
 COUNTEREXAMPLES = ROOT / "counterexamples"
 
@@ -79,8 +78,8 @@ class CheckResult:
 
 
 @functools.lru_cache(maxsize=4)
-def _replayed(folder: str) -> tuple[tuple[str, ReplayResult, str | None, str], ...]:
-    """Every committed counterexample, replayed once: (path, result, variant, algorithm)."""
+def _replayed(folder: str) -> tuple[tuple[str, ReplayResult, str | None, str, str | None], ...]:
+    """Every committed counterexample, replayed once: (path, result, variant, algorithm, claim)."""
     from verify.trace import read_trace
 
     out = []
@@ -88,7 +87,7 @@ def _replayed(folder: str) -> tuple[tuple[str, ReplayResult, str | None, str], .
         result = replay_file(path)
         if result.valid:
             trace = read_trace(path)
-            out.append((str(path), result, trace.variant, trace.algorithm))
+            out.append((str(path), result, trace.variant, trace.algorithm, trace.claim))
     return tuple(out)
 
 
@@ -102,7 +101,9 @@ def _rel(path: str | Path) -> str:
 
 def _committed(claim: Claim, variant: str | None, folder: Path) -> CheckResult | None:
     default = variant in (None, "pseudocode")
-    for path, result, trace_variant, alg in _replayed(str(folder)):
+    # files made for this claim first, then any other file that happens to break it
+    files = sorted(_replayed(str(folder)), key=lambda f: f[4] != claim.id)
+    for path, result, trace_variant, alg, _ in files:
         if alg != claim.algorithm or (trace_variant in (None, "pseudocode")) != default:
             continue
         if not default and trace_variant != variant:
@@ -142,7 +143,7 @@ def _check(claim: Claim, variant: str | None, budget: float, seed: int, folder: 
     if claim.method.startswith("smt:"):
         prover = lemma2 if claim.method == "smt:lemma-2" else lemma4_scalene
         out = prover(max(budget, 60.0))
-        stats = {"queries": out.queries, "seconds": round(out.seconds, 3)}
+        stats = {"queries": out.queries}
         if out.status == "proved":
             split = "choice of the longest side of each of the 4 triangles"
             if claim.method != "smt:lemma-2":
@@ -170,9 +171,8 @@ def _check(claim: Claim, variant: str | None, budget: float, seed: int, folder: 
             stats,
         )
     if claim.method == "exhaustive:collinear":
-        t0 = time.perf_counter()
         ex = collinear_same_destination(_default_model(), variant)
-        stats = {"cases": ex.cases, "seconds": round(time.perf_counter() - t0, 3)}
+        stats = {"cases": ex.cases}
         if ex.holds:
             return CheckResult(
                 claim.id,
@@ -239,8 +239,9 @@ def _check(claim: Claim, variant: str | None, budget: float, seed: int, folder: 
         variant,
         Verdict.NOT_REFUTED,
         "random search (bounded)",
-        f"no violation in {s['runs']} random executions ({s[unit]} {unit}, {s['per_run']} each, seed {seed}, "
-        f"{s['seconds']} s); {s['gathered_runs']} of them gathered"
+        f"no violation in {s['runs']} random executions ({s[unit]} {unit}, {s['per_run']} each, seed {seed}"
+        + ("; the time budget ran out first" if s["budget_exhausted"] else "")
+        + f"); {s['gathered_runs']} of them gathered"
         + (
             ". A random run refutes an eventual property only through a loop, which it does not look for"
             if claim.id in _EVENTUAL

@@ -80,9 +80,13 @@ def _shortest(trace: Trace, claim: str) -> Trace:
 
 
 def random_search(
-    claim: str, alg_id: str, variant: str | None, budget: float, seed: int, max_runs: int = 300
+    claim: str, alg_id: str, variant: str | None, budget: float, seed: int, max_runs: int = 200
 ) -> SearchOutcome:
-    """Up to ``max_runs`` random executions within ``budget`` seconds."""
+    """``max_runs`` random executions, or fewer if ``budget`` seconds run out first.
+
+    The runs are fixed by the seed, so a search that completes its runs is reproducible on
+    any machine; the budget only guards against slow ones (the stats then say so).
+    """
     alg = get_algorithm(alg_id)
     rng = random.Random(f"{claim}/{variant}/{seed}")
     t0 = time.perf_counter()
@@ -114,7 +118,7 @@ def random_search(
                     "found_by": f"verify.search.random_search, seed {seed}, run {runs}",
                 },
             )
-            return SearchOutcome(found, {"runs": runs, "seconds": round(time.perf_counter() - t0, 2)})
+            return SearchOutcome(found, {"runs": runs})
     unit = "rounds" if alg_id == "gather42" else "events"
     return SearchOutcome(
         None,
@@ -122,7 +126,7 @@ def random_search(
             "runs": runs,
             unit: steps,
             "gathered_runs": gathered,
-            "seconds": round(time.perf_counter() - t0, 2),
+            "budget_exhausted": runs < max_runs,
             "seed": seed,
             "per_run": f"{ROUNDS} rounds" if alg_id == "gather42" else f"{EVENTS} events, N in 3..6",
         },
