@@ -10,7 +10,7 @@ from hypothesis import strategies as st
 
 from algorithms.field import SQRT3, exact
 from algorithms.gather42 import compute_destination, destinations
-from algorithms.geometry import Point, convex_hull, cross
+from algorithms.geometry import Point, is_in_closed_hull
 from tests.strategies import configurations, similarities, triangle_with_shape
 
 H = Fraction(1, 2)
@@ -85,16 +85,6 @@ def test_unknown_variant_is_rejected():
         destinations(P(0, 0), (P(1, 0),), "no-such-variant")
 
 
-def _inside_closed_hull(p, pts):
-    hull = convex_hull(pts)
-    if len(hull) == 1:
-        return p == hull[0]
-    if len(hull) == 2:
-        a, b = hull
-        return not cross(a, b, p) and min(a, b) <= p <= max(a, b)
-    return all(cross(hull[i], hull[(i + 1) % len(hull)], p) >= 0 for i in range(len(hull)))
-
-
 @given(triangle_with_shape(), similarities())
 def test_equivariance_under_exact_similarities(tri, s):
     """The destination computed in a transformed frame is the transform of the destination."""
@@ -120,7 +110,7 @@ def test_destination_lies_in_hull_of_observed_points(tri, k):
     if len(set(tri)) == 3:
         obs = tri[: k + 1]
         d = compute_destination(obs[0], tuple(obs[1:]))
-        assert _inside_closed_hull(d, list(obs))
+        assert is_in_closed_hull(d, list(obs))
 
 
 @given(configurations(), similarities())

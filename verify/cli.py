@@ -8,7 +8,7 @@ import json
 import sys
 from collections.abc import Sequence
 from pathlib import Path
-from typing import TextIO
+from typing import Any, TextIO
 
 from algorithms.field import format_number
 from verify.check import DEFAULT_BUDGET, CheckResult, Verdict, check_claim
@@ -194,23 +194,23 @@ def build_parser() -> argparse.ArgumentParser:
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
-    p = sub.add_parser(
+
+    def command(name: str, **kwargs: Any) -> argparse.ArgumentParser:
+        return sub.add_parser(name, epilog=EXIT_CODES, formatter_class=argparse.RawDescriptionHelpFormatter, **kwargs)
+
+    p = command(
         "replay",
         help="validate and re-execute trace files exactly",
         description="Validate each trace file and re-execute it exactly: every view, stop and "
         "frame is checked against the model, recorded states are compared, and a loop is "
         "validated up to similarity.",
-        epilog=EXIT_CODES,
-        formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     p.add_argument("files", nargs="+", metavar="FILE")
     p.add_argument("--json", action="store_true", help="one JSON object per file on stdout")
     p.set_defaults(func=cmd_replay)
-    p = sub.add_parser(
+    p = command(
         "list",
         help="list the claims of the paper that are checked",
-        epilog=EXIT_CODES,
-        formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     p.add_argument("--json", action="store_true", help="one JSON object per claim")
     p.set_defaults(func=cmd_list)
@@ -228,30 +228,24 @@ def build_parser() -> argparse.ArgumentParser:
         p.add_argument("--strict", action="store_true", help="exit 1 when a claim is refuted")
         p.add_argument("--dir", help="folder of counterexample files (default: the repository's)")
 
-    p = sub.add_parser(
+    p = command(
         "check",
         help="check claims: verdict, method and evidence for each",
         description="Check each named claim (an id such as lemma-2 or lemma-5/strict, a lemma with "
         "several readings such as lemma-5, or an alias such as lemma-2.1).",
-        epilog=EXIT_CODES,
-        formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     p.add_argument("claims", nargs="+", metavar="CLAIM")
     checking(p)
     p.set_defaults(func=cmd_check)
-    p = sub.add_parser(
+    p = command(
         "all",
         help="the main job: replay the counterexamples, check every claim, write paper_checks.md",
-        epilog=EXIT_CODES,
-        formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     checking(p)
     p.set_defaults(func=cmd_all)
-    p = sub.add_parser(
+    p = command(
         "report",
         help="rewrite paper_checks.md from the stored results (paper_checks.json), without checking",
-        epilog=EXIT_CODES,
-        formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     p.set_defaults(func=cmd_report)
     return parser

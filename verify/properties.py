@@ -20,6 +20,7 @@ from algorithms.geometry import (
     dist2,
     is_collinear,
     is_equilateral,
+    is_in_closed_hull,
     isosceles_vertex,
     midpoint,
 )
@@ -85,16 +86,6 @@ def move_records(trace: Trace, run: Run) -> list[MoveRecord]:
 
 
 # -- helpers ---------------------------------------------------------------------------
-def _in_closed_hull(p: Point, pts: Sequence[Point]) -> bool:
-    hull = convex_hull(pts)
-    if len(hull) == 1:
-        return p == hull[0]
-    if len(hull) == 2:
-        a, b = hull
-        return not cross(a, b, p) and min(a, b) <= p <= max(a, b)
-    return all(cross(hull[i], hull[(i + 1) % len(hull)], p) >= 0 for i in range(len(hull)))
-
-
 def _width(config: Sequence[Point]) -> QSqrt3:
     xs = [p.x for p in config]
     return max(xs) - min(xs)
@@ -148,7 +139,7 @@ def _hull(trace: Trace, run: Run, records: list[MoveRecord], loop: LoopCheck | N
     return [
         Violation("hull", r.step, f"robot {r.robot}'s destination {r.dest} is outside the hull of what it saw")
         for r in records
-        if not _in_closed_hull(r.dest, (r.start,) + r.seen)
+        if not is_in_closed_hull(r.dest, (r.start,) + r.seen)
     ]
 
 
@@ -204,10 +195,8 @@ def _lemma4(trace: Trace, run: Run, records: list[MoveRecord], loop: LoopCheck |
         if len(config) != 4 or len(set(config)) != 4 or len(convex_hull(config)) < 3:
             continue
         hull = convex_hull(config)
-        if not all(
-            _in_closed_hull(p, hull) and any(not cross(hull[i], hull[(i + 1) % len(hull)], p) for i in range(len(hull)))
-            for p in config
-        ):
+        edges = [(hull[i], hull[(i + 1) % len(hull)]) for i in range(len(hull))]
+        if not all(any(not cross(a, b, p) for a, b in edges) for p in config):
             continue  # some robot is strictly inside the hull
         dests = [r.dest for r in records if r.step == k]
         if len(dests) == 4 and len(set(dests)) == 4:

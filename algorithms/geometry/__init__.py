@@ -15,6 +15,7 @@ from algorithms.geometry.predicates import (
     is_between,
     is_collinear,
     is_equilateral,
+    is_in_closed_hull,
     isosceles_vertex,
 )
 from algorithms.geometry.similarity import Similarity
@@ -30,6 +31,7 @@ __all__ = [
     "dot",
     "format_point",
     "is_120_vertex",
+    "is_in_closed_hull",
     "is_between",
     "is_collinear",
     "is_equilateral",

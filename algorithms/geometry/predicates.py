@@ -2,11 +2,15 @@
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+
+from algorithms.geometry.constructive import convex_hull
 from algorithms.geometry.measurement import cross, dist2, dot
 from algorithms.geometry.point import Point
 
 __all__ = [
     "is_120_vertex",
+    "is_in_closed_hull",
     "is_between",
     "is_collinear",
     "is_equilateral",
@@ -59,3 +63,19 @@ def is_120_vertex(v: Point, b1: Point, b2: Point) -> bool:
     """
     leg = dist2(v, b1)
     return bool(leg) and leg == dist2(v, b2) and dist2(b1, b2) == 3 * leg
+
+
+def is_in_closed_hull(p: Point, points: Sequence[Point]) -> bool:
+    """True when p lies in the closed convex hull of ``points`` (boundary included).
+
+    >>> from algorithms.geometry.point import point
+    >>> is_in_closed_hull(point(1, 0), [point(0, 0), point(2, 0), point(0, 2)])
+    True
+    """
+    hull = convex_hull(points)
+    if len(hull) == 1:
+        return p == hull[0]
+    if len(hull) == 2:
+        a, b = hull
+        return not cross(a, b, p) and min(a, b) <= p <= max(a, b)
+    return all(cross(hull[i], hull[(i + 1) % len(hull)], p) >= 0 for i in range(len(hull)))  # type: ignore[operator]
