@@ -13,7 +13,14 @@ from dataclasses import dataclass
 from algorithms import gather42, golines
 from algorithms.geometry.point import Point
 
-__all__ = ["ALGORITHMS", "AlgorithmSpec", "get_algorithm"]
+__all__ = [
+    "ALGORITHMS",
+    "USER_ALGORITHMS",
+    "AlgorithmSpec",
+    "get_algorithm",
+    "known_algorithms",
+    "register_user_algorithm",
+]
 
 Robogram = Callable[[Point, Sequence[Point], "str | None"], tuple[Point, ...]]
 
@@ -69,9 +76,27 @@ ALGORITHMS: Mapping[str, AlgorithmSpec] = {
 }
 
 
+#: Robograms a user asked for explicitly (``verify ... --algorithm module:function``);
+#: empty unless a front end registers one. Trace files can name only registered ids.
+USER_ALGORITHMS: dict[str, AlgorithmSpec] = {}
+
+
+def register_user_algorithm(spec: AlgorithmSpec) -> None:
+    """Make a user's robogram known under ``spec.id`` (never replacing a built-in)."""
+    if spec.id in ALGORITHMS:
+        raise KeyError(f"{spec.id!r} is a built-in algorithm")
+    USER_ALGORITHMS[spec.id] = spec
+
+
+def known_algorithms() -> dict[str, AlgorithmSpec]:
+    """Built-in and registered user algorithms, by id."""
+    return {**ALGORITHMS, **USER_ALGORITHMS}
+
+
 def get_algorithm(algorithm_id: str) -> AlgorithmSpec:
     """The registered algorithm with this id; KeyError names the known ids."""
+    known = known_algorithms()
     try:
-        return ALGORITHMS[algorithm_id]
+        return known[algorithm_id]
     except KeyError:
-        raise KeyError(f"unknown algorithm {algorithm_id!r}; known: {', '.join(sorted(ALGORITHMS))}") from None
+        raise KeyError(f"unknown algorithm {algorithm_id!r}; known: {', '.join(sorted(known))}") from None

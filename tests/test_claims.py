@@ -13,7 +13,7 @@ import pytest
 from algorithms.field import exact
 from algorithms.geometry import point
 from verify.check import Verdict, check_claim
-from verify.claims import CLAIMS, resolve
+from verify.claims import CLAIMS, GENERIC_CLAIMS, resolve
 from verify.cli import main
 from verify.execution import Run
 from verify.exhaustive import _compositions
@@ -42,8 +42,8 @@ def test_registry_ids_are_unique_and_cover_every_numbered_statement():
 
 
 def test_every_trace_property_belongs_to_a_claim():
-    assert set(PROPERTIES) <= {c.id for c in CLAIMS}
-    for c in CLAIMS:
+    assert set(PROPERTIES) <= {c.id for c in CLAIMS + GENERIC_CLAIMS}
+    for c in CLAIMS + GENERIC_CLAIMS:
         if c.method == "search":
             assert c.id in PROPERTIES, c.id
 

@@ -17,6 +17,7 @@ from typing import Any
 
 from algorithms.field import exact
 from verify.claims import Claim
+from verify.errors import UsageError
 from verify.exhaustive import collinear_same_destination
 from verify.findings import save_finding
 from verify.model import Model
@@ -133,9 +134,24 @@ def check_claim(
     seed: int = 0,
     folder: Path = COUNTEREXAMPLES,
     save: bool = True,
+    algorithm: str | None = None,
+    model: Model | None = None,
 ) -> list[CheckResult]:
-    """Check ``claim`` under each variant it names (once if it names none)."""
+    """Check ``claim`` under each variant it names (once if it names none).
+
+    ``algorithm`` and ``model``: a user's robogram, checked against a generic claim by
+    random search under that model.
+    """
+    if claim.algorithm == "*":
+        if algorithm is None or model is None:
+            raise UsageError(f"{claim.id} is checked for your own robogram: pass --algorithm module:function")
+        cmd = f"verify check {claim.id} --algorithm {algorithm} {_model_flags(model)} --seed {seed}"
+        return [_search(claim, algorithm, None, budget, seed, folder, save, model, cmd)]
     return [_check(claim, v, budget, seed, folder, save) for v in (claim.variants or (None,))]
+
+
+def _model_flags(m: Model) -> str:
+    return f"--scheduler {m.scheduler} --n {m.n} --k {m.k[0]} {m.k[1]} --agreement {m.agreement}"
 
 
 def _check(claim: Claim, variant: str | None, budget: float, seed: int, folder: Path, save: bool) -> CheckResult:
@@ -208,20 +224,48 @@ def _check(claim: Claim, variant: str | None, budget: float, seed: int, folder: 
     committed = _committed(claim, variant, folder)
     if committed is not None:
         return committed
-    found = random_search(claim.id, claim.algorithm or "", variant, budget, seed)
+    return _search(claim, claim.algorithm or "", variant, budget, seed, folder, save, None, cmd + f" --seed {seed}")
+
+
+def _search(
+    claim: Claim,
+    alg: str,
+    variant: str | None,
+    budget: float,
+    seed: int,
+    folder: Path,
+    save: bool,
+    model: Model | None,
+    cmd: str,
+) -> CheckResult:
+    found = random_search(claim.id, alg, variant, budget, seed, model=model)
     if found.found is not None and save:
+        folder.mkdir(parents=True, exist_ok=True)
         path = save_finding(found.found, folder)
         _replayed.cache_clear()
-        result = _committed(claim, variant, folder)
-        if result is not None:
+        result = replay_file(path) if model is not None else None
+        if model is not None and result is not None and result.valid:
+            hit = next(v for v in result.violations if v.claim == claim.id)
             return CheckResult(
-                result.claim,
+                claim.id,
                 variant,
                 Verdict.REFUTED,
                 "random search, counterexample replayed",
-                result.evidence,
-                result.command,
-                result.counterexample,
+                hit.detail,
+                f"verify replay --algorithm {alg} {_rel(path)}",
+                _rel(path),
+                found.stats,
+            )
+        committed = _committed(claim, variant, folder) if model is None else None
+        if committed is not None:
+            return CheckResult(
+                committed.claim,
+                variant,
+                Verdict.REFUTED,
+                "random search, counterexample replayed",
+                committed.evidence,
+                committed.command,
+                committed.counterexample,
                 found.stats,
             )
         return CheckResult(
@@ -247,10 +291,10 @@ def _check(claim: Claim, variant: str | None, budget: float, seed: int, folder: 
             if claim.id in _EVENTUAL
             else ""
         ),
-        cmd + f" --seed {seed}",
+        cmd,
         None,
         s,
     )
 
 
-_EVENTUAL = {"lemma-1/gathers", "theorem-1", "theorem-2", "lemma-9", "lemma-6"}
+_EVENTUAL = {"lemma-1/gathers", "theorem-1", "theorem-2", "lemma-9", "lemma-6", "generic/gathers"}

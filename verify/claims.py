@@ -10,7 +10,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-__all__ = ["ALIASES", "CLAIMS", "Claim", "resolve"]
+__all__ = ["ALIASES", "CLAIMS", "GENERIC_CLAIMS", "Claim", "resolve"]
 
 ALG1_MODEL = "FSYNC, N = 4, adversarial (4,2) view, non-rigid (delta > 0), no agreement"
 ALG2_MODEL = "ASYNC, N >= 3, adversarial (N,K) view with K in [1, N-2] per Look, non-rigid, y-axis agreement"
@@ -269,6 +269,41 @@ CLAIMS: tuple[Claim, ...] = (
 )
 
 
+#: Claims any robogram can be checked against (``verify check ... --algorithm mod:fn``):
+#: the properties the paper relies on for both of its algorithms.
+GENERIC_CLAIMS: tuple[Claim, ...] = (
+    Claim(
+        "generic/gathers",
+        "-",
+        "the robots gather in finite time",
+        "no fair execution repeats for ever without gathering (refuted by a valid loop)",
+        "*",
+        ("default",),
+        "the model given on the command line",
+        "search",
+    ),
+    Claim(
+        "generic/span",
+        "-",
+        "the span does not increase",
+        "the largest distance between two robots never grows",
+        "*",
+        ("default",),
+        "the model given on the command line",
+        "search",
+    ),
+    Claim(
+        "generic/hull",
+        "-",
+        "destinations lie within the convex hull of the observed positions",
+        "every destination lies in the closed convex hull of the robot's own and observed positions",
+        "*",
+        ("default",),
+        "the model given on the command line",
+        "search",
+    ),
+)
+
 #: The paper numbers the lemmas of Section 5 both 7-9 and 2.1-2.3.
 ALIASES = {"lemma-2.1": "lemma-7", "lemma-2.2": "lemma-8", "lemma-2.3": "lemma-9"}
 
@@ -277,7 +312,8 @@ def resolve(name: str) -> list[Claim]:
     """The claims a name stands for: an id, an alias (``lemma-2.1``), or a claim of the
     paper with several readings (``lemma-5`` gives each reading of Lemma 5)."""
     name = ALIASES.get(name, name)
-    found = [c for c in CLAIMS if c.id == name] or [c for c in CLAIMS if c.id.split("/")[0] == name]
+    every = CLAIMS + GENERIC_CLAIMS
+    found = [c for c in every if c.id == name] or [c for c in every if c.id.split("/")[0] == name]
     if not found:
         raise KeyError(name)
     return found

@@ -10,10 +10,12 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any, TextIO
 
-from algorithms.field import format_number
+from algorithms.field import exact, format_number
 from verify.check import DEFAULT_BUDGET, CheckResult, Verdict, check_claim
-from verify.claims import CLAIMS, Claim, resolve
-from verify.errors import ToolkitError, UsageError
+from verify.claims import CLAIMS, GENERIC_CLAIMS, Claim, resolve
+from verify.custom import load_user_algorithm
+from verify.errors import ModelError, ToolkitError, UsageError
+from verify.model import Model
 from verify.replay import ReplayResult, replay_file
 from verify.report import load_results, write_report
 
@@ -69,6 +71,8 @@ def _exit_code(results: Sequence[ReplayResult]) -> int:
 
 
 def cmd_replay(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
+    if args.algorithm:
+        load_user_algorithm(args.algorithm)
     results = [replay_file(f) for f in args.files]
     for r in results:
         if args.json:
@@ -112,10 +116,28 @@ def _result_line(r: CheckResult) -> str:
     return f"{r.claim:<24} {variant:<11} {r.verdict.value:<12} {r.method}: {r.evidence}"
 
 
+def _user_model(args: argparse.Namespace) -> Model:
+    try:
+        return Model(args.scheduler, args.n, tuple(args.k), False, exact(1) / 10, args.agreement)
+    except ModelError as e:
+        raise UsageError(str(e)) from None
+
+
 def _run_checks(claims: Sequence[Claim], args: argparse.Namespace, stdout: TextIO) -> list[CheckResult]:
     results: list[CheckResult] = []
+    algorithm = getattr(args, "algorithm", None)
+    if algorithm:
+        if any(c.algorithm != "*" for c in claims):
+            names = ", ".join(c.id for c in GENERIC_CLAIMS)
+            raise UsageError(f"with --algorithm only the generic claims apply: {names}")
+        load_user_algorithm(algorithm)
+        model: Model | None = _user_model(args)
+        folder = Path(args.dir) if args.dir else Path("findings")
+    else:
+        model = None
+        folder = Path(args.dir) if args.dir else DEFAULT_COUNTEREXAMPLES
     for c in claims:
-        for r in check_claim(c, args.budget, args.seed, Path(args.dir) if args.dir else DEFAULT_COUNTEREXAMPLES):
+        for r in check_claim(c, args.budget, args.seed, folder, algorithm=algorithm, model=model):
             results.append(r)
             if args.json:
                 print(json.dumps(r.to_json()), file=stdout)
@@ -207,6 +229,9 @@ def build_parser() -> argparse.ArgumentParser:
     )
     p.add_argument("files", nargs="+", metavar="FILE")
     p.add_argument("--json", action="store_true", help="one JSON object per file on stdout")
+    p.add_argument(
+        "--algorithm", metavar="MODULE:FUNCTION", help="load this robogram of yours, for traces that name it"
+    )
     p.set_defaults(func=cmd_replay)
     p = command(
         "list",
@@ -236,6 +261,18 @@ def build_parser() -> argparse.ArgumentParser:
     )
     p.add_argument("claims", nargs="+", metavar="CLAIM")
     checking(p)
+    user = p.add_argument_group(
+        "your own robogram",
+        "check the generic claims (generic/gathers, generic/span, generic/hull) for a "
+        "function of yours; see docs/your-algorithm.md",
+    )
+    user.add_argument("--algorithm", metavar="MODULE:FUNCTION", help="import and check this robogram")
+    user.add_argument("--scheduler", default="fsync", choices=["fsync", "ssync", "async"])
+    user.add_argument("--n", type=int, default=4, help="number of robots (default 4)")
+    user.add_argument(
+        "--k", type=int, nargs=2, default=[2, 2], metavar=("KMIN", "KMAX"), help="range of K per Look (default 2 2)"
+    )
+    user.add_argument("--agreement", default="none", choices=["none", "y-axis"])
     p.set_defaults(func=cmd_check)
     p = command(
         "all",

@@ -136,8 +136,9 @@ def _span_strict(trace: Trace, run: Run, records: list[MoveRecord], loop: LoopCh
 
 
 def _hull(trace: Trace, run: Run, records: list[MoveRecord], loop: LoopCheck | None) -> list[Violation]:
+    claim = "hull" if trace.algorithm in APPLIES else "generic/hull"
     return [
-        Violation("hull", r.step, f"robot {r.robot}'s destination {r.dest} is outside the hull of what it saw")
+        Violation(claim, r.step, f"robot {r.robot}'s destination {r.dest} is outside the hull of what it saw")
         for r in records
         if not is_in_closed_hull(r.dest, (r.start,) + r.seen)
     ]
@@ -336,17 +337,21 @@ PROPERTIES: dict[str, tuple[str, Checker]] = {
     "lemma-9": ("golines", _at_T),
     "no-cross-T": ("golines", _inside_extremal_lines),
     "theorem-2": ("golines", _gathers("theorem-2")),
+    # for users' own robograms ("*": any algorithm that is not one of the paper's)
+    "generic/gathers": ("*", _gathers("generic/gathers")),
+    "generic/span": ("*", _span_non_increasing("generic/span")),
+    "generic/hull": ("*", _hull),
 }
 
 
 def violations(trace: Trace, run: Run, loop: LoopCheck | None, claims: Sequence[str] | None = None) -> list[Violation]:
     """Violations of every registered property whose algorithm and model the trace runs."""
-    applies = APPLIES.get(trace.algorithm)
-    if applies is None or not applies(trace.model):
+    user = trace.algorithm not in APPLIES
+    if not user and not APPLIES[trace.algorithm](trace.model):
         return []
     records = move_records(trace, run)
     out: list[Violation] = []
     for claim, (alg, checker) in PROPERTIES.items():
-        if alg == trace.algorithm and (claims is None or claim in claims):
+        if (alg == trace.algorithm or (user and alg == "*")) and (claims is None or claim in claims):
             out.extend(checker(trace, run, records, loop))
     return out

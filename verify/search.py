@@ -80,7 +80,13 @@ def _shortest(trace: Trace, claim: str) -> Trace:
 
 
 def random_search(
-    claim: str, alg_id: str, variant: str | None, budget: float, seed: int, max_runs: int = 200
+    claim: str,
+    alg_id: str,
+    variant: str | None,
+    budget: float,
+    seed: int,
+    max_runs: int = 200,
+    model: Model | None = None,
 ) -> SearchOutcome:
     """``max_runs`` random executions, or fewer if ``budget`` seconds run out first.
 
@@ -92,15 +98,20 @@ def random_search(
     t0 = time.perf_counter()
     runs = steps = gathered = 0
     while runs < max_runs and time.perf_counter() - t0 < budget:
-        model, config = _initial(claim, alg_id, rng)
+        if model is None:
+            run_model, config = _initial(claim, alg_id, rng)
+        else:
+            run_model, config = model, configuration(rng, model.n, frame=model.agreement == "none")
         run_seed = rng.randrange(2**32)
-        if alg_id == "gather42":
-            if model.rigid:
-                model = dataclasses.replace(model, delta=None)
-            trace = simulate(alg, variant, model, config, ROUNDS, run_seed)
+        rounds = run_model.scheduler != "async"
+        if rounds:
+            model_used = run_model
+            if model_used.rigid and model is None:
+                model_used = dataclasses.replace(model_used, delta=None)
+            trace = simulate(alg, variant, model_used, config, ROUNDS, run_seed)
             steps += len(trace.steps)
         else:
-            trace = simulate_async(alg, variant, model, config, EVENTS, run_seed)
+            trace = simulate_async(alg, variant, run_model, config, EVENTS, run_seed)
             steps += len(trace.events or ())
         runs += 1
         run = run_steps(trace)
@@ -119,7 +130,8 @@ def random_search(
                 },
             )
             return SearchOutcome(found, {"runs": runs})
-    unit = "rounds" if alg_id == "gather42" else "events"
+    rounds = (model.scheduler != "async") if model is not None else alg_id == "gather42"
+    unit = "rounds" if rounds else "events"
     return SearchOutcome(
         None,
         {
@@ -128,6 +140,7 @@ def random_search(
             "gathered_runs": gathered,
             "budget_exhausted": runs < max_runs,
             "seed": seed,
-            "per_run": f"{ROUNDS} rounds" if alg_id == "gather42" else f"{EVENTS} events, N in 3..6",
+            "per_run": (f"{ROUNDS} rounds" if rounds else f"{EVENTS} events")
+            + ("" if model is not None or alg_id == "gather42" else ", N in 3..6"),
         },
     )

@@ -21,7 +21,7 @@ from algorithms.errors import GeometryError, NumberFormatError
 from algorithms.field import MAX_NUMBER_CHARS, QSqrt3, format_number, parse_number
 from algorithms.geometry.point import Point, parse_point
 from algorithms.geometry.similarity import Similarity
-from algorithms.registry import ALGORITHMS
+from algorithms.registry import known_algorithms
 from verify.asynchrony import End, Event, Look, MoveTo
 from verify.errors import ModelError, TraceFormatError
 from verify.model import Model
@@ -316,14 +316,18 @@ def decode_trace(data: Any) -> Trace:
     alg = _obj(obj["algorithm"], "algorithm")
     _keys(alg, {"id", "variant"}, "algorithm")
     alg_id = _str(alg.get("id"), "algorithm.id")
-    if alg_id not in ALGORITHMS:
-        raise TraceFormatError(f"unknown algorithm {alg_id!r}; known: {', '.join(sorted(ALGORITHMS))}", "algorithm.id")
+    algorithms = known_algorithms()
+    if alg_id not in algorithms:
+        hint = " (a user robogram: pass --algorithm module:function to load it)" if ":" in alg_id else ""
+        raise TraceFormatError(
+            f"unknown algorithm {alg_id!r}; known: {', '.join(sorted(algorithms))}{hint}", "algorithm.id"
+        )
     variant = alg.get("variant")
     if variant is not None:
         variant = _str(variant, "algorithm.variant")
-        if variant not in ALGORITHMS[alg_id].variants:
+        if variant not in algorithms[alg_id].variants:
             raise TraceFormatError(
-                f"unknown variant {variant!r} of {alg_id}; known: " + ", ".join(ALGORITHMS[alg_id].variants),
+                f"unknown variant {variant!r} of {alg_id}; known: " + ", ".join(algorithms[alg_id].variants),
                 "algorithm.variant",
             )
     model = _model(obj["model"])

@@ -1,0 +1,1 @@
+"""Example robograms for `verify check ... --algorithm` (see docs/your-algorithm.md)."""

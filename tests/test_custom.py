@@ -1,0 +1,94 @@
+"""A user's own robogram: --algorithm module:function against the generic claims."""
+
+from __future__ import annotations
+
+import io
+import json
+import os
+from pathlib import Path
+
+import pytest
+
+from algorithms.registry import USER_ALGORITHMS
+from verify.cli import main
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+@pytest.fixture(autouse=True)
+def in_repo(monkeypatch):
+    monkeypatch.chdir(ROOT)  # examples/ is imported from the current folder
+
+
+def run(*argv):
+    out, err = io.StringIO(), io.StringIO()
+    code = main(list(argv), out, err)
+    return code, out.getvalue(), err.getvalue()
+
+
+def test_a_sound_robogram_is_not_refuted(tmp_path):
+    code, out, _ = run(
+        "check",
+        "generic",
+        "--algorithm",
+        "examples.centroid:robogram",
+        "--dir",
+        str(tmp_path),
+        "--budget",
+        "2",
+        "--json",
+    )
+    assert code == 0
+    verdicts = {json.loads(line)["claim"]: json.loads(line)["verdict"] for line in out.splitlines()}
+    assert verdicts == {"generic/gathers": "not-refuted", "generic/span": "not-refuted", "generic/hull": "not-refuted"}
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_a_wrong_robogram_is_refuted_and_its_files_replay_only_with_the_flag(tmp_path):
+    code, out, _ = run(
+        "check",
+        "generic/hull",
+        "--algorithm",
+        "examples.centroid:overshoot",
+        "--dir",
+        str(tmp_path),
+        "--json",
+        "--strict",
+    )
+    assert code == 1
+    obj = json.loads(out)
+    assert obj["verdict"] == "refuted" and obj["counterexample"]
+    [f] = tmp_path.iterdir()
+    USER_ALGORITHMS.clear()  # as in a new process: a file alone never loads code
+    code, _, err = run("replay", str(f))
+    assert code == 2 and "pass --algorithm" in err
+    code, out, _ = run("replay", "--json", "--algorithm", "examples.centroid:overshoot", str(f))
+    assert code == 0 and any(v["claim"] == "generic/hull" for v in json.loads(out)["violations"])
+
+
+@pytest.mark.parametrize(
+    "argv, message",
+    [
+        (["check", "generic/hull", "--algorithm", "os.system"], "takes module:function"),
+        (["check", "generic/hull", "--algorithm", "no_such_module_x:f"], "cannot import"),
+        (["check", "generic/hull", "--algorithm", "examples.centroid:nope"], "has no function 'nope'"),
+        (["check", "generic/hull", "--algorithm", "examples.bad:floats"], "not an exact Point"),
+        (["check", "generic/hull", "--algorithm", "examples.bad:raises"], "raised ValueError: no idea"),
+        (["check", "lemma-2", "--algorithm", "examples.centroid:robogram"], "only the generic claims apply"),
+        (["check", "generic/hull"], "pass --algorithm"),
+        (
+            ["check", "generic/hull", "--algorithm", "examples.centroid:robogram", "--n", "4", "--k", "3", "9"],
+            "k must be",
+        ),
+    ],
+)
+def test_usage_errors(tmp_path, argv, message):
+    code, _, err = run(*argv, "--dir", str(tmp_path))
+    assert code == 2, err
+    assert message in err and err.count("\n") == 1
+
+
+def test_the_worked_example_in_the_docs_runs():
+    text = (ROOT / "docs" / "your-algorithm.md").read_text()
+    assert "verify check generic --algorithm examples.centroid:robogram" in text
+    assert os.path.exists(ROOT / "examples" / "centroid.py")

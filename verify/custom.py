@@ -1,0 +1,72 @@
+"""A user's own robogram, loaded only when asked for on the command line.
+
+``--algorithm module:function`` imports ``module`` (from the current folder or the
+installed packages) and takes ``function``, which has the built-ins' signature:
+``function(own, others, variant=None) -> tuple[Point, ...]``, the observation in the
+robot's local frame and the allowed destinations in the same frame. A trace naming such
+an algorithm replays only when the same ``--algorithm`` is given: a file never makes the
+tool import code.
+"""
+
+from __future__ import annotations
+
+import importlib
+import re
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+
+from algorithms.field import QSqrt3
+from algorithms.geometry.point import Point
+from algorithms.registry import AlgorithmSpec, register_user_algorithm
+from verify.errors import UsageError
+
+__all__ = ["load_user_algorithm"]
+
+_SPEC = re.compile(r"[A-Za-z_][A-Za-z0-9_]*(\.[A-Za-z_][A-Za-z0-9_]*)*:[A-Za-z_][A-Za-z0-9_]*")
+
+
+def _checked(name: str, fn: object):  # type: ignore[no-untyped-def]
+    def robogram(own: Point, others: Sequence[Point], variant: str | None = None) -> tuple[Point, ...]:
+        try:
+            out = fn(own, tuple(others), variant)  # type: ignore[operator]
+        except Exception as e:  # the user's code: report it, do not crash the tool
+            raise UsageError(f"{name} raised {type(e).__name__}: {e}") from None
+        if isinstance(out, Point):
+            out = (out,)
+        if not isinstance(out, (tuple, list)) or not out:
+            raise UsageError(f"{name} must return a nonempty tuple of points, got {out!r:.80}")
+        for p in out:
+            if not (isinstance(p, Point) and type(p.x) is QSqrt3 and type(p.y) is QSqrt3):
+                raise UsageError(f"{name} returned {p!r:.80}, not an exact Point (use algorithms.point)")
+        return tuple(out)
+
+    return robogram
+
+
+def load_user_algorithm(spec: str) -> AlgorithmSpec:
+    """Import ``module:function`` and register it as an algorithm with that id."""
+    if not _SPEC.fullmatch(spec):
+        raise UsageError(f"--algorithm takes module:function (e.g. examples.centroid:robogram), got {spec!r}")
+    module_name, func_name = spec.split(":")
+    cwd = str(Path.cwd())
+    if cwd not in sys.path:
+        sys.path.insert(0, cwd)
+    try:
+        module = importlib.import_module(module_name)
+    except ImportError as e:
+        raise UsageError(f"cannot import {module_name!r}: {e}") from None
+    fn = getattr(module, func_name, None)
+    if not callable(fn):
+        raise UsageError(f"{module_name!r} has no function {func_name!r}")
+    algorithm = AlgorithmSpec(
+        id=spec,
+        title=f"user robogram {spec}",
+        where=getattr(module, "__file__", module_name) or module_name,
+        variants={"default": "the function as given"},
+        default_variant="default",
+        robogram=_checked(spec, fn),
+        assumes={},
+    )
+    register_user_algorithm(algorithm)
+    return algorithm
