@@ -11,6 +11,9 @@ from __future__ import annotations
 import dataclasses
 import enum
 import functools
+import random
+import time
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -18,14 +21,19 @@ from typing import Any
 from algorithms.field import exact
 from verify.claims import Claim
 from verify.errors import UsageError
+from verify.execution import run_steps
 from verify.exhaustive import collinear_same_destination
+from verify.explore import explore
 from verify.findings import save_finding
+from verify.generators import SHAPES, configuration
 from verify.model import Model
-from verify.replay import ReplayResult, replay_file
-from verify.search import random_search
+from verify.properties import PROPERTIES, violations
+from verify.replay import ReplayResult, replay_file, replay_trace
+from verify.search import random_search, shapes_for
 from verify.smt import lemma2, lemma4_scalene
+from verify.trace import Trace
 
-__all__ = ["DEFAULT_BUDGET", "CheckResult", "Verdict", "check_claim"]
+__all__ = ["DEFAULT_BUDGET", "METHODS", "CheckResult", "Verdict", "applicable", "check_claim", "search_claim"]
 
 DEFAULT_BUDGET = 5.0  # seconds at most per bounded search (200 seeded runs)
 ROOT = Path(__file__).resolve().parent.parent
@@ -224,7 +232,137 @@ def _check(claim: Claim, variant: str | None, budget: float, seed: int, folder: 
     committed = _committed(claim, variant, folder)
     if committed is not None:
         return committed
+    if claim.algorithm == "gather42" and claim.id in _EVENTUAL:
+        return _explore(claim, variant, budget, seed, folder, save, cmd + f" --seed {seed}")
     return _search(claim, claim.algorithm or "", variant, budget, seed, folder, save, None, cmd + f" --seed {seed}")
+
+
+#: Exhaustive exploration: initial configurations per claim, and the depth bound.
+EXPLORE_STARTS = 40
+EXPLORE_DEPTH = 4
+
+
+def _explore(
+    claim: Claim,
+    variant: str | None,
+    budget: float,
+    seed: int,
+    folder: Path,
+    save: bool,
+    cmd: str,
+    depth: int = EXPLORE_DEPTH,
+) -> CheckResult:
+    """Every view assignment, rigid moves, depth-first up to EXPLORE_DEPTH rounds from
+    EXPLORE_STARTS generated configurations, looking for a lasso that never gathers."""
+    rng = random.Random(f"{claim.id}/{seed}")
+    model = Model("fsync", 4, (2, 2), True, None)
+    shapes = shapes_for(claim.id) or SHAPES
+    t_end = time.monotonic() + budget
+    states = distinct = starts = 0
+    complete = True
+    for _ in range(EXPLORE_STARTS):
+        if time.monotonic() > t_end:
+            complete = False
+            break
+        start = configuration(rng, 4, shapes)
+        out = explore("gather42", variant, model, start, depth, t_end, claim.id, _breaks(claim.id))
+        starts += 1
+        states += out.states
+        distinct += out.distinct
+        complete = complete and out.complete
+        if out.found is not None:
+            expect = {"never_gathers": True} if out.found.loop is not None else {"gathered": False}
+            trace = dataclasses.replace(
+                out.found,
+                expect=expect,
+                meta={
+                    "title": f"exhaustive search found an execution that breaks {claim.id}",
+                    "found_by": f"verify.explore, seed {seed}, depth {depth}",
+                },
+            )
+            return _confirm(
+                claim,
+                variant,
+                trace,
+                folder,
+                save,
+                "exhaustive search, counterexample replayed",
+                {"starts": starts, "rounds_applied": states},
+                cmd,
+            )
+    stats = {"starts": starts, "rounds_applied": states, "canonical_states": distinct, "depth": depth}
+    return CheckResult(
+        claim.id,
+        variant,
+        Verdict.NOT_REFUTED,
+        "exhaustive search (bounded)",
+        ("no explored round breaks the claim " if claim.id in STEP_LOCAL else "no lasso that avoids gathering ")
+        + f"within {depth} rounds of {starts} generated configurations: "
+        f"every view assignment, rigid moves, configurations identified modulo similarity and relabelling "
+        f"({states} rounds applied, {distinct} distinct configurations"
+        + ("" if complete else "; the time budget cut the search short")
+        + ")",
+        cmd,
+        None,
+        stats,
+    )
+
+
+def _confirm(
+    claim: Claim,
+    variant: str | None,
+    trace: Trace,
+    folder: Path,
+    save: bool,
+    method: str,
+    stats: dict[str, Any],
+    cmd: str,
+    user_algorithm: str | None = None,
+) -> CheckResult:
+    """Replay a finding exactly; save it (unless ``save`` is false) and replay the file."""
+    hits = [v for v in replay_trace(trace).violations if v.claim == claim.id]
+    if not hits:
+        return CheckResult(
+            claim.id,
+            variant,
+            Verdict.UNKNOWN,
+            method,
+            "the search reported a violation that exact replay does not confirm",
+            cmd,
+            None,
+            stats,
+        )
+    if not save:
+        return CheckResult(
+            claim.id, variant, Verdict.REFUTED, method, hits[0].detail + " (not saved)", cmd, None, stats
+        )
+    folder.mkdir(parents=True, exist_ok=True)
+    path = save_finding(trace, folder)
+    _replayed.cache_clear()
+    again = [v for v in replay_file(path).violations if v.claim == claim.id]
+    if not again:
+        return CheckResult(
+            claim.id,
+            variant,
+            Verdict.UNKNOWN,
+            method,
+            f"the saved file {_rel(path)} does not replay the violation",
+            cmd,
+            None,
+            stats,
+        )
+    flag = f"--algorithm {user_algorithm} " if user_algorithm else ""
+    where = f" ({'event' if trace.events is not None else 'step'} {again[0].step})"
+    return CheckResult(
+        claim.id,
+        variant,
+        Verdict.REFUTED,
+        method,
+        again[0].detail + where,
+        f"verify replay {flag}{_rel(path)}",
+        _rel(path),
+        stats,
+    )
 
 
 def _search(
@@ -239,42 +377,17 @@ def _search(
     cmd: str,
 ) -> CheckResult:
     found = random_search(claim.id, alg, variant, budget, seed, model=model)
-    if found.found is not None and save:
-        folder.mkdir(parents=True, exist_ok=True)
-        path = save_finding(found.found, folder)
-        _replayed.cache_clear()
-        result = replay_file(path) if model is not None else None
-        if model is not None and result is not None and result.valid:
-            hit = next(v for v in result.violations if v.claim == claim.id)
-            return CheckResult(
-                claim.id,
-                variant,
-                Verdict.REFUTED,
-                "random search, counterexample replayed",
-                hit.detail,
-                f"verify replay --algorithm {alg} {_rel(path)}",
-                _rel(path),
-                found.stats,
-            )
-        committed = _committed(claim, variant, folder) if model is None else None
-        if committed is not None:
-            return CheckResult(
-                committed.claim,
-                variant,
-                Verdict.REFUTED,
-                "random search, counterexample replayed",
-                committed.evidence,
-                committed.command,
-                committed.counterexample,
-                found.stats,
-            )
-        return CheckResult(
-            claim.id,
+    if found.found is not None:
+        return _confirm(
+            claim,
             variant,
-            Verdict.UNKNOWN,
-            "random search",
-            f"a violation was found but its saved file {_rel(path)} does not replay it",
+            found.found,
+            folder,
+            save,
+            "random search, counterexample replayed",
+            found.stats,
             cmd,
+            alg if model is not None else None,
         )
     s = found.stats
     unit = "rounds" if "rounds" in s else "events"
@@ -298,3 +411,58 @@ def _search(
 
 
 _EVENTUAL = {"lemma-1/gathers", "theorem-1", "theorem-2", "lemma-9", "lemma-6", "generic/gathers"}
+
+
+#: Claims decided by one round at a time: exhaustive search checks each explored round.
+STEP_LOCAL = {
+    "lemma-1/same-midpoint",
+    "lemma-3",
+    "lemma-4/as-stated",
+    "lemma-5/non-increasing",
+    "lemma-5/strict",
+    "hull",
+}
+
+
+def _breaks(claim: str) -> Callable[[Trace], bool] | None:
+    if claim not in STEP_LOCAL:
+        return None
+
+    def breaks(one_round: Trace) -> bool:
+        return bool(violations(one_round, run_steps(one_round), None, [claim]))
+
+    return breaks
+
+
+#: The methods of ``verify search`` and the claims each applies to.
+METHODS = ("random", "exhaustive", "smt")
+
+
+def applicable(claim: Claim, method: str) -> bool:
+    if method == "smt":
+        return claim.method.startswith("smt:")
+    if method == "exhaustive":
+        return claim.algorithm == "gather42" and claim.id in PROPERTIES
+    return claim.method == "search" and claim.algorithm not in (None, "*")
+
+
+def search_claim(
+    claim: Claim,
+    method: str,
+    budget: float,
+    seed: int,
+    folder: Path = COUNTEREXAMPLES,
+    max_depth: int = EXPLORE_DEPTH,
+    save: bool = True,
+) -> list[CheckResult]:
+    """A fresh search by one method (committed findings are not consulted)."""
+    out = []
+    for v in claim.variants or (None,):
+        cmd = f"verify search {claim.id} --method {method} --seed {seed}"
+        if method == "smt":
+            out.append(_check(claim, v, budget, seed, folder, save))
+        elif method == "exhaustive":
+            out.append(_explore(claim, v, budget, seed, folder, save, cmd + f" --max-depth {max_depth}", max_depth))
+        else:
+            out.append(_search(claim, claim.algorithm or "", v, budget, seed, folder, save, None, cmd))
+    return out

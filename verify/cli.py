@@ -11,7 +11,16 @@ from pathlib import Path
 from typing import Any, TextIO
 
 from algorithms.field import exact, format_number
-from verify.check import DEFAULT_BUDGET, CheckResult, Verdict, check_claim
+from verify.check import (
+    DEFAULT_BUDGET,
+    EXPLORE_DEPTH,
+    METHODS,
+    CheckResult,
+    Verdict,
+    applicable,
+    check_claim,
+    search_claim,
+)
 from verify.claims import CLAIMS, GENERIC_CLAIMS, Claim, resolve
 from verify.custom import load_user_algorithm
 from verify.errors import ModelError, ToolkitError, UsageError
@@ -197,6 +206,31 @@ def cmd_all(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
     return _verdict_code(results, args.strict)
 
 
+def cmd_search(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
+    claims = _claims(args.claims)
+    methods = METHODS if args.method == "all" else (args.method,)
+    folder = Path(args.dir) if args.dir else DEFAULT_COUNTEREXAMPLES
+    results: list[CheckResult] = []
+    for c in claims:
+        usable = [m for m in methods if applicable(c, m)]
+        if not usable:
+            print(
+                f"{c.id:<24} {'-':<11} {'-':<12} no {args.method} search applies to this claim ({c.method})",
+                file=stdout,
+            )
+            continue
+        for m in usable:
+            if sys.stderr.isatty() and not args.json:
+                print(f"searching {c.id} ({m}) ...", file=stderr)
+            for r in search_claim(c, m, args.time_budget, args.seed, folder, args.max_depth):
+                results.append(r)
+                print(json.dumps(r.to_json()) if args.json else _result_line(r), file=stdout)
+    counts = {v: sum(r.verdict is v for r in results) for v in Verdict}
+    if not args.json:
+        print("Searched: " + ", ".join(f"{v.value} {n}" for v, n in counts.items()), file=stdout)
+    return _verdict_code(results, args.strict)
+
+
 def cmd_report(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
     try:
         results = load_results(REPO_ROOT)
@@ -280,6 +314,30 @@ def build_parser() -> argparse.ArgumentParser:
     )
     checking(p)
     p.set_defaults(func=cmd_all)
+    p = command(
+        "search",
+        help="search for counterexamples to claims with a chosen method",
+        description="A fresh search (committed findings are not consulted): random executions, "
+        "exhaustive exploration modulo similarity (Algorithm 1), or the z3 case split. Findings are "
+        "replayed, then saved under counterexamples/ (a finding already saved is not saved again).",
+    )
+    p.add_argument("claims", nargs="+", metavar="CLAIM")
+    p.add_argument("--method", default="all", choices=["random", "exhaustive", "smt", "all"])
+    p.add_argument(
+        "--time-budget", type=float, default=60.0, metavar="S", help="seconds per claim and method (default 60)"
+    )
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument(
+        "--max-depth",
+        type=int,
+        default=EXPLORE_DEPTH,
+        metavar="D",
+        help=f"rounds explored by the exhaustive search (default {EXPLORE_DEPTH})",
+    )
+    p.add_argument("--json", action="store_true")
+    p.add_argument("--strict", action="store_true", help="exit 1 when a claim is refuted")
+    p.add_argument("--dir", help="folder for findings (default: the repository's counterexamples/)")
+    p.set_defaults(func=cmd_search)
     p = command(
         "report",
         help="rewrite paper_checks.md from the stored results (paper_checks.json), without checking",

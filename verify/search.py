@@ -24,7 +24,7 @@ from verify.model import Model
 from verify.properties import violations
 from verify.trace import Trace
 
-__all__ = ["SearchOutcome", "random_search"]
+__all__ = ["SearchOutcome", "random_search", "shapes_for"]
 
 DELTA = exact(Fraction(1, 10))
 ROUNDS = 10
@@ -39,7 +39,7 @@ class SearchOutcome:
     stats: dict[str, object] = field(default_factory=dict)
 
 
-def _shapes_for(claim: str) -> tuple[str, ...] | None:
+def shapes_for(claim: str) -> tuple[str, ...] | None:
     if claim.startswith("lemma-1"):
         return ("collinear",)
     if claim in ("lemma-3", "lemma-4/as-stated"):
@@ -50,7 +50,7 @@ def _shapes_for(claim: str) -> tuple[str, ...] | None:
 def _initial(claim: str, alg: str, rng: random.Random) -> tuple[Model, tuple[Point, ...]]:
     if alg == "gather42":
         model = Model("fsync", 4, (2, 2), rng.random() < 0.3, DELTA)
-        shapes = _shapes_for(claim)
+        shapes = shapes_for(claim)
         config = configuration(rng, 4, shapes) if shapes else configuration(rng, 4)
         if claim == "lemma-6":  # shrink into a delta-ball around the first robot
             d2 = diameter2(config)

@@ -1,0 +1,87 @@
+"""Exhaustive search modulo similarity: canonical forms, lasso detection, verify search."""
+
+from __future__ import annotations
+
+import io
+import json
+import time
+
+from hypothesis import given
+from hypothesis import strategies as st
+
+from algorithms.field import SQRT3, exact
+from algorithms.geometry import Point, Similarity, point
+from verify.cli import main
+from verify.explore import canonical_key, explore
+from verify.model import Model
+from verify.replay import replay_trace
+from tests.strategies import configurations, points, similarities
+
+RIGID = Model("fsync", 4, (2, 2), True, None)
+FIG10 = (point(2, 0), Point(exact(-1), SQRT3), Point(exact(-1), -SQRT3), point(0, 0))
+
+
+@given(configurations(), similarities(), st.permutations(range(4)))
+def test_canonical_key_is_invariant_under_similarity_and_relabelling(config, s, perm):
+    moved = tuple(s.apply(config[i]) for i in perm)
+    assert canonical_key(moved) == canonical_key(config)
+
+
+@given(
+    configurations(),
+    st.fractions(min_value=1, max_value=9, max_denominator=5),
+    st.booleans(),
+    points(),
+    st.permutations(range(4)),
+)
+def test_y_axis_key_is_invariant_under_y_preserving_maps(config, scale, mirror, t, perm):
+    s = Similarity(exact(-scale if mirror else scale), exact(0), mirror, t.x, t.y)
+    moved = tuple(s.apply(config[i]) for i in perm)
+    assert canonical_key(moved, "y-axis") == canonical_key(config, "y-axis")
+
+
+def test_canonical_key_separates_shapes():
+    square = (point(0, 0), point(1, 0), point(1, 1), point(0, 1))
+    kite = (point(0, 0), point(2, 0), point(1, 1), point(1, -3))
+    assert canonical_key(square) != canonical_key(kite)
+    # a rotation is not y-preserving: the keys under y-axis agreement differ
+    turned = tuple(Similarity.rotation(1).apply(p) for p in kite)
+    assert canonical_key(turned) == canonical_key(kite)
+    assert canonical_key(turned, "y-axis") != canonical_key(kite, "y-axis")
+    # multiplicities count
+    assert canonical_key((point(0, 0), point(0, 0), point(1, 0), point(2, 0))) != canonical_key(
+        (point(0, 0), point(1, 0), point(1, 0), point(2, 0))
+    )
+
+
+def test_exhaustive_search_finds_the_figure_10_lasso():
+    out = explore("gather42", None, RIGID, FIG10, 3, time.monotonic() + 30, "theorem-1")
+    assert out.found is not None and out.found.loop is not None
+    r = replay_trace(out.found)
+    assert r.valid and r.loop.valid and r.loop.never_gathers
+    assert any(v.claim == "theorem-1" for v in r.violations)
+
+
+def test_exhaustive_search_reports_what_it_explored():
+    # from a square every view gives an isosceles right triangle: all robots go to the centre
+    square = (point(0, 0), point(4, 0), point(4, 4), point(0, 4))
+    out = explore("gather42", None, RIGID, square, 2, time.monotonic() + 30)
+    assert out.found is None and out.complete and out.states == 81 and out.distinct == 1
+    quad = (point(0, 0), point(7, 1), point(3, 5), point(2, 2))
+    out = explore("gather42", None, RIGID, quad, 2, time.monotonic() + 30)
+    assert out.found is None and out.complete and out.states > 81 and out.distinct > 2 and out.depth == 1
+
+
+def test_search_command(tmp_path):
+    out, err = io.StringIO(), io.StringIO()
+    code = main(
+        ["search", "lemma-3", "--method", "exhaustive", "--time-budget", "5", "--dir", str(tmp_path), "--json"],
+        out,
+        err,
+    )
+    assert code == 0
+    [obj] = [json.loads(line) for line in out.getvalue().splitlines()]
+    assert obj["verdict"] == "refuted" and obj["counterexample"]
+    out = io.StringIO()
+    assert main(["search", "lemma-2", "--method", "random"], out, io.StringIO()) == 0
+    assert "no random search applies" in out.getvalue()

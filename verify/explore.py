@@ -1,0 +1,183 @@
+"""Exhaustive search of round-based executions, modulo the model's frame group.
+
+From an initial configuration, every legal adversary choice of a round (each robot's
+view, and under SSYNC the set of active robots; moves are rigid, which a non-rigid
+adversary may always choose) is explored depth first up to a depth bound. Configurations
+are identified by an exact canonical form modulo the frame group (agreement ``none``:
+rotations, reflections, scalings and translations; ``y-axis``: those keeping the y
+direction) and robot relabelling. Robots are oblivious and anonymous, so when a round
+leads back to a configuration on the current path, the steps since then repeat for ever:
+the search emits the execution as a trace with a ``loop``, and replay validates it.
+"""
+
+from __future__ import annotations
+
+import itertools
+import time
+from collections.abc import Callable, Iterator, Sequence
+from dataclasses import dataclass
+
+from algorithms.field import QSqrt3
+from algorithms.geometry import Point, dist2
+from algorithms.registry import get_algorithm
+from verify.loops import find_similarity
+from verify.model import Model
+from verify.semantics import Configuration, Move, Step, apply_step, is_gathered
+from verify.trace import Loop, Trace
+from verify.views import legal_views
+
+__all__ = ["ExploreOutcome", "canonical_key", "explore"]
+
+Key = tuple[tuple[QSqrt3, QSqrt3, int], ...]
+
+
+def _normalised(config: Sequence[Point], p: Point, q: Point, mirror: bool) -> Key:
+    """The points under the similarity sending p to (0, 0) and q to (1, 0), with counts."""
+    ux, uy = q.x - p.x, q.y - p.y
+    n = ux * ux + uy * uy
+    counts: dict[tuple[QSqrt3, QSqrt3], int] = {}
+    for r in config:
+        vx, vy = r.x - p.x, r.y - p.y
+        # (v / u) as complex numbers: v * conj(u) / |u|^2
+        x = (vx * ux + vy * uy) / n
+        y = (vy * ux - vx * uy) / n
+        if mirror:
+            y = -y
+        counts[(x, y)] = counts.get((x, y), 0) + 1
+    return tuple(sorted((x, y, c) for (x, y), c in counts.items()))
+
+
+def _normalised_y(config: Sequence[Point], mirror: bool) -> Key:
+    """Translate the lowest-leftmost point to the origin and scale the bounding box."""
+    pts = [Point(-p.x, p.y) for p in config] if mirror else list(config)
+    o = min(pts, key=lambda p: (p.y, p.x))
+    height = max(p.y for p in pts) - min(p.y for p in pts)
+    width = max(p.x for p in pts) - min(p.x for p in pts)
+    scale = height if height else width
+    counts: dict[tuple[QSqrt3, QSqrt3], int] = {}
+    for r in pts:
+        key = ((r.x - o.x) / scale, (r.y - o.y) / scale) if scale else (r.x - o.x, r.y - o.y)
+        counts[key] = counts.get(key, 0) + 1
+    return tuple(sorted((x, y, c) for (x, y), c in counts.items()))
+
+
+def canonical_key(config: Sequence[Point], agreement: str = "none") -> Key:
+    """An exact canonical form of a configuration modulo the frame group and relabelling.
+
+    For agreement ``none`` the candidates normalise every pair of points at the largest
+    distance to (0, 0), (1, 0), in both handednesses; the least candidate is the form, so
+    two configurations get the same key exactly when a similarity maps one onto the other
+    with multiplicities.
+    """
+    distinct = sorted(set(config))
+    if len(distinct) == 1:
+        return ((distinct[0].x * 0, distinct[0].y * 0, len(config)),)
+    if agreement == "y-axis":
+        return min(_normalised_y(config, m) for m in (False, True))
+    best = max(dist2(a, b) for a, b in itertools.combinations(distinct, 2))
+    pairs = [(a, b) for a, b in itertools.permutations(distinct, 2) if dist2(a, b) == best]
+    return min(_normalised(config, a, b, m) for a, b in pairs for m in (False, True))
+
+
+@dataclass(frozen=True, slots=True)
+class ExploreOutcome:
+    """A lasso that never gathers, or an execution breaking the claim, or None; and what
+    was explored."""
+
+    found: Trace | None
+    states: int  # rounds applied
+    distinct: int  # canonical configurations seen
+    depth: int  # deepest level reached
+    complete: bool  # the whole space up to the depth bound was explored
+
+
+def _steps(config: Configuration, model: Model) -> Iterator[Step]:
+    n = len(config)
+    views = [list(legal_views(config, i, model)) for i in range(n)]
+    if model.scheduler == "fsync":
+        actives: list[tuple[int, ...]] = [tuple(range(n))]
+    else:
+        actives = [s for k in range(1, n + 1) for s in itertools.combinations(range(n), k)]
+    for active in actives:
+        for choice in itertools.product(*(views[i] for i in active)):
+            yield Step(tuple(Move(i, v) for i, v in zip(active, choice, strict=True)))
+
+
+def _robot_map(base: Configuration, final: Configuration, model: Model) -> tuple[int, ...] | None:
+    for perm in itertools.permutations(range(len(base))):
+        if find_similarity(base, final, perm, model) is not None:
+            return perm
+    return None
+
+
+def explore(
+    algorithm: str,
+    variant: str | None,
+    model: Model,
+    initial: Configuration,
+    depth: int,
+    deadline: float,
+    claim: str | None = None,
+    breaks: Callable[[Trace], bool] | None = None,
+) -> ExploreOutcome:
+    """Depth-first search for a reachable cycle of configurations that avoids gathering.
+
+    ``breaks``, if given, is asked about every explored round (as a one-round trace from
+    the configuration it starts in) instead: the first round it accepts ends the search,
+    and the execution from ``initial`` through that round is returned.
+    """
+    alg = get_algorithm(algorithm)
+    done: set[Key] = set()  # configurations whose subtree was fully explored
+    path_keys: list[Key] = [canonical_key(initial, model.agreement)]
+    path_configs: list[Configuration] = [initial]
+    path_steps: list[Step] = []
+    stats = {"states": 0, "depth": 0, "complete": True}
+    seen: set[Key] = {path_keys[0]}
+
+    def dfs() -> Trace | None:
+        config = path_configs[-1]
+        if len(path_steps) >= depth:
+            stats["complete"] = False
+            return None
+        for step in _steps(config, model):
+            if time.monotonic() > deadline:
+                stats["complete"] = False
+                return None
+            nxt = apply_step(config, step, alg, variant, model).config
+            stats["states"] += 1
+            if breaks is not None and breaks(Trace(algorithm, variant, model, config, (step,))):
+                return Trace(algorithm, variant, model, initial, tuple(path_steps) + (step,), claim=claim)
+            if is_gathered(nxt):
+                continue
+            key = canonical_key(nxt, model.agreement)
+            seen.add(key)
+            if key in path_keys and breaks is None:  # looking for lassos
+                to = path_keys.index(key)
+                rmap = _robot_map(path_configs[to], nxt, model)
+                if rmap is not None:
+                    return Trace(
+                        algorithm,
+                        variant,
+                        model,
+                        initial,
+                        tuple(path_steps) + (step,),
+                        loop=Loop(to, rmap),
+                        claim=claim,
+                    )
+            if key in done or key in path_keys:
+                continue
+            path_keys.append(key)
+            path_configs.append(nxt)
+            path_steps.append(step)
+            stats["depth"] = max(stats["depth"], len(path_steps))
+            found = dfs()
+            path_keys.pop()
+            path_configs.pop()
+            path_steps.pop()
+            if found is not None:
+                return found
+            done.add(key)
+        return None
+
+    found = dfs()
+    return ExploreOutcome(found, int(stats["states"]), len(seen), int(stats["depth"]), bool(stats["complete"]))
