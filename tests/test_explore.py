@@ -11,11 +11,11 @@ from hypothesis import strategies as st
 
 from algorithms.field import SQRT3, exact
 from algorithms.geometry import Point, Similarity, point
+from tests.strategies import configurations, points, similarities
 from verify.cli import main
 from verify.explore import canonical_key, explore
 from verify.model import Model
 from verify.replay import replay_trace
-from tests.strategies import configurations, points, similarities
 
 RIGID = Model("fsync", 4, (2, 2), True, None)
 FIG10 = (point(2, 0), Point(exact(-1), SQRT3), Point(exact(-1), -SQRT3), point(0, 0))
