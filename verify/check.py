@@ -26,6 +26,7 @@ from verify.exhaustive import collinear_same_destination
 from verify.explore import explore
 from verify.findings import save_finding
 from verify.generators import SHAPES, configuration
+from verify.hypothesis_search import hypothesis_search
 from verify.model import Model
 from verify.properties import PROPERTIES, violations
 from verify.replay import ReplayResult, replay_file, replay_trace
@@ -435,7 +436,7 @@ def _breaks(claim: str) -> Callable[[Trace], bool] | None:
 
 
 #: The methods of ``verify search`` and the claims each applies to.
-METHODS = ("random", "exhaustive", "smt")
+METHODS = ("random", "hypothesis", "exhaustive", "smt")
 
 
 def applicable(claim: Claim, method: str) -> bool:
@@ -443,7 +444,38 @@ def applicable(claim: Claim, method: str) -> bool:
         return claim.method.startswith("smt:")
     if method == "exhaustive":
         return claim.algorithm == "gather42" and claim.id in PROPERTIES
-    return claim.method == "search" and claim.algorithm not in (None, "*")
+    return claim.method == "search" and claim.algorithm not in (None, "*")  # random, hypothesis
+
+
+def _hypothesis(
+    claim: Claim, variant: str | None, budget: float, seed: int, folder: Path, save: bool, cmd: str
+) -> CheckResult:
+    out = hypothesis_search(claim.id, claim.algorithm or "", variant, budget, seed)
+    if out.found is not None:
+        trace = dataclasses.replace(
+            out.found,
+            claim=claim.id,
+            meta={
+                "title": f"Hypothesis found (and shrank) an execution that breaks {claim.id}",
+                "found_by": f"verify.hypothesis_search, seed {seed}",
+            },
+        )
+        ever = replay_trace(trace).gathered_at is not None
+        trace = dataclasses.replace(trace, expect={"gathered": ever})
+        return _confirm(claim, variant, trace, folder, save, "Hypothesis search, shrunk, replayed", out.stats, cmd)
+    s = out.stats
+    return CheckResult(
+        claim.id,
+        variant,
+        Verdict.NOT_REFUTED,
+        "Hypothesis search (bounded)",
+        f"no violation in {s['examples']} generated executions (seed {seed}"
+        + ("; the time budget ran out first" if s["budget_exhausted"] else "")
+        + ")",
+        cmd,
+        None,
+        {k: v for k, v in s.items() if k != "seconds"},
+    )
 
 
 def search_claim(
@@ -461,6 +493,8 @@ def search_claim(
         cmd = f"verify search {claim.id} --method {method} --seed {seed}"
         if method == "smt":
             out.append(_check(claim, v, budget, seed, folder, save))
+        elif method == "hypothesis":
+            out.append(_hypothesis(claim, v, budget, seed, folder, save, cmd))
         elif method == "exhaustive":
             out.append(_explore(claim, v, budget, seed, folder, save, cmd + f" --max-depth {max_depth}", max_depth))
         else:

@@ -318,11 +318,12 @@ def build_parser() -> argparse.ArgumentParser:
         "search",
         help="search for counterexamples to claims with a chosen method",
         description="A fresh search (committed findings are not consulted): random executions, "
-        "exhaustive exploration modulo similarity (Algorithm 1), or the z3 case split. Findings are "
+        "Hypothesis (choices drawn from data, failures shrunk), exhaustive exploration modulo "
+        "similarity (Algorithm 1), or the z3 case split. Findings are "
         "replayed, then saved under counterexamples/ (a finding already saved is not saved again).",
     )
     p.add_argument("claims", nargs="+", metavar="CLAIM")
-    p.add_argument("--method", default="all", choices=["random", "exhaustive", "smt", "all"])
+    p.add_argument("--method", default="all", choices=[*METHODS, "all"])
     p.add_argument(
         "--time-budget", type=float, default=60.0, metavar="S", help="seconds per claim and method (default 60)"
     )

@@ -1,0 +1,100 @@
+"""Hard examples are really found: bugs planted in copies of the algorithms and of the
+view rule are caught by every applicable search method within a stated budget."""
+
+from __future__ import annotations
+
+import dataclasses
+
+import pytest
+
+from algorithms import gather42, golines
+from algorithms.field import SQRT3
+from algorithms.geometry import Point, centroid, is_collinear, is_equilateral
+from algorithms.registry import ALGORITHMS
+from verify import views
+from verify.check import Verdict, search_claim
+from verify.claims import resolve
+from verify.errors import IllegalChoice
+
+BUDGET = 20.0  # seconds per method; each bug below is found far sooner
+
+
+def internal_robot_stays(own, others, variant=None):
+    """Planted: a collinear robot strictly between the two others waits."""
+    if len(others) == 2 and is_collinear(own, *others):
+        (a, b) = others
+        if (a.x - own.x) * (b.x - own.x) + (a.y - own.y) * (b.y - own.y) < 0:
+            return (own,)
+    return gather42.destinations(own, others, variant)
+
+
+def equilateral_overshoot(own, others, variant=None):
+    """Planted: on an equilateral triangle, jump to the reflection of itself in the centroid."""
+    if len(others) == 2 and is_equilateral(own, *others):
+        g = centroid(own, *others)
+        return (Point(2 * g.x - own.x, 2 * g.y - own.y),)
+    return gather42.destinations(own, others, variant)
+
+
+def go_lines_at_45_degrees(own, others, variant=None):
+    """Planted: Go-lines at 45 degrees (every sqrt3 slope replaced by 1)."""
+    out = []
+    for d in golines.destinations(own, others, variant):
+        dx, dy = d.x - own.x, d.y - own.y
+        if dx and dy == SQRT3 * (dx if dx > 0 else -dx):  # moved along a 60-degree Go-line
+            out.append(Point(own.x + dx * SQRT3 / 3 * SQRT3, own.y + (dx if dx > 0 else -dx)))
+        else:
+            out.append(d)
+    return tuple(out)
+
+
+def _plant(monkeypatch, algorithm, robogram):
+    monkeypatch.setitem(ALGORITHMS, algorithm, dataclasses.replace(ALGORITHMS[algorithm], robogram=robogram))
+
+
+CASES = [
+    ("gather42", internal_robot_stays, "lemma-1/same-midpoint", ("random", "hypothesis", "exhaustive")),
+    ("gather42", equilateral_overshoot, "hull", ("random", "hypothesis", "exhaustive")),
+    ("golines", go_lines_at_45_degrees, "lemma-7/bounded", ("random", "hypothesis")),
+]
+
+
+@pytest.mark.parametrize(
+    "algorithm, robogram, claim, method",
+    [(a, r, c, m) for a, r, c, methods in CASES for m in methods],
+    ids=lambda x: getattr(x, "__name__", str(x)),
+)
+def test_a_planted_bug_is_found(monkeypatch, tmp_path, algorithm, robogram, claim, method):
+    _plant(monkeypatch, algorithm, robogram)
+    [target] = resolve(claim)
+    results = search_claim(target, method, BUDGET, seed=0, folder=tmp_path, save=False)
+    assert results and results[0].verdict is Verdict.REFUTED, results[0].evidence
+
+
+@pytest.mark.parametrize("claim, method", [("hull", "random"), ("lemma-5/strict", "exhaustive")])
+def test_the_correct_algorithm_is_not_refuted_where_the_planted_one_is(tmp_path, claim, method):
+    [target] = resolve(claim)
+    [r] = search_claim(target, method, 3.0, seed=0, folder=tmp_path, save=False)
+    assert r.verdict is Verdict.NOT_REFUTED
+
+
+def test_a_view_rule_off_by_one_is_caught_by_the_independent_check(monkeypatch, tmp_path):
+    real = views.legal_view_sizes
+
+    def one_more(m, model):
+        return {s + 1 for s in real(m, model)}
+
+    # the adversary's enumeration is wrong; the model's own check of every view is not
+    monkeypatch.setattr("verify.explore.legal_views", lambda config, i, model: _wrong_views(config, i, model, one_more))
+    [target] = resolve("theorem-1")
+    with pytest.raises(IllegalChoice, match="must be shown"):
+        search_claim(target, "exhaustive", 5.0, seed=0, folder=tmp_path, save=False)
+
+
+def _wrong_views(config, i, model, sizes):
+    from itertools import combinations
+
+    where = views.positions_seen_by(config, i)
+    reps = sorted(min(r) for r in where.values())
+    for size in sorted(sizes(len(reps), model)):
+        yield from combinations(reps, min(size, len(reps) + 1))
