@@ -84,3 +84,45 @@ def test_bad_models(kwargs, message):
     args.update(kwargs)
     with pytest.raises(ModelError, match=message):
         Model(**args)
+
+
+def test_each_view_rule_reading_gives_a_different_set_of_views():
+    """Robots 0 and 1 share a point; robots 2 and 3 stand at distances 1 and 2 from it."""
+    config = (point(0, 0), point(0, 0), point(1, 0), point(0, 2))
+
+    def views(rule, k=(2, 2)):
+        model = Model("fsync", 4, k, False, exact(1) / 10, "none", rule)
+        return sorted(legal_views(config, 0, model))
+
+    # Section 2: the twin on the observer's point is not another position: m = 2
+    assert views("others") == [(2, 3)]
+    # the twin's point is one of the positions of the other robots: K = 2 of m = 3
+    assert views("own-point") == [(1, 2), (1, 3), (2, 3)]
+    # "at most K": one or two of the two other positions
+    assert views("at-most") == [(2,), (2, 3), (3,)]
+    # K counts the observer: one other position
+    assert views("k-counts-self") == [(2,), (3,)]
+    # distance-based with K = 1: only the nearest other position
+    assert views("distance", (1, 1)) == [(2,)]
+    assert views("others", (1, 1)) == [(2,), (3,)]
+
+
+def test_own_point_views_add_nothing_to_the_observation():
+    from algorithms.registry import get_algorithm
+    from verify.semantics import Move, compute
+
+    model = Model("fsync", 4, (2, 2), False, exact(1) / 10, "none", "own-point")
+    config = (point(0, 0), point(0, 0), point(4, 0), point(0, 2))
+    # shown its twin and (4, 0): it perceives one other point and goes halfway there
+    dest = compute(config, Move(0, (1, 2)), get_algorithm("gather42"), None, model)
+    assert dest == point(2, 0)
+    with pytest.raises(IllegalChoice, match="own point"):
+        check_view(config, 0, (1, 2), M42)
+
+
+def test_distance_rule_ties_are_the_adversarys():
+    config = (point(0, 0), point(1, 0), point(0, 1), point(3, 3))
+    model = Model("fsync", 4, (1, 1), False, exact(1) / 10, "none", "distance")
+    assert sorted(legal_views(config, 0, model)) == [(1,), (2,)]
+    with pytest.raises(IllegalChoice, match="nearest"):
+        check_view(config, 0, (3,), model)

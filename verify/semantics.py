@@ -90,7 +90,9 @@ def observe(
         raise IllegalChoice(f"the frame of robot {robot} breaks the {model.agreement!r} agreement")
     own = config[robot]
     local = local_frame(frame, own)
-    return local, local.apply(own), tuple(local.apply(config[j]) for j in view)
+    # A robot on the observer's own point (shown under the "own-point" reading) adds
+    # nothing to what it perceives: multiplicities are invisible.
+    return local, local.apply(own), tuple(local.apply(config[j]) for j in view if config[j] != own)
 
 
 def compute(

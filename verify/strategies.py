@@ -28,7 +28,7 @@ from verify.asynchrony import End, Look, MoveTo, apply_event, initial_state, may
 from verify.model import Model
 from verify.semantics import ONE, Move, Step, apply_step, compute, observe
 from verify.trace import Trace
-from verify.views import legal_view_sizes, legal_views, positions_seen_by
+from verify.views import legal_views
 
 __all__ = [
     "async_executions",
@@ -196,12 +196,7 @@ def async_executions(
         i = draw(st.integers(0, model.n - 1))
         cycle = state.cycles[i]
         if cycle is None:
-            where = positions_seen_by(state.positions, i)
-            view: tuple[int, ...] = ()
-            if where:
-                size = draw(st.sampled_from(sorted(legal_view_sizes(len(where), model))))
-                chosen = draw(st.lists(st.sampled_from(sorted(where)), min_size=size, max_size=size, unique=True))
-                view = tuple(sorted(min(where[p]) for p in chosen))
+            view = draw(st.sampled_from(list(legal_views(state.positions, i, model))))
             _, own, others = observe(state.positions, i, view, None, model)
             options = alg.destinations(own, others, variant)
             event: Look | MoveTo | End = Look(
