@@ -50,7 +50,7 @@ def test_every_trace_property_belongs_to_a_claim():
 
 def test_resolve_aliases_and_families():
     assert [c.id for c in resolve("lemma-5")] == ["lemma-5/non-increasing", "lemma-5/strict"]
-    assert [c.id for c in resolve("lemma-2.1")] == ["lemma-7/progress", "lemma-7/bounded"]
+    assert [c.id for c in resolve("lemma-2.1")] == ["lemma-7/progress", "lemma-7/bounded", "lemma-7/go-lines"]
     assert [c.id for c in resolve("lemma-2")] == ["lemma-2"]
     assert [c.id for c in resolve("lemma-5/strict")] == ["lemma-5/strict"]
     with pytest.raises(KeyError):
@@ -59,7 +59,8 @@ def test_resolve_aliases_and_families():
 
 def test_paper_checks_md_agrees_one_to_one_with_the_registry():
     text = (ROOT / "paper_checks.md").read_text()
-    rows = re.findall(r"^\| `([^`]+)` \| ([^|]+) \|", text, flags=re.M)
+    main_table = text[: text.index("## Verdicts under each reading")]
+    rows = re.findall(r"^\| `([^`]+)` \| ([^|]+) \|", main_table, flags=re.M)
     expected = [(c.id, v) for c in CLAIMS for v in (c.variants or ("-",))]
     assert [(cid, v.strip()) for cid, v in rows] == expected
     for c in CLAIMS:

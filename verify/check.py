@@ -28,7 +28,7 @@ from verify.findings import save_finding
 from verify.generators import SHAPES, configuration
 from verify.hypothesis_search import hypothesis_search
 from verify.model import Model
-from verify.properties import PROPERTIES, violations
+from verify.properties import PROPERTIES, model_variant, violations
 from verify.replay import ReplayResult, replay_file, replay_trace
 from verify.search import random_search, shapes_for
 from verify.smt import lemma2, lemma4_scalene
@@ -60,11 +60,14 @@ class CheckResult:
     command: str
     counterexample: str | None = None
     stats: dict[str, Any] = field(default_factory=dict)
+    #: The reading of the model the verdict is under (docs/model.md); "stated" = the paper's.
+    model: str = "stated"
 
     def to_json(self) -> dict[str, Any]:
         return {
             "claim": self.claim,
             "variant": self.variant,
+            "model": self.model,
             "verdict": self.verdict.value,
             "method": self.method,
             "evidence": self.evidence,
@@ -84,12 +87,14 @@ class CheckResult:
             d["command"],
             d.get("counterexample"),
             d.get("stats", {}),
+            d.get("model", "stated"),
         )
 
 
 @functools.lru_cache(maxsize=4)
-def _replayed(folder: str) -> tuple[tuple[str, ReplayResult, str | None, str, str | None], ...]:
-    """Every committed counterexample, replayed once: (path, result, variant, algorithm, claim)."""
+def _replayed(folder: str) -> tuple[tuple[str, ReplayResult, str | None, str, str | None, str | None], ...]:
+    """Every committed counterexample, replayed once:
+    (path, result, variant, algorithm, claim, model variant)."""
     from verify.trace import read_trace
 
     out = []
@@ -97,7 +102,16 @@ def _replayed(folder: str) -> tuple[tuple[str, ReplayResult, str | None, str, st
         result = replay_file(path)
         if result.valid:
             trace = read_trace(path)
-            out.append((str(path), result, trace.variant, trace.algorithm, trace.claim))
+            out.append(
+                (
+                    str(path),
+                    result,
+                    trace.variant,
+                    trace.algorithm,
+                    trace.claim,
+                    model_variant(trace.algorithm, trace.model),
+                )
+            )
     return tuple(out)
 
 
@@ -109,12 +123,12 @@ def _rel(path: str | Path) -> str:
         return str(p)
 
 
-def _committed(claim: Claim, variant: str | None, folder: Path) -> CheckResult | None:
+def _committed(claim: Claim, variant: str | None, folder: Path, model: str = "stated") -> CheckResult | None:
     default = variant in (None, "pseudocode")
     # files made for this claim first, then any other file that happens to break it
     files = sorted(_replayed(str(folder)), key=lambda f: f[4] != claim.id)
-    for path, result, trace_variant, alg, _ in files:
-        if alg != claim.algorithm or (trace_variant in (None, "pseudocode")) != default:
+    for path, result, trace_variant, alg, _, mv in files:
+        if alg != claim.algorithm or (trace_variant in (None, "pseudocode")) != default or mv != model:
             continue
         if not default and trace_variant != variant:
             continue
@@ -252,11 +266,13 @@ def _explore(
     save: bool,
     cmd: str,
     depth: int = EXPLORE_DEPTH,
+    reading: tuple[str, str] = ("fsync", "others"),
 ) -> CheckResult:
     """Every view assignment, rigid moves, depth-first up to EXPLORE_DEPTH rounds from
-    EXPLORE_STARTS generated configurations, looking for a lasso that never gathers."""
+    EXPLORE_STARTS generated configurations, looking for a lasso that never gathers.
+    ``reading``: the (scheduler, view rule) of the model played by."""
     rng = random.Random(f"{claim.id}/{seed}")
-    model = Model("fsync", 4, (2, 2), True, None)
+    model = Model(reading[0], 4, (2, 2), True, None, "none", reading[1])
     shapes = shapes_for(claim.id) or SHAPES
     t_end = time.monotonic() + budget
     states = distinct = starts = 0
@@ -376,8 +392,9 @@ def _search(
     save: bool,
     model: Model | None,
     cmd: str,
+    reading: tuple[str, str] | None = None,
 ) -> CheckResult:
-    found = random_search(claim.id, alg, variant, budget, seed, model=model)
+    found = random_search(claim.id, alg, variant, budget, seed, model=model, reading=reading)
     if found.found is not None:
         return _confirm(
             claim,
@@ -500,3 +517,22 @@ def search_claim(
         else:
             out.append(_search(claim, claim.algorithm or "", v, budget, seed, folder, save, None, cmd))
     return out
+
+
+def _explore_with(
+    claim: Claim,
+    variant: str | None,
+    budget: float,
+    seed: int,
+    folder: Path,
+    cmd: str,
+    depth: int,
+    reading: tuple[str, str],
+) -> CheckResult:
+    return _explore(claim, variant, budget, seed, folder, True, cmd, depth, reading)
+
+
+def _search_with(
+    claim: Claim, variant: str | None, budget: float, seed: int, folder: Path, cmd: str, reading: tuple[str, str]
+) -> CheckResult:
+    return _search(claim, claim.algorithm or "", variant, budget, seed, folder, True, None, cmd, reading)

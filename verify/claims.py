@@ -181,6 +181,18 @@ CLAIMS: tuple[Claim, ...] = (
         "search",
     ),
     Claim(
+        "lemma-7/go-lines",
+        "Section 5.3, proof of Lemma 7 (2.1)",
+        "Every active robot located below L1() always moves either along its vertical axis or along the "
+        "computed Go-Lines.",
+        "every completed cycle of a robot that saw a position above its own line moves it vertically up or "
+        "along a 60- or 120-degree line (or not at all)",
+        "golines",
+        _A2,
+        ALG2_MODEL,
+        "search",
+    ),
+    Claim(
         "lemma-8",
         "Section 5.3, Lemma 8 (2.2)",
         "Horizontal width HW() of robot positions decreases monotonically, HW(t+1) <= HW(t).",

@@ -27,6 +27,7 @@ from verify.errors import ModelError, ToolkitError, UsageError
 from verify.model import Model
 from verify.replay import ReplayResult, replay_file
 from verify.report import load_results, write_report
+from verify.variants import check_under, readings
 
 __all__ = ["main"]
 
@@ -122,7 +123,8 @@ def _claims(names: Sequence[str]) -> list[Claim]:
 
 def _result_line(r: CheckResult) -> str:
     variant = r.variant or "-"
-    return f"{r.claim:<24} {variant:<11} {r.verdict.value:<12} {r.method}: {r.evidence}"
+    model = "" if r.model == "stated" else f"[{r.model}] "
+    return f"{r.claim:<24} {variant:<11} {r.verdict.value:<12} {model}{r.method}: {r.evidence}"
 
 
 def _user_model(args: argparse.Namespace) -> Model:
@@ -145,8 +147,17 @@ def _run_checks(claims: Sequence[Claim], args: argparse.Namespace, stdout: TextI
     else:
         model = None
         folder = Path(args.dir) if args.dir else DEFAULT_COUNTEREXAMPLES
+    every_reading = getattr(args, "every_reading", False)
+    wanted = getattr(args, "model", None)
     for c in claims:
-        for r in check_claim(c, args.budget, args.seed, folder, algorithm=algorithm, model=model):
+        found = check_claim(c, args.budget, args.seed, folder, algorithm=algorithm, model=model)
+        if wanted or every_reading:
+            names = [n for n in readings(c) if n != "stated"] if every_reading else [wanted]
+            if wanted and wanted not in readings(c):
+                raise UsageError(f"{c.id}: no reading {wanted!r}; readings: {', '.join(readings(c))}")
+            extra = [check_under(c, r.variant, n, args.budget, args.seed, folder) for r in found for n in names]
+            found = (found if every_reading else []) + extra
+        for r in found:
             results.append(r)
             if args.json:
                 print(json.dumps(r.to_json()), file=stdout)
@@ -195,6 +206,7 @@ def cmd_all(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
         raise UsageError(f"no such folder: {folder}")
     replays = _replay_summary(folder, stdout)
     print(f"Checking {len(CLAIMS)} claims (budget {args.budget:g} s per search, seed {args.seed})", file=stdout)
+    args.every_reading = True
     results = _run_checks(CLAIMS, args, stdout)
     if not args.dir:
         write_report(results, REPO_ROOT)
@@ -295,6 +307,12 @@ def build_parser() -> argparse.ArgumentParser:
     )
     p.add_argument("claims", nargs="+", metavar="CLAIM")
     checking(p)
+    p.add_argument(
+        "--model",
+        metavar="READING",
+        help="check under this reading of the model instead of the paper's (docs/model.md): "
+        "own-point, at-most, distance, ssync (Algorithm 1); k-counts-self, at-most (Algorithm 2)",
+    )
     user = p.add_argument_group(
         "your own robogram",
         "check the generic claims (generic/gathers, generic/span, generic/hull) for a "

@@ -56,9 +56,14 @@ def collinear_same_destination(model: Model, variant: str | None = None) -> Exha
             Point(exact(GENERIC[i]), exact(0)) for i, count in enumerate(pattern) for _ in range(count)
         )
         options = [list(legal_views(config, i, model)) for i in range(model.n)]
-        for views in itertools.product(*options):
+        actives = (
+            [tuple(range(model.n))]
+            if model.scheduler == "fsync"
+            else [a for k in range(1, model.n + 1) for a in itertools.combinations(range(model.n), k)]
+        )
+        for active, views in ((a, v) for a in actives for v in itertools.product(*(options[i] for i in a))):
             cases += 1
-            step = Step(tuple(Move(i, v) for i, v in enumerate(views)))
+            step = Step(tuple(Move(i, v) for i, v in zip(active, views, strict=True)))
             dests = apply_step(config, step, alg, variant, model).destinations
             if len(set(dests.values())) == len(dests):
                 trace = Trace("gather42", variant, model, config, (step,))

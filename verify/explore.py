@@ -22,6 +22,7 @@ from algorithms.geometry import Point, dist2
 from algorithms.registry import get_algorithm
 from verify.loops import find_similarity
 from verify.model import Model
+from verify.replay import replay_trace
 from verify.semantics import Configuration, Move, Step, apply_step, is_gathered
 from verify.trace import Loop, Trace
 from verify.views import legal_views
@@ -103,11 +104,11 @@ def _steps(config: Configuration, model: Model) -> Iterator[Step]:
             yield Step(tuple(Move(i, v) for i, v in zip(active, choice, strict=True)))
 
 
-def _robot_map(base: Configuration, final: Configuration, model: Model) -> tuple[int, ...] | None:
+def _robot_maps(base: Configuration, final: Configuration, model: Model) -> Iterator[tuple[int, ...]]:
+    """Relabellings under which ``final`` is a similar copy of ``base``."""
     for perm in itertools.permutations(range(len(base))):
         if find_similarity(base, final, perm, model) is not None:
-            return perm
-    return None
+            yield perm
 
 
 def explore(
@@ -153,9 +154,8 @@ def explore(
             seen.add(key)
             if key in path_keys and breaks is None:  # looking for lassos
                 to = path_keys.index(key)
-                rmap = _robot_map(path_configs[to], nxt, model)
-                if rmap is not None:
-                    return Trace(
+                for rmap in _robot_maps(path_configs[to], nxt, model):
+                    lasso = Trace(
                         algorithm,
                         variant,
                         model,
@@ -164,6 +164,9 @@ def explore(
                         loop=Loop(to, rmap),
                         claim=claim,
                     )
+                    check = replay_trace(lasso).loop  # fairness and the delta rule, exactly
+                    if check is not None and check.valid:
+                        return lasso
             if key in done or key in path_keys:
                 continue
             path_keys.append(key)

@@ -32,7 +32,15 @@ from verify.model import Model
 from verify.semantics import compute, is_gathered
 from verify.trace import Trace
 
-__all__ = ["PROPERTIES", "MoveRecord", "Violation", "move_records", "violations"]
+__all__ = [
+    "MODEL_VARIANTS",
+    "PROPERTIES",
+    "MoveRecord",
+    "Violation",
+    "model_variant",
+    "move_records",
+    "violations",
+]
 
 
 @dataclass(frozen=True, slots=True)
@@ -152,7 +160,7 @@ def _lemma1_same_midpoint(trace: Trace, run: Run, records: list[MoveRecord], loo
         if len(pts) < 2 or not all(is_collinear(pts[0], pts[1], p) for p in pts[2:]):
             continue
         dests = [r.dest for r in records if r.step == k]
-        if len(dests) == len(config) and len(set(dests)) == len(dests):
+        if len(set(dests)) == len(dests):  # no two of the robots that computed agree
             out.append(
                 Violation("lemma-1/same-midpoint", k, "collinear robots compute pairwise different destinations")
             )
@@ -200,8 +208,22 @@ def _lemma4(trace: Trace, run: Run, records: list[MoveRecord], loop: LoopCheck |
         if not all(any(not cross(a, b, p) for a, b in edges) for p in config):
             continue  # some robot is strictly inside the hull
         dests = [r.dest for r in records if r.step == k]
-        if len(dests) == 4 and len(set(dests)) == 4:
-            out.append(Violation("lemma-4/as-stated", k, "robots on the hull compute four different destinations"))
+        if len(set(dests)) == len(dests):
+            out.append(Violation("lemma-4/as-stated", k, "robots on the hull compute pairwise different destinations"))
+    return out
+
+
+def _lemma4_scalene(trace: Trace, run: Run, records: list[MoveRecord], loop: LoopCheck | None) -> list[Violation]:
+    out = []
+    for k in range(1, len(run.positions)):
+        config = run.positions[k - 1]
+        if len(config) != 4 or len(set(config)) != 4:
+            continue
+        if any(isosceles_vertex(*t) or is_equilateral(*t) for t in _triangles(config)):
+            continue
+        dests = [r.dest for r in records if r.step == k]
+        if len(set(dests)) == len(dests):
+            out.append(Violation("lemma-4/scalene", k, "no two robots compute the same destination"))
     return out
 
 
@@ -268,6 +290,24 @@ def _y_gain(claim: str, bounded: bool) -> Checker:
     return check
 
 
+def _along_go_lines(trace: Trace, run: Run, records: list[MoveRecord], loop: LoopCheck | None) -> list[Violation]:
+    """Robots below their top line move vertically or along a 60/120-degree Go-line."""
+    out = []
+    for r in records:
+        if not any(q.y > r.start.y for q in r.seen):
+            continue
+        dx, dy = r.end.x - r.start.x, r.end.y - r.start.y
+        if dy < 0 or (dx and dy * dy != 3 * dx * dx):
+            out.append(
+                Violation(
+                    "lemma-7/go-lines",
+                    r.step,
+                    f"robot {r.robot} moves by ({brief(dx)}, {brief(dy)}), not vertically or along a Go-line",
+                )
+            )
+    return out
+
+
 def _width_non_increasing(trace: Trace, run: Run, records: list[MoveRecord], loop: LoopCheck | None) -> list[Violation]:
     out = []
     for k in range(1, len(run.positions)):
@@ -302,11 +342,12 @@ def _at_T(trace: Trace, run: Run, records: list[MoveRecord], loop: LoopCheck | N
 
 
 def paper_model_alg1(model: Model) -> bool:
-    """Executions Algorithm 1's claims speak of: 4 robots, FSYNC, adversarial (4,2) view.
+    """Executions Algorithm 1's claims speak of: 4 robots, (4,2) views, under any reading
+    of the view rule and scheduler (``model_variant`` names which one a trace uses).
 
     Rigid traces count: reaching the target is always a legal non-rigid move.
     """
-    return (model.scheduler, model.n, model.k, model.view_rule) == ("fsync", 4, (2, 2), "others")
+    return (model.n, model.k) == (4, (2, 2))
 
 
 def paper_model_alg2(model: Model) -> bool:
@@ -314,7 +355,37 @@ def paper_model_alg2(model: Model) -> bool:
 
     FSYNC and SSYNC executions count: each is also a legal ASYNC execution.
     """
-    return model.n >= 3 and model.k[1] <= model.n - 2 and model.view_rule == "others" and model.agreement == "y-axis"
+    return model.n >= 3 and model.k[1] <= model.n - 2 and model.agreement == "y-axis"
+
+
+#: The readings of the model each algorithm's claims are checked under (docs/model.md):
+#: name -> (scheduler, view rule). "stated" is the paper's own model for the algorithm.
+MODEL_VARIANTS: dict[str, dict[str, tuple[str, str]]] = {
+    "gather42": {
+        "stated": ("fsync", "others"),
+        "own-point": ("fsync", "own-point"),
+        "at-most": ("fsync", "at-most"),
+        "distance": ("fsync", "distance"),
+        "ssync": ("ssync", "others"),
+    },
+    "golines": {
+        "stated": ("async", "others"),
+        "k-counts-self": ("async", "k-counts-self"),
+        "at-most": ("async", "at-most"),
+    },
+}
+
+
+def model_variant(algorithm: str, model: Model) -> str | None:
+    """The name of the reading a trace's model is, for the algorithm's claims.
+
+    Round-based traces of Algorithm 2 count as its stated (ASYNC) model.
+    """
+    scheduler = "async" if algorithm == "golines" else model.scheduler
+    for name, (sched, rule) in MODEL_VARIANTS.get(algorithm, {}).items():
+        if (sched, rule) == (scheduler, model.view_rule):
+            return name
+    return None
 
 
 APPLIES = {"gather42": paper_model_alg1, "golines": paper_model_alg2}
@@ -326,6 +397,7 @@ PROPERTIES: dict[str, tuple[str, Checker]] = {
     "lemma-1/gathers": ("gather42", _gathers("lemma-1/gathers", collinear_start=True)),
     "lemma-3": ("gather42", _lemma3),
     "lemma-4/as-stated": ("gather42", _lemma4),
+    "lemma-4/scalene": ("gather42", _lemma4_scalene),
     "lemma-5/non-increasing": ("gather42", _span_non_increasing("lemma-5/non-increasing")),
     "lemma-5/strict": ("gather42", _span_strict),
     "lemma-6": ("gather42", _lemma6),
@@ -333,6 +405,7 @@ PROPERTIES: dict[str, tuple[str, Checker]] = {
     "hull": ("gather42", _hull),
     "lemma-7/progress": ("golines", _y_gain("lemma-7/progress", bounded=False)),
     "lemma-7/bounded": ("golines", _y_gain("lemma-7/bounded", bounded=True)),
+    "lemma-7/go-lines": ("golines", _along_go_lines),
     "lemma-8": ("golines", _width_non_increasing),
     "lemma-9": ("golines", _at_T),
     "no-cross-T": ("golines", _inside_extremal_lines),
@@ -347,7 +420,7 @@ PROPERTIES: dict[str, tuple[str, Checker]] = {
 def violations(trace: Trace, run: Run, loop: LoopCheck | None, claims: Sequence[str] | None = None) -> list[Violation]:
     """Violations of every registered property whose algorithm and model the trace runs."""
     user = trace.algorithm not in APPLIES
-    if not user and not APPLIES[trace.algorithm](trace.model):
+    if not user and (not APPLIES[trace.algorithm](trace.model) or model_variant(trace.algorithm, trace.model) is None):
         return []
     records = move_records(trace, run)
     out: list[Violation] = []

@@ -9,6 +9,7 @@ from typing import Any
 
 from verify.check import CheckResult, Verdict
 from verify.claims import CLAIMS, Claim
+from verify.properties import MODEL_VARIANTS
 from verify.trace import write_json_atomic
 
 __all__ = ["load_results", "render", "write_report"]
@@ -68,7 +69,8 @@ def render(results: Sequence[CheckResult]) -> str:
     """The markdown report: a table of every (claim, variant), then each claim in full."""
     by_claim: dict[str, list[CheckResult]] = {}
     for r in results:
-        by_claim.setdefault(r.claim, []).append(r)
+        if r.model == "stated":
+            by_claim.setdefault(r.claim, []).append(r)
     lines = [
         HEADER,
         "| claim | variant | where | verdict | method | evidence | reproduce |",
@@ -88,12 +90,49 @@ def render(results: Sequence[CheckResult]) -> str:
         counts[r.verdict.value] = counts.get(r.verdict.value, 0) + 1
     lines.append("")
     lines.append("Totals: " + ", ".join(f"{v.value} {counts.get(v.value, 0)}" for v in Verdict) + ".")
+    lines.append(_readings_tables(results))
     lines.append("")
     lines.append("## The claims in full")
     for c in CLAIMS:
         lines.append(_claim_section(c))
     lines.append(AMBIGUITIES)
     return "\n".join(lines).rstrip() + "\n"
+
+
+def _short(r: CheckResult) -> str:
+    text = _SHOW[r.verdict]
+    if r.counterexample:
+        text += f" [file]({r.counterexample})"
+    return text
+
+
+def _readings_tables(results: Sequence[CheckResult]) -> str:
+    """One table per algorithm: each claim's verdict under each reading of the model."""
+    cell = {(r.claim, r.variant, r.model): r for r in results}
+    out = [
+        "",
+        "## Verdicts under each reading of the model",
+        "",
+        "The same claims under the readings of the model the paper leaves open (defined, with the "
+        "sentences they come from, in `docs/model.md`). A refuted cell links a counterexample file whose "
+        "own model is that reading; `verify check CLAIM --model READING` reproduces a cell.",
+    ]
+    for alg, title in (("gather42", "Algorithm 1"), ("golines", "Algorithm 2")):
+        names = list(MODEL_VARIANTS[alg])
+        out += [
+            "",
+            f"### {title}",
+            "",
+            "| claim | variant | " + " | ".join(names) + " |",
+            "|---|---|" + "---|" * len(names),
+        ]
+        for c in CLAIMS:
+            if c.algorithm != alg and not (alg == "gather42" and c.algorithm is None):
+                continue
+            for v in c.variants or (None,):
+                cells = [_short(cell[(c.id, v, n)]) if (c.id, v, n) in cell else "-" for n in names]
+                out.append(f"| `{c.id}` | {v or '-'} | " + " | ".join(cells) + " |")
+    return "\n".join(out)
 
 
 def _claim_section(c: Claim) -> str:

@@ -192,7 +192,7 @@ def async_executions(
     config = draw(initial if initial is not None else configurations(model.n, model.agreement == "y-axis"))
     state = initial_state(config)
     events = []
-    for _ in range(draw(st.integers(1, max_events))):
+    for _ in range(draw(st.integers(max(1, max_events // 2), max_events))):
         i = draw(st.integers(0, model.n - 1))
         cycle = state.cycles[i]
         if cycle is None:

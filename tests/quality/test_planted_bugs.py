@@ -55,7 +55,7 @@ def _plant(monkeypatch, algorithm, robogram):
 CASES = [
     ("gather42", internal_robot_stays, "lemma-1/same-midpoint", ("random", "hypothesis", "exhaustive")),
     ("gather42", equilateral_overshoot, "hull", ("random", "hypothesis", "exhaustive")),
-    ("golines", go_lines_at_45_degrees, "lemma-7/bounded", ("random", "hypothesis")),
+    ("golines", go_lines_at_45_degrees, "lemma-7/go-lines", ("random", "hypothesis")),
 ]
 
 

@@ -1,0 +1,136 @@
+"""Each claim's verdict under each reading of the model (docs/model.md).
+
+For a reading other than the paper's own model, a claim is refuted by a counterexample
+file of that reading, or by a counterexample of another reading that is also a legal
+execution under this one (replayed under it, then saved with its model); otherwise it is
+searched again under this reading. Statements about point sets do not depend on the model.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from pathlib import Path
+
+from algorithms.field import exact
+from verify.check import (
+    _EVENTUAL,
+    COUNTEREXAMPLES,
+    DEFAULT_BUDGET,
+    EXPLORE_DEPTH,
+    CheckResult,
+    Verdict,
+    _committed,
+    _confirm,
+    _explore_with,
+    _replayed,
+    _search_with,
+    check_claim,
+)
+from verify.claims import Claim
+from verify.exhaustive import collinear_same_destination
+from verify.model import Model
+from verify.properties import MODEL_VARIANTS, PROPERTIES
+from verify.replay import replay_trace
+from verify.trace import read_trace
+
+__all__ = ["check_under", "readings"]
+
+
+def readings(claim: Claim) -> list[str]:
+    """The model readings a claim is checked under ("stated" first)."""
+    return list(MODEL_VARIANTS[claim.algorithm or "gather42"]) if claim.algorithm != "*" else ["stated"]
+
+
+def _derived(claim: Claim, variant: str | None, reading: str, folder: Path) -> CheckResult | None:
+    """A counterexample of another reading that is also legal under this one."""
+    scheduler, rule = MODEL_VARIANTS[claim.algorithm or ""][reading]
+    # files of the paper's own model first, and among them those made for this claim
+    ordered = sorted(_replayed(str(folder)), key=lambda f: (f[5] != "stated", f[4] != claim.id))
+    for path, result, trace_variant, alg, _, mv in ordered:
+        if alg != claim.algorithm or mv == reading or (trace_variant or "pseudocode") != (variant or "pseudocode"):
+            continue
+        if not any(v.claim == claim.id for v in result.violations):
+            continue
+        trace = read_trace(path)
+        model = dataclasses.replace(
+            trace.model, scheduler=trace.model.scheduler if alg == "golines" else scheduler, view_rule=rule
+        )
+        moved = dataclasses.replace(trace, model=model, states=None)
+        replayed = replay_trace(moved)
+        if replayed.valid and any(v.claim == claim.id for v in replayed.violations):
+            meta = dict(trace.meta)
+            meta["derived_from"] = Path(path).name
+            meta["note"] = f"the same execution, legal under the {reading!r} reading of the model"
+            out = _confirm(
+                claim,
+                variant,
+                dataclasses.replace(moved, meta=meta),
+                folder,
+                True,
+                f"counterexample of the {mv} model, also legal here, replayed",
+                {},
+                "",
+            )
+            return dataclasses.replace(out, model=reading)
+    return None
+
+
+def check_under(
+    claim: Claim,
+    variant: str | None,
+    reading: str,
+    budget: float = DEFAULT_BUDGET,
+    seed: int = 0,
+    folder: Path = COUNTEREXAMPLES,
+) -> CheckResult:
+    """The verdict on ``claim`` (under algorithm variant ``variant``) for one reading."""
+    if reading == "stated":
+        [r] = [x for x in check_claim(claim, budget, seed, folder) if x.variant == variant]
+        return r
+    cmd = f"verify check {claim.id} --model {reading}"
+    if claim.method == "smt:lemma-2" or claim.method == "simulation":
+        r = [x for x in check_claim(claim, budget, seed, folder) if x.variant == variant][0]
+        note = " (a statement about point sets: the same under every reading)" if claim.id == "lemma-2" else ""
+        return dataclasses.replace(r, evidence=r.evidence + note, model=reading)
+    if claim.method == "smt:lemma-4/scalene" and reading == "distance":
+        [r] = check_claim(claim, budget, seed, folder)
+        return dataclasses.replace(
+            r,
+            model=reading,
+            evidence=r.evidence + " (distance-based views are (4,2) views, so the case split covers them)",
+        )
+    found = _committed(claim, variant, folder, reading) or _derived(claim, variant, reading, folder)
+    if found is not None:
+        _replayed.cache_clear()
+        return dataclasses.replace(found, model=reading)
+    scheduler, rule = MODEL_VARIANTS[claim.algorithm or ""][reading]
+    if claim.method == "exhaustive:collinear":
+        model = Model(scheduler, 4, (2, 2), False, exact(1) / 10, "none", rule)
+        ex = collinear_same_destination(model, variant)
+        if ex.holds:
+            return CheckResult(
+                claim.id,
+                variant,
+                Verdict.PROVED,
+                "exhaustive enumeration",
+                ex.detail,
+                cmd,
+                None,
+                {"cases": ex.cases},
+                reading,
+            )
+        assert ex.counterexample is not None
+        trace = dataclasses.replace(ex.counterexample, claim=claim.id, expect={"gathered": False})
+        out = _confirm(
+            claim, variant, trace, folder, True, "exhaustive enumeration, replayed", {"cases": ex.cases}, cmd
+        )
+        return dataclasses.replace(out, model=reading)
+    if claim.algorithm == "gather42" and claim.id in _EVENTUAL:
+        out = _explore_with(claim, variant, budget, seed, folder, cmd, EXPLORE_DEPTH, (scheduler, rule))
+        return dataclasses.replace(out, model=reading)
+    if claim.id in PROPERTIES:
+        out = _search_with(claim, variant, budget, seed, folder, cmd, (scheduler, rule))
+        return dataclasses.replace(out, model=reading)
+    return CheckResult(
+        claim.id, variant, Verdict.UNKNOWN, "none", "no checker for this reading yet", cmd, model=reading
+    )
