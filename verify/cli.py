@@ -152,10 +152,10 @@ def _run_checks(claims: Sequence[Claim], args: argparse.Namespace, stdout: TextI
     for c in claims:
         found = check_claim(c, args.budget, args.seed, folder, algorithm=algorithm, model=model)
         if wanted or every_reading:
-            names = [n for n in readings(c) if n != "stated"] if every_reading else [wanted]
+            chosen = [n for n in readings(c) if n != "stated"] if every_reading else [str(wanted)]
             if wanted and wanted not in readings(c):
                 raise UsageError(f"{c.id}: no reading {wanted!r}; readings: {', '.join(readings(c))}")
-            extra = [check_under(c, r.variant, n, args.budget, args.seed, folder) for r in found for n in names]
+            extra = [check_under(c, r.variant, n, args.budget, args.seed, folder) for r in found for n in chosen]
             found = (found if every_reading else []) + extra
         for r in found:
             results.append(r)
