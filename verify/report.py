@@ -50,7 +50,10 @@ AMBIGUITIES = """
   sends it to its own position (Case B(2.2.c)).
 - **The model**: K counts other robots (Section 2) while the simulations count the observer
   (Section 6); Section 2 says "exactly K" positions are shown when more exist, Section 5
-  "at most K". The checks use Section 2's rule (exactly min(K, m) other positions).
+  "at most K"; whether a robot on the observer's own point counts as one of "the positions
+  occupied by the other N-1 robots" is open. The main table uses Section 2's rule (exactly
+  min(K, m) other positions, the own point not counted); the tables above give each
+  claim under every other reading, and under SSYNC for Algorithm 1 (`docs/model.md`).
 """
 
 _SHOW = {
