@@ -88,11 +88,15 @@ def render(results: Sequence[CheckResult]) -> str:
                 f"| `{c.id}` | {r.variant or '-'} | {_cell(c.where)} | {_SHOW[r.verdict]} | {_cell(r.method)} "
                 f"| {_cell(evidence)} | `{r.command}` |"
             )
-    counts: dict[str, int] = {}
-    for r in results:
-        counts[r.verdict.value] = counts.get(r.verdict.value, 0) + 1
+
+    def totals(rs: Sequence[CheckResult]) -> str:
+        return ", ".join(f"{v.value} {sum(r.verdict is v for r in rs)}" for v in Verdict)
+
     lines.append("")
-    lines.append("Totals: " + ", ".join(f"{v.value} {counts.get(v.value, 0)}" for v in Verdict) + ".")
+    lines.append(
+        f"Totals under the paper's models: {totals([r for r in results if r.model == 'stated'])}; "
+        f"under every reading: {totals(results)}."
+    )
     lines.append(_readings_tables(results))
     lines.append("")
     lines.append("## The claims in full")
