@@ -255,6 +255,7 @@ def _check(claim: Claim, variant: str | None, budget: float, seed: int, folder: 
 #: Exhaustive exploration: initial configurations per claim, and the depth bound.
 EXPLORE_STARTS = 40
 EXPLORE_DEPTH = 4
+EXPLORE_ROUNDS = 8000  # rounds applied at most per claim (the time budget is only a guard)
 
 
 def _explore(
@@ -278,11 +279,21 @@ def _explore(
     states = distinct = starts = 0
     complete = True
     for _ in range(EXPLORE_STARTS):
-        if time.monotonic() > t_end:
+        if time.monotonic() > t_end or states >= EXPLORE_ROUNDS:
             complete = False
             break
         start = configuration(rng, 4, shapes)
-        out = explore("gather42", variant, model, start, depth, t_end, claim.id, _breaks(claim.id))
+        out = explore(
+            "gather42",
+            variant,
+            model,
+            start,
+            depth,
+            t_end,
+            claim.id,
+            _breaks(claim.id),
+            max_states=EXPLORE_ROUNDS - states,
+        )
         starts += 1
         states += out.states
         distinct += out.distinct
@@ -317,7 +328,7 @@ def _explore(
         + f"within {depth} rounds of {starts} generated configurations: "
         f"every view assignment, rigid moves, configurations identified modulo similarity and relabelling "
         f"({states} rounds applied, {distinct} distinct configurations"
-        + ("" if complete else "; the time budget cut the search short")
+        + ("" if complete else "; cut short by the bound on rounds or time")
         + ")",
         cmd,
         None,

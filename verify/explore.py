@@ -120,6 +120,7 @@ def explore(
     deadline: float,
     claim: str | None = None,
     breaks: Callable[[Trace], bool] | None = None,
+    max_states: int | None = None,
 ) -> ExploreOutcome:
     """Depth-first search for a reachable cycle of configurations that avoids gathering.
 
@@ -141,7 +142,7 @@ def explore(
             stats["complete"] = False
             return None
         for step in _steps(config, model):
-            if time.monotonic() > deadline:
+            if time.monotonic() > deadline or (max_states is not None and stats["states"] >= max_states):
                 stats["complete"] = False
                 return None
             nxt = apply_step(config, step, alg, variant, model).config
