@@ -147,6 +147,26 @@ def _committed(claim: Claim, variant: str | None, folder: Path, model: str = "st
     return None
 
 
+def collinear_check(claim: Claim, variant: str | None, model: Model, folder: Path, save: bool, cmd: str) -> CheckResult:
+    """Lemma 1's one-round statement by exhaustive enumeration under ``model``."""
+    ex = collinear_same_destination(model, variant)
+    stats = {"cases": ex.cases}
+    if ex.holds:
+        return CheckResult(
+            claim.id,
+            variant,
+            Verdict.PROVED,
+            "exhaustive enumeration",
+            ex.detail + " (the collinear branch depends only on the order of the points)",
+            cmd,
+            None,
+            stats,
+        )
+    assert ex.counterexample is not None
+    trace = dataclasses.replace(ex.counterexample, claim=claim.id, expect={"gathered": False})
+    return _confirm(claim, variant, trace, folder, save, "exhaustive enumeration, replayed", stats, cmd)
+
+
 def _default_model() -> Model:
     return Model("fsync", 4, (2, 2), False, exact(1) / 10)
 
@@ -210,31 +230,7 @@ def _check(claim: Claim, variant: str | None, budget: float, seed: int, folder: 
             stats,
         )
     if claim.method == "exhaustive:collinear":
-        ex = collinear_same_destination(_default_model(), variant)
-        stats = {"cases": ex.cases}
-        if ex.holds:
-            return CheckResult(
-                claim.id,
-                variant,
-                Verdict.PROVED,
-                "exhaustive enumeration",
-                ex.detail + " (the collinear branch depends only on the order of the points)",
-                cmd,
-                None,
-                stats,
-            )
-        assert ex.counterexample is not None
-        path = save_finding(dataclasses.replace(ex.counterexample, claim=claim.id), folder) if save else None
-        return CheckResult(
-            claim.id,
-            variant,
-            Verdict.REFUTED,
-            "exhaustive enumeration",
-            ex.detail,
-            f"verify replay {_rel(path)}" if path else cmd,
-            _rel(path) if path else None,
-            stats,
-        )
+        return collinear_check(claim, variant, _default_model(), folder, save, cmd)
     if claim.method == "simulation":
         return CheckResult(
             claim.id,

@@ -25,9 +25,9 @@ from verify.check import (
     _replayed,
     _search_with,
     check_claim,
+    collinear_check,
 )
 from verify.claims import Claim
-from verify.exhaustive import collinear_same_destination
 from verify.model import Model
 from verify.properties import MODEL_VARIANTS, PROPERTIES
 from verify.replay import replay_trace
@@ -92,13 +92,17 @@ def check_under(
         r = [x for x in check_claim(claim, budget, seed, folder) if x.variant == variant][0]
         note = " (a statement about point sets: the same under every reading)" if claim.id == "lemma-2" else ""
         return dataclasses.replace(r, evidence=r.evidence + note, model=reading)
-    if claim.method == "smt:lemma-4/scalene" and reading == "distance":
+    if claim.method in ("smt:lemma-4/scalene", "exhaustive:collinear") and reading == "distance":
+        # Every distance-based view is a legal (4,2) view, so a proof over all (4,2) views
+        # covers this reading. (An enumeration at generic positions alone would not: which
+        # positions are nearest depends on the distances, not only on the order type.)
         [r] = check_claim(claim, budget, seed, folder)
-        return dataclasses.replace(
-            r,
-            model=reading,
-            evidence=r.evidence + " (distance-based views are (4,2) views, so the case split covers them)",
-        )
+        if r.verdict is Verdict.PROVED:
+            return dataclasses.replace(
+                r,
+                model=reading,
+                evidence=r.evidence + "; distance-based views are (4,2) views, so this covers them",
+            )
     found = _committed(claim, variant, folder, reading) or _derived(claim, variant, reading, folder)
     if found is not None:
         _replayed.cache_clear()
@@ -106,25 +110,7 @@ def check_under(
     scheduler, rule = MODEL_VARIANTS[claim.algorithm or ""][reading]
     if claim.method == "exhaustive:collinear":
         model = Model(scheduler, 4, (2, 2), False, exact(1) / 10, "none", rule)
-        ex = collinear_same_destination(model, variant)
-        if ex.holds:
-            return CheckResult(
-                claim.id,
-                variant,
-                Verdict.PROVED,
-                "exhaustive enumeration",
-                ex.detail,
-                cmd,
-                None,
-                {"cases": ex.cases},
-                reading,
-            )
-        assert ex.counterexample is not None
-        trace = dataclasses.replace(ex.counterexample, claim=claim.id, expect={"gathered": False})
-        out = _confirm(
-            claim, variant, trace, folder, True, "exhaustive enumeration, replayed", {"cases": ex.cases}, cmd
-        )
-        return dataclasses.replace(out, model=reading)
+        return dataclasses.replace(collinear_check(claim, variant, model, folder, True, cmd), model=reading)
     if claim.algorithm == "gather42" and claim.id in _EVENTUAL:
         out = _explore_with(claim, variant, budget, seed, folder, cmd, EXPLORE_DEPTH, (scheduler, rule))
         return dataclasses.replace(out, model=reading)
