@@ -264,6 +264,7 @@ def _explore(
     cmd: str,
     depth: int = EXPLORE_DEPTH,
     reading: tuple[str, str] = ("fsync", "others"),
+    convert: Callable[[Trace, str], Trace] | None = None,
 ) -> CheckResult:
     """Every view assignment, rigid moves, depth-first up to EXPLORE_DEPTH rounds from
     EXPLORE_STARTS generated configurations, looking for a lasso that never gathers.
@@ -295,9 +296,10 @@ def _explore(
         distinct += out.distinct
         complete = complete and out.complete
         if out.found is not None:
-            expect = {"never_gathers": True} if out.found.loop is not None else {"gathered": False}
+            found_trace = convert(out.found, reading[1]) if convert is not None else out.found
+            expect = {"never_gathers": True} if found_trace.loop is not None else {"gathered": False}
             trace = dataclasses.replace(
-                out.found,
+                found_trace,
                 expect=expect,
                 meta={
                     "title": f"exhaustive search found an execution that breaks {claim.id}",
@@ -535,8 +537,9 @@ def _explore_with(
     cmd: str,
     depth: int,
     reading: tuple[str, str],
+    convert: Callable[[Trace, str], Trace] | None = None,
 ) -> CheckResult:
-    return _explore(claim, variant, budget, seed, folder, True, cmd, depth, reading)
+    return _explore(claim, variant, budget, seed, folder, True, cmd, depth, reading, convert)
 
 
 def _search_with(

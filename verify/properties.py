@@ -367,6 +367,7 @@ MODEL_VARIANTS: dict[str, dict[str, tuple[str, str]]] = {
         "at-most": ("fsync", "at-most"),
         "distance": ("fsync", "distance"),
         "ssync": ("ssync", "others"),
+        "async": ("async", "others"),
     },
     "golines": {
         "stated": ("async", "others"),

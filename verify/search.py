@@ -136,7 +136,12 @@ def random_search(
                 },
             )
             return SearchOutcome(found, {"runs": runs})
-    rounds = (model.scheduler != "async") if model is not None else alg_id == "gather42"
+    if model is not None:
+        rounds = model.scheduler != "async"
+    elif reading is not None:
+        rounds = reading[0] != "async"
+    else:
+        rounds = alg_id == "gather42"
     unit = "rounds" if rounds else "events"
     return SearchOutcome(
         None,

@@ -12,6 +12,7 @@ import dataclasses
 from pathlib import Path
 
 from algorithms.field import exact
+from verify.asynchrony import End, Event, Look, MoveTo
 from verify.check import (
     _EVENTUAL,
     COUNTEREXAMPLES,
@@ -31,14 +32,40 @@ from verify.claims import Claim
 from verify.model import Model
 from verify.properties import MODEL_VARIANTS, PROPERTIES
 from verify.replay import replay_trace
-from verify.trace import read_trace
+from verify.trace import Trace, read_trace
 
 __all__ = ["check_under", "readings"]
 
 
+#: Claims about one round (or a number of rounds): they have no meaning under ASYNC,
+#: where robots do not act in rounds.
+ROUND_CLAIMS = {"lemma-1/same-midpoint", "lemma-3", "lemma-4/as-stated", "lemma-4/scalene", "lemma-5/strict", "lemma-6"}
+
+
 def readings(claim: Claim) -> list[str]:
     """The model readings a claim is checked under ("stated" first)."""
-    return list(MODEL_VARIANTS[claim.algorithm or "gather42"]) if claim.algorithm != "*" else ["stated"]
+    if claim.algorithm == "*":
+        return ["stated"]
+    names = list(MODEL_VARIANTS[claim.algorithm or "gather42"])
+    if claim.algorithm == "gather42" and claim.id in ROUND_CLAIMS:
+        names = [n for n in names if MODEL_VARIANTS["gather42"][n][0] != "async"]
+    return names
+
+
+def as_async(trace: Trace, view_rule: str) -> Trace:
+    """A round-based execution as ASYNC events: each round's Looks, then its moves, then
+    its Ends. Every robot of a round looks at the same configuration, so this is the same
+    execution; a loop keeps its meaning (all cycles are closed between rounds)."""
+    events: list[Event] = []
+    marks = [0]
+    for step in trace.steps:
+        events += [Look(m.robot, m.view, m.frame, m.choice) for m in step.moves]
+        events += [MoveTo(m.robot, m.stop) for m in step.moves]
+        events += [End(m.robot) for m in step.moves]
+        marks.append(len(events))
+    loop = dataclasses.replace(trace.loop, to=marks[trace.loop.to]) if trace.loop is not None else None
+    model = dataclasses.replace(trace.model, scheduler="async", view_rule=view_rule)
+    return dataclasses.replace(trace, model=model, steps=(), events=tuple(events), states=None, loop=loop)
 
 
 def _derived(claim: Claim, variant: str | None, reading: str, folder: Path) -> CheckResult | None:
@@ -52,10 +79,15 @@ def _derived(claim: Claim, variant: str | None, reading: str, folder: Path) -> C
         if not any(v.claim == claim.id for v in result.violations):
             continue
         trace = read_trace(path)
-        model = dataclasses.replace(
-            trace.model, scheduler=trace.model.scheduler if alg == "golines" else scheduler, view_rule=rule
-        )
-        moved = dataclasses.replace(trace, model=model, states=None)
+        if scheduler == "async" and trace.events is None:
+            moved = as_async(trace, rule)
+        else:
+            if trace.events is not None and scheduler != "async":
+                continue  # an ASYNC execution is not a round-based one
+            model = dataclasses.replace(
+                trace.model, scheduler=trace.model.scheduler if alg == "golines" else scheduler, view_rule=rule
+            )
+            moved = dataclasses.replace(trace, model=model, states=None)
         replayed = replay_trace(moved)
         if replayed.valid and any(v.claim == claim.id for v in replayed.violations):
             meta = dict(trace.meta)
@@ -112,7 +144,11 @@ def check_under(
         model = Model(scheduler, 4, (2, 2), False, exact(1) / 10, "none", rule)
         return dataclasses.replace(collinear_check(claim, variant, model, folder, True, cmd), model=reading)
     if claim.algorithm == "gather42" and claim.id in _EVENTUAL:
-        out = _explore_with(claim, variant, budget, seed, folder, cmd, EXPLORE_DEPTH, (scheduler, rule))
+        if scheduler == "async":  # explore SSYNC rounds, a part of the ASYNC executions
+            out = _explore_with(claim, variant, budget, seed, folder, cmd, EXPLORE_DEPTH, ("ssync", rule), as_async)
+            out = dataclasses.replace(out, evidence=out.evidence + " (SSYNC rounds, which are ASYNC executions)")
+        else:
+            out = _explore_with(claim, variant, budget, seed, folder, cmd, EXPLORE_DEPTH, (scheduler, rule))
         return dataclasses.replace(out, model=reading)
     if claim.id in PROPERTIES:
         out = _search_with(claim, variant, budget, seed, folder, cmd, (scheduler, rule))
