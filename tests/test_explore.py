@@ -85,3 +85,15 @@ def test_search_command(tmp_path):
     out = io.StringIO()
     assert main(["search", "lemma-2", "--method", "random"], out, io.StringIO()) == 0
     assert "no random search applies" in out.getvalue()
+
+
+def test_search_under_another_reading_of_the_model(tmp_path):
+    out = io.StringIO()
+    code = main(["search", "lemma-1/gathers", "--model", "at-most", "--method", "exhaustive", "--time-budget",
+                 "10", "--dir", str(tmp_path), "--json"], out, io.StringIO())
+    assert code == 0
+    [obj] = [json.loads(line) for line in out.getvalue().splitlines()]
+    assert obj["model"] == "at-most" and obj["verdict"] == "refuted"
+    err = io.StringIO()
+    assert main(["search", "hull", "--model", "nope"], io.StringIO(), err) == 2
+    assert "no reading 'nope'" in err.getvalue()

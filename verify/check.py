@@ -26,9 +26,9 @@ from verify.exhaustive import collinear_same_destination
 from verify.explore import explore
 from verify.findings import save_finding
 from verify.generators import SHAPES, configuration
-from verify.hypothesis_search import hypothesis_search
+from verify.hypothesis_search import hypothesis_model, hypothesis_search
 from verify.model import Model
-from verify.properties import PROPERTIES, model_variant, violations
+from verify.properties import MODEL_VARIANTS, PROPERTIES, model_variant, violations
 from verify.replay import ReplayResult, replay_file, replay_trace
 from verify.search import random_search, shapes_for
 from verify.smt import lemma2, lemma4_scalene
@@ -474,9 +474,20 @@ def applicable(claim: Claim, method: str) -> bool:
 
 
 def _hypothesis(
-    claim: Claim, variant: str | None, budget: float, seed: int, folder: Path, save: bool, cmd: str
+    claim: Claim,
+    variant: str | None,
+    budget: float,
+    seed: int,
+    folder: Path,
+    save: bool,
+    cmd: str,
+    reading: tuple[str, str] | None = None,
 ) -> CheckResult:
-    out = hypothesis_search(claim.id, claim.algorithm or "", variant, budget, seed)
+    model = None
+    if reading is not None:
+        base = hypothesis_model(claim.algorithm or "")
+        model = dataclasses.replace(base, scheduler=reading[0], view_rule=reading[1])
+    out = hypothesis_search(claim.id, claim.algorithm or "", variant, budget, seed, model=model)
     if out.found is not None:
         trace = dataclasses.replace(
             out.found,
@@ -512,19 +523,36 @@ def search_claim(
     folder: Path = COUNTEREXAMPLES,
     max_depth: int = EXPLORE_DEPTH,
     save: bool = True,
+    reading: str = "stated",
 ) -> list[CheckResult]:
-    """A fresh search by one method (committed findings are not consulted)."""
+    """A fresh search by one method (committed findings are not consulted), under the
+    paper's model or another ``reading`` of it (docs/model.md)."""
     out = []
+    sched_rule = MODEL_VARIANTS.get(claim.algorithm or "", {}).get(reading) if reading != "stated" else None
     for v in claim.variants or (None,):
-        cmd = f"verify search {claim.id} --method {method} --seed {seed}"
+        cmd = f"verify search {claim.id} --method {method} --seed {seed}" + (
+            f" --model {reading}" if reading != "stated" else ""
+        )
         if method == "smt":
-            out.append(_check(claim, v, budget, seed, folder, save))
+            r = _check(claim, v, budget, seed, folder, save)
         elif method == "hypothesis":
-            out.append(_hypothesis(claim, v, budget, seed, folder, save, cmd))
+            r = _hypothesis(claim, v, budget, seed, folder, save, cmd, sched_rule)
         elif method == "exhaustive":
-            out.append(_explore(claim, v, budget, seed, folder, save, cmd + f" --max-depth {max_depth}", max_depth))
+            rounds = sched_rule if sched_rule is None or sched_rule[0] != "async" else ("ssync", sched_rule[1])
+            r = _explore(
+                claim,
+                v,
+                budget,
+                seed,
+                folder,
+                save,
+                cmd + f" --max-depth {max_depth}",
+                max_depth,
+                rounds or ("fsync", "others"),
+            )
         else:
-            out.append(_search(claim, claim.algorithm or "", v, budget, seed, folder, save, None, cmd))
+            r = _search(claim, claim.algorithm or "", v, budget, seed, folder, save, None, cmd, sched_rule)
+        out.append(dataclasses.replace(r, model=reading))
     return out
 
 

@@ -234,7 +234,9 @@ def cmd_search(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
         for m in usable:
             if sys.stderr.isatty() and not args.json:
                 print(f"searching {c.id} ({m}) ...", file=stderr)
-            for r in search_claim(c, m, args.time_budget, args.seed, folder, args.max_depth):
+            if args.model not in readings(c):
+                raise UsageError(f"{c.id}: no reading {args.model!r}; readings: {', '.join(readings(c))}")
+            for r in search_claim(c, m, args.time_budget, args.seed, folder, args.max_depth, reading=args.model):
                 results.append(r)
                 print(json.dumps(r.to_json()) if args.json else _result_line(r), file=stdout)
     counts = {v: sum(r.verdict is v for r in results) for v in Verdict}
@@ -356,6 +358,12 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--json", action="store_true")
     p.add_argument("--strict", action="store_true", help="exit 1 when a claim is refuted")
     p.add_argument("--dir", help="folder for findings (default: the repository's counterexamples/)")
+    p.add_argument(
+        "--model",
+        default="stated",
+        metavar="READING",
+        help="search under this reading of the model (docs/model.md; default: the paper's)",
+    )
     p.set_defaults(func=cmd_search)
     p = command(
         "report",

@@ -23,7 +23,7 @@ from verify.properties import violations
 from verify.strategies import async_executions, configurations, executions
 from verify.trace import Trace
 
-__all__ = ["HypothesisOutcome", "hypothesis_search"]
+__all__ = ["HypothesisOutcome", "hypothesis_model", "hypothesis_search"]
 
 DELTA = exact(Fraction(1, 10))
 
@@ -34,7 +34,8 @@ class HypothesisOutcome:
     stats: dict[str, object] = field(default_factory=dict)
 
 
-def _model(algorithm: str, n: int) -> Model:
+def hypothesis_model(algorithm: str, n: int = 4) -> Model:
+    """The paper's model for the algorithm, as the Hypothesis search plays it."""
     if algorithm == "gather42":
         return Model("fsync", 4, (2, 2), False, DELTA)
     return Model("async", n, (1, n - 2), False, DELTA, "y-axis")
@@ -52,7 +53,7 @@ def hypothesis_search(
     """Search with Hypothesis for an execution that breaks ``claim``; shrink what it finds."""
     tried = {"examples": 0}
     deadline = time.monotonic() + budget
-    m = model or _model(algorithm, 4)
+    m = model or hypothesis_model(algorithm, 4)
     if m.scheduler == "async":
         strategy = async_executions(
             algorithm, m, variant, max_events=30, initial=configurations(m.n, m.agreement == "y-axis")
