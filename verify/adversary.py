@@ -60,7 +60,9 @@ def random_step(
     moves = []
     for i in active:
         view = random_view(config, i, model, rng)
-        frame = random_frame(rng) if rng.random() < 0.5 else None
+        frame = None
+        if rng.random() < 0.5:
+            frame = random_y_frame(rng) if model.agreement == "y-axis" else random_frame(rng)
         _, own, others = observe(config, i, view, frame, model)
         options = alg.destinations(own, others, variant)
         choice = rng.randrange(len(options)) if len(options) > 1 else None

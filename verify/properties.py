@@ -373,18 +373,16 @@ MODEL_VARIANTS: dict[str, dict[str, tuple[str, str]]] = {
         "stated": ("async", "others"),
         "k-counts-self": ("async", "k-counts-self"),
         "at-most": ("async", "at-most"),
+        "fsync": ("fsync", "others"),
+        "ssync": ("ssync", "others"),
     },
 }
 
 
 def model_variant(algorithm: str, model: Model) -> str | None:
-    """The name of the reading a trace's model is, for the algorithm's claims.
-
-    Round-based traces of Algorithm 2 count as its stated (ASYNC) model.
-    """
-    scheduler = "async" if algorithm == "golines" else model.scheduler
+    """The name of the reading a trace's model is, for the algorithm's claims."""
     for name, (sched, rule) in MODEL_VARIANTS.get(algorithm, {}).items():
-        if (sched, rule) == (scheduler, model.view_rule):
+        if (sched, rule) == (model.scheduler, model.view_rule):
             return name
     return None
 

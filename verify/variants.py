@@ -49,6 +49,8 @@ def readings(claim: Claim) -> list[str]:
     names = list(MODEL_VARIANTS[claim.algorithm or "gather42"])
     if claim.algorithm == "gather42" and claim.id in ROUND_CLAIMS:
         names = [n for n in names if MODEL_VARIANTS["gather42"][n][0] != "async"]
+    if claim.algorithm == "golines" and claim.method == "simulation":
+        names = [n for n in names if MODEL_VARIANTS["golines"][n][0] == "async"]
     return names
 
 
@@ -84,9 +86,7 @@ def _derived(claim: Claim, variant: str | None, reading: str, folder: Path) -> C
         else:
             if trace.events is not None and scheduler != "async":
                 continue  # an ASYNC execution is not a round-based one
-            model = dataclasses.replace(
-                trace.model, scheduler=trace.model.scheduler if alg == "golines" else scheduler, view_rule=rule
-            )
+            model = dataclasses.replace(trace.model, scheduler=scheduler, view_rule=rule)
             moved = dataclasses.replace(trace, model=model, states=None)
         replayed = replay_trace(moved)
         if replayed.valid and any(v.claim == claim.id for v in replayed.violations):
