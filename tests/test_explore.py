@@ -89,8 +89,23 @@ def test_search_command(tmp_path):
 
 def test_search_under_another_reading_of_the_model(tmp_path):
     out = io.StringIO()
-    code = main(["search", "lemma-1/gathers", "--model", "at-most", "--method", "exhaustive", "--time-budget",
-                 "10", "--dir", str(tmp_path), "--json"], out, io.StringIO())
+    code = main(
+        [
+            "search",
+            "lemma-1/gathers",
+            "--model",
+            "at-most",
+            "--method",
+            "exhaustive",
+            "--time-budget",
+            "10",
+            "--dir",
+            str(tmp_path),
+            "--json",
+        ],
+        out,
+        io.StringIO(),
+    )
     assert code == 0
     [obj] = [json.loads(line) for line in out.getvalue().splitlines()]
     assert obj["model"] == "at-most" and obj["verdict"] == "refuted"

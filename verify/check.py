@@ -213,8 +213,8 @@ def _check(claim: Claim, variant: str | None, budget: float, seed: int, folder: 
                 Verdict.PROVED,
                 "z3, complete case split",
                 f"every {split} that would break the claim is unsat over the six squared distances taken as "
-                f"free positive reals (a relaxation of every configuration of 4 points): {out.queries} "
-                "queries, each unsat",
+                f"free positive reals (a relaxation of every configuration of 4 points with no two equal sides "
+                f"in a triangle, degenerate triangles included): {out.queries} queries, each unsat",
                 cmd,
                 None,
                 stats,

@@ -97,7 +97,8 @@ CLAIMS: tuple[Claim, ...] = (
         "lemma-4/scalene",
         "Section 4.3, Lemma 4 (with the hypothesis of Lemma 3's proof)",
         "By a similar argument to Lemma 3, we can prove this Lemma.",
-        "4 distinct points, no three forming an isosceles or equilateral triangle: whatever triangle each robot "
+        "4 distinct points, no three forming an isosceles or equilateral triangle (a collinear triple with "
+        "one point midway between the others counts as isosceles): whatever triangle each robot "
         "is shown (one containing itself), two robots go to the midpoint of the same longest side",
         "gather42",
         _A1,

@@ -65,7 +65,7 @@ def collinear_same_destination(model: Model, variant: str | None = None) -> Exha
             cases += 1
             step = Step(tuple(Move(i, v) for i, v in zip(active, views, strict=True)))
             dests = apply_step(config, step, alg, variant, model).destinations
-            if len(set(dests.values())) == len(dests):
+            if len(dests) >= 2 and len(set(dests.values())) == len(dests):
                 trace = Trace("gather42", variant, model, config, (step,))
                 return ExhaustiveOutcome(False, cases, f"order type {pattern}: four different destinations", trace)
     return ExhaustiveOutcome(

@@ -160,7 +160,7 @@ def _lemma1_same_midpoint(trace: Trace, run: Run, records: list[MoveRecord], loo
         if len(pts) < 2 or not all(is_collinear(pts[0], pts[1], p) for p in pts[2:]):
             continue
         dests = [r.dest for r in records if r.step == k]
-        if len(set(dests)) == len(dests):  # no two of the robots that computed agree
+        if len(dests) >= 2 and len(set(dests)) == len(dests):  # two or more computed, none agree
             out.append(
                 Violation("lemma-1/same-midpoint", k, "collinear robots compute pairwise different destinations")
             )
@@ -185,8 +185,9 @@ def _lemma3(trace: Trace, run: Run, records: list[MoveRecord], loop: LoopCheck |
         diagonals = [(hull[0], hull[2]), (hull[1], hull[3])]
         longest = max(dist2(*d) for d in diagonals)
         targets = {midpoint(*d) for d in diagonals if dist2(*d) == longest}
-        hits = sum(1 for r in records if r.step == k and r.dest in targets)
-        if hits < 2:
+        computed = [r for r in records if r.step == k]
+        hits = sum(1 for r in computed if r.dest in targets)
+        if len(computed) >= 2 and hits < 2:
             out.append(
                 Violation(
                     "lemma-3",
@@ -208,9 +209,14 @@ def _lemma4(trace: Trace, run: Run, records: list[MoveRecord], loop: LoopCheck |
         if not all(any(not cross(a, b, p) for a, b in edges) for p in config):
             continue  # some robot is strictly inside the hull
         dests = [r.dest for r in records if r.step == k]
-        if len(set(dests)) == len(dests):
+        if len(dests) >= 2 and len(set(dests)) == len(dests):
             out.append(Violation("lemma-4/as-stated", k, "robots on the hull compute pairwise different destinations"))
     return out
+
+
+def _two_equal_sides(a: Point, b: Point, c: Point) -> bool:
+    ab, bc, ca = dist2(a, b), dist2(b, c), dist2(c, a)
+    return ab == bc or bc == ca or ca == ab
 
 
 def _lemma4_scalene(trace: Trace, run: Run, records: list[MoveRecord], loop: LoopCheck | None) -> list[Violation]:
@@ -219,10 +225,10 @@ def _lemma4_scalene(trace: Trace, run: Run, records: list[MoveRecord], loop: Loo
         config = run.positions[k - 1]
         if len(config) != 4 or len(set(config)) != 4:
             continue
-        if any(isosceles_vertex(*t) or is_equilateral(*t) for t in _triangles(config)):
-            continue
+        if any(_two_equal_sides(*t) for t in _triangles(config)):
+            continue  # an isosceles triangle, degenerate ones (a midpoint) included
         dests = [r.dest for r in records if r.step == k]
-        if len(set(dests)) == len(dests):
+        if len(dests) >= 2 and len(set(dests)) == len(dests):
             out.append(Violation("lemma-4/scalene", k, "no two robots compute the same destination"))
     return out
 

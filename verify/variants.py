@@ -124,6 +124,16 @@ def check_under(
         r = [x for x in check_claim(claim, budget, seed, folder) if x.variant == variant][0]
         note = " (a statement about point sets: the same under every reading)" if claim.id == "lemma-2" else ""
         return dataclasses.replace(r, evidence=r.evidence + note, model=reading)
+    if claim.method == "smt:lemma-4/scalene" and reading == "own-point":
+        # Four distinct points: no robot shares the observer's point, so the views are the stated ones.
+        [r] = check_claim(claim, budget, seed, folder)
+        if r.verdict is Verdict.PROVED:
+            return dataclasses.replace(
+                r,
+                model=reading,
+                evidence=r.evidence + "; with four distinct points no robot stands on the observer's point, so "
+                "the views are those of the stated model",
+            )
     if claim.method in ("smt:lemma-4/scalene", "exhaustive:collinear") and reading == "distance":
         # Every distance-based view is a legal (4,2) view, so a proof over all (4,2) views
         # covers this reading. (An enumeration at generic positions alone would not: which
