@@ -32,7 +32,7 @@ from verify.properties import MODEL_VARIANTS, PROPERTIES, model_variant, violati
 from verify.replay import ReplayResult, replay_file, replay_trace
 from verify.search import random_search, shapes_for
 from verify.smt import lemma2, lemma4_scalene
-from verify.trace import Trace
+from verify.trace import Trace, rounds_as_events
 
 __all__ = ["DEFAULT_BUDGET", "METHODS", "CheckResult", "Verdict", "applicable", "check_claim", "search_claim"]
 
@@ -264,13 +264,15 @@ def _explore(
     cmd: str,
     depth: int = EXPLORE_DEPTH,
     reading: tuple[str, str] = ("fsync", "others"),
-    convert: Callable[[Trace, str], Trace] | None = None,
 ) -> CheckResult:
     """Every view assignment, rigid moves, depth-first up to EXPLORE_DEPTH rounds from
     EXPLORE_STARTS generated configurations, looking for a lasso that never gathers.
-    ``reading``: the (scheduler, view rule) of the model played by."""
+    ``reading``: the (scheduler, view rule) of the model played by; under ASYNC the
+    SSYNC rounds are explored (each is an ASYNC execution) and a finding is rewritten as
+    events."""
     rng = random.Random(f"{claim.id}/{seed}")
-    model = Model(reading[0], 4, (2, 2), True, None, "none", reading[1])
+    as_events = reading[0] == "async"
+    model = Model("ssync" if as_events else reading[0], 4, (2, 2), True, None, "none", reading[1])
     shapes = shapes_for(claim.id) or SHAPES
     t_end = time.monotonic() + budget
     states = distinct = starts = 0
@@ -296,7 +298,7 @@ def _explore(
         distinct += out.distinct
         complete = complete and out.complete
         if out.found is not None:
-            found_trace = convert(out.found, reading[1]) if convert is not None else out.found
+            found_trace = rounds_as_events(out.found, reading[1]) if as_events else out.found
             expect = {"never_gathers": True} if found_trace.loop is not None else {"gathered": False}
             trace = dataclasses.replace(
                 found_trace,
@@ -327,7 +329,8 @@ def _explore(
         f"every view assignment, rigid moves, configurations identified modulo similarity and relabelling "
         f"({states} rounds applied, {distinct} distinct configurations"
         + ("" if complete else "; cut short by the bound on rounds or time")
-        + ")",
+        + ")"
+        + (" (SSYNC rounds, which are ASYNC executions)" if as_events else ""),
         cmd,
         None,
         stats,
@@ -538,7 +541,6 @@ def search_claim(
         elif method == "hypothesis":
             r = _hypothesis(claim, v, budget, seed, folder, save, cmd, sched_rule)
         elif method == "exhaustive":
-            rounds = sched_rule if sched_rule is None or sched_rule[0] != "async" else ("ssync", sched_rule[1])
             r = _explore(
                 claim,
                 v,
@@ -548,29 +550,9 @@ def search_claim(
                 save,
                 cmd + f" --max-depth {max_depth}",
                 max_depth,
-                rounds or ("fsync", "others"),
+                sched_rule or ("fsync", "others"),
             )
         else:
             r = _search(claim, claim.algorithm or "", v, budget, seed, folder, save, None, cmd, sched_rule)
         out.append(dataclasses.replace(r, model=reading))
     return out
-
-
-def _explore_with(
-    claim: Claim,
-    variant: str | None,
-    budget: float,
-    seed: int,
-    folder: Path,
-    cmd: str,
-    depth: int,
-    reading: tuple[str, str],
-    convert: Callable[[Trace, str], Trace] | None = None,
-) -> CheckResult:
-    return _explore(claim, variant, budget, seed, folder, True, cmd, depth, reading, convert)
-
-
-def _search_with(
-    claim: Claim, variant: str | None, budget: float, seed: int, folder: Path, cmd: str, reading: tuple[str, str]
-) -> CheckResult:
-    return _search(claim, claim.algorithm or "", variant, budget, seed, folder, True, None, cmd, reading)

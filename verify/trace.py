@@ -9,6 +9,7 @@ without evaluating anything: numbers are strings of a strict grammar.
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import os
 import tempfile
@@ -39,6 +40,7 @@ __all__ = [
     "encode_trace",
     "load_json",
     "read_trace",
+    "rounds_as_events",
     "dumps",
     "write_json_atomic",
 ]
@@ -401,6 +403,23 @@ def decode_trace(data: Any) -> Trace:
 def read_trace(path: str | os.PathLike[str]) -> Trace:
     """Load and decode a trace file."""
     return decode_trace(load_json(path))
+
+
+# -- rewriting ---------------------------------------------------------------------
+def rounds_as_events(trace: Trace, view_rule: str) -> Trace:
+    """A round-based execution as ASYNC events: each round's Looks, then its moves, then
+    its Ends. Every robot of a round looks at the same configuration, so this is the same
+    execution; a loop keeps its meaning (all cycles are closed between rounds)."""
+    events: list[Event] = []
+    marks = [0]
+    for step in trace.steps:
+        events += [Look(m.robot, m.view, m.frame, m.choice) for m in step.moves]
+        events += [MoveTo(m.robot, m.stop) for m in step.moves]
+        events += [End(m.robot) for m in step.moves]
+        marks.append(len(events))
+    loop = dataclasses.replace(trace.loop, to=marks[trace.loop.to]) if trace.loop is not None else None
+    model = dataclasses.replace(trace.model, scheduler="async", view_rule=view_rule)
+    return dataclasses.replace(trace, model=model, steps=(), events=tuple(events), states=None, loop=loop)
 
 
 # -- writing -------------------------------------------------------------------------

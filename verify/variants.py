@@ -12,7 +12,6 @@ import dataclasses
 from pathlib import Path
 
 from algorithms.field import exact
-from verify.asynchrony import End, Event, Look, MoveTo
 from verify.check import (
     _EVENTUAL,
     COUNTEREXAMPLES,
@@ -22,9 +21,9 @@ from verify.check import (
     Verdict,
     _committed,
     _confirm,
-    _explore_with,
+    _explore,
     _replayed,
-    _search_with,
+    _search,
     check_claim,
     collinear_check,
 )
@@ -32,7 +31,7 @@ from verify.claims import Claim
 from verify.model import Model
 from verify.properties import MODEL_VARIANTS, PROPERTIES
 from verify.replay import replay_trace
-from verify.trace import Trace, read_trace
+from verify.trace import read_trace, rounds_as_events
 
 __all__ = ["check_under", "readings"]
 
@@ -54,22 +53,6 @@ def readings(claim: Claim) -> list[str]:
     return names
 
 
-def as_async(trace: Trace, view_rule: str) -> Trace:
-    """A round-based execution as ASYNC events: each round's Looks, then its moves, then
-    its Ends. Every robot of a round looks at the same configuration, so this is the same
-    execution; a loop keeps its meaning (all cycles are closed between rounds)."""
-    events: list[Event] = []
-    marks = [0]
-    for step in trace.steps:
-        events += [Look(m.robot, m.view, m.frame, m.choice) for m in step.moves]
-        events += [MoveTo(m.robot, m.stop) for m in step.moves]
-        events += [End(m.robot) for m in step.moves]
-        marks.append(len(events))
-    loop = dataclasses.replace(trace.loop, to=marks[trace.loop.to]) if trace.loop is not None else None
-    model = dataclasses.replace(trace.model, scheduler="async", view_rule=view_rule)
-    return dataclasses.replace(trace, model=model, steps=(), events=tuple(events), states=None, loop=loop)
-
-
 def _derived(claim: Claim, variant: str | None, reading: str, folder: Path) -> CheckResult | None:
     """A counterexample of another reading that is also legal under this one."""
     scheduler, rule = MODEL_VARIANTS[claim.algorithm or ""][reading]
@@ -82,7 +65,7 @@ def _derived(claim: Claim, variant: str | None, reading: str, folder: Path) -> C
             continue
         trace = read_trace(path)
         if scheduler == "async" and trace.events is None:
-            moved = as_async(trace, rule)
+            moved = rounds_as_events(trace, rule)
         else:
             if trace.events is not None and scheduler != "async":
                 continue  # an ASYNC execution is not a round-based one
@@ -154,14 +137,10 @@ def check_under(
         model = Model(scheduler, 4, (2, 2), False, exact(1) / 10, "none", rule)
         return dataclasses.replace(collinear_check(claim, variant, model, folder, True, cmd), model=reading)
     if claim.algorithm == "gather42" and claim.id in _EVENTUAL:
-        if scheduler == "async":  # explore SSYNC rounds, a part of the ASYNC executions
-            out = _explore_with(claim, variant, budget, seed, folder, cmd, EXPLORE_DEPTH, ("ssync", rule), as_async)
-            out = dataclasses.replace(out, evidence=out.evidence + " (SSYNC rounds, which are ASYNC executions)")
-        else:
-            out = _explore_with(claim, variant, budget, seed, folder, cmd, EXPLORE_DEPTH, (scheduler, rule))
+        out = _explore(claim, variant, budget, seed, folder, True, cmd, EXPLORE_DEPTH, (scheduler, rule))
         return dataclasses.replace(out, model=reading)
     if claim.id in PROPERTIES:
-        out = _search_with(claim, variant, budget, seed, folder, cmd, (scheduler, rule))
+        out = _search(claim, claim.algorithm or "", variant, budget, seed, folder, True, None, cmd, (scheduler, rule))
         return dataclasses.replace(out, model=reading)
     return CheckResult(
         claim.id, variant, Verdict.UNKNOWN, "none", "no checker for this reading yet", cmd, model=reading
