@@ -40,7 +40,8 @@ def test_a_sound_robogram_is_not_refuted(tmp_path):
     )
     assert code == 0
     verdicts = {json.loads(line)["claim"]: json.loads(line)["verdict"] for line in out.splitlines()}
-    assert verdicts == {"generic/gathers": "not-refuted", "generic/span": "not-refuted", "generic/hull": "not-refuted"}
+    # the centroid is a convex combination on its only path: hull and span are proved symbolically
+    assert verdicts == {"generic/gathers": "not-refuted", "generic/span": "proved", "generic/hull": "proved"}
     assert list(tmp_path.iterdir()) == []
 
 

@@ -19,6 +19,7 @@ from pathlib import Path
 from typing import Any
 
 from algorithms.field import exact
+from algorithms.registry import get_algorithm
 from verify.claims import Claim
 from verify.errors import UsageError
 from verify.execution import run_steps
@@ -32,6 +33,7 @@ from verify.properties import MODEL_VARIANTS, PROPERTIES, model_variant, violati
 from verify.replay import ReplayResult, replay_file, replay_trace
 from verify.search import random_search, shapes_for
 from verify.smt import lemma2, lemma4_scalene
+from verify.symbolic import NotSymbolic, convex_certificate
 from verify.trace import Trace, rounds_as_events
 
 __all__ = ["DEFAULT_BUDGET", "METHODS", "CheckResult", "Verdict", "applicable", "check_claim", "search_claim"]
@@ -189,6 +191,9 @@ def check_claim(
         if algorithm is None or model is None:
             raise UsageError(f"{claim.id} is checked for your own robogram: pass --algorithm module:function")
         cmd = f"verify check {claim.id} --algorithm {algorithm} {_model_flags(model)} --seed {seed}"
+        proof = convexity_proof(claim, None, model, cmd, algorithm) if claim.id in CONVEXITY_PROOFS else None
+        if proof is not None:
+            return [proof]
         return [_search(claim, algorithm, None, budget, seed, folder, save, model, cmd)]
     return [_check(claim, v, budget, seed, folder, save) for v in (claim.variants or (None,))]
 
@@ -240,12 +245,60 @@ def _check(claim: Claim, variant: str | None, budget: float, seed: int, folder: 
             "a statement about the paper's experiments; they are not reproduced yet",
             cmd,
         )
+    if claim.id in CONVEXITY_PROOFS:
+        proof = convexity_proof(claim, variant, _default_model(), cmd)
+        if proof is not None:
+            return proof
     committed = _committed(claim, variant, folder)
     if committed is not None:
         return committed
     if claim.algorithm == "gather42" and claim.id in _EVENTUAL:
         return _explore(claim, variant, budget, seed, folder, save, cmd + f" --seed {seed}")
     return _search(claim, claim.algorithm or "", variant, budget, seed, folder, save, None, cmd + f" --seed {seed}")
+
+
+#: Claims that follow from "every destination is a convex combination of what the robot
+#: sees", with the schedulers under which the consequence holds.
+CONVEXITY_PROOFS = {
+    "hull": ("fsync", "ssync", "async"),
+    "generic/hull": ("fsync", "ssync", "async"),
+    # A round's new positions lie in the hull of the positions it started from, so no
+    # distance between them exceeds the old span. Under ASYNC a robot may act on a stale
+    # snapshot, whose hull is not the current one: not covered.
+    "lemma-5/non-increasing": ("fsync", "ssync"),
+    "generic/span": ("fsync", "ssync"),
+}
+
+
+def convexity_proof(
+    claim: Claim, variant: str | None, model: Model, cmd: str, algorithm: str | None = None
+) -> CheckResult | None:
+    """A proof by symbolic execution of the robogram (verify/symbolic.py), or None when
+    it does not apply (the scheduler, or a robogram the executor cannot follow)."""
+    if model.scheduler not in CONVEXITY_PROOFS[claim.id]:
+        return None
+    spec = get_algorithm(algorithm or claim.algorithm or "")
+    try:
+        holds, _, paths = convex_certificate(spec, variant, model.n - 1)
+    except NotSymbolic:
+        return None
+    if not holds:
+        return None  # the search finds and replays a concrete violation
+    evidence = (
+        f"symbolic execution of the robogram over polynomial coordinates, every branch outcome taken "
+        f"(infeasible paths included): on each of its {paths} paths, for 0 to {model.n - 1} "
+        "observed points, every destination is a fixed convex combination of the robot's own and observed "
+        "positions; similarities are affine, so the same holds in global coordinates"
+    )
+    if claim.id in ("lemma-5/non-increasing", "generic/span"):
+        evidence += (
+            "; a stop lies on the segment to the destination, so every robot that moves stays in the hull of "
+            f"the round's starting positions ({model.scheduler.upper()} rounds: views show current positions), "
+            "and no two points of a convex hull are farther apart than the span"
+        )
+    return CheckResult(
+        claim.id, variant, Verdict.PROVED, "symbolic execution, convexity", evidence, cmd, None, {"paths": paths}
+    )
 
 
 #: Exhaustive exploration: initial configurations per claim, and the depth bound.

@@ -36,6 +36,8 @@ def _checked(name: str, fn: object):  # type: ignore[no-untyped-def]
             out = (out,)
         if not isinstance(out, (tuple, list)) or not out:
             raise UsageError(f"{name} must return a nonempty tuple of points, got {out!r:.80}")
+        if type(own.x) is not QSqrt3:  # a symbolic run (verify/symbolic.py) checks its own results
+            return tuple(out)
         for p in out:
             if not (isinstance(p, Point) and type(p.x) is QSqrt3 and type(p.y) is QSqrt3):
                 raise UsageError(f"{name} returned {p!r:.80}, not an exact Point (use algorithms.point)")

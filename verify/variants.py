@@ -14,6 +14,7 @@ from pathlib import Path
 from algorithms.field import exact
 from verify.check import (
     _EVENTUAL,
+    CONVEXITY_PROOFS,
     COUNTEREXAMPLES,
     DEFAULT_BUDGET,
     EXPLORE_DEPTH,
@@ -26,6 +27,7 @@ from verify.check import (
     _search,
     check_claim,
     collinear_check,
+    convexity_proof,
 )
 from verify.claims import Claim
 from verify.model import Model
@@ -128,11 +130,16 @@ def check_under(
                 model=reading,
                 evidence=r.evidence + "; distance-based views are (4,2) views, so this covers them",
             )
+    scheduler, rule = MODEL_VARIANTS[claim.algorithm or ""][reading]
+    if claim.id in CONVEXITY_PROOFS:
+        model = Model(scheduler, 4, (2, 2), False, exact(1) / 10, "none", rule)
+        proof = convexity_proof(claim, variant, model, cmd)
+        if proof is not None:
+            return dataclasses.replace(proof, model=reading)
     found = _committed(claim, variant, folder, reading) or _derived(claim, variant, reading, folder)
     if found is not None:
         _replayed.cache_clear()
         return dataclasses.replace(found, model=reading)
-    scheduler, rule = MODEL_VARIANTS[claim.algorithm or ""][reading]
     if claim.method == "exhaustive:collinear":
         model = Model(scheduler, 4, (2, 2), False, exact(1) / 10, "none", rule)
         return dataclasses.replace(collinear_check(claim, variant, model, folder, True, cmd), model=reading)

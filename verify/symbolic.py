@@ -1,0 +1,303 @@
+"""Symbolic execution of a robogram over polynomial coordinates.
+
+The robogram's own code runs on points whose coordinates are polynomials with rational
+coefficients in the coordinates of what the robot observes (``x0, y0`` its own position,
+``x1, y1, ...`` the points it sees). Every comparison the code makes on such a value is a
+branch: the executor runs the function once per sequence of outcomes, depth first, so
+the paths it returns cover every input, each with the conditions that lead to it and the
+destinations it returns as polynomials. Infeasible paths are kept (the path set is an
+over-approximation); whoever uses the paths either needs no feasibility (a property of
+every path's result) or decides it exactly (z3, :mod:`verify.synthesis`).
+
+A robogram that does something a polynomial cannot (hash it, take a square root, call a
+method of the exact kernel) is reported as not symbolically executable, never guessed.
+
+>>> from algorithms.registry import get_algorithm
+>>> paths = robogram_paths(get_algorithm("gather42"), None, 1)
+>>> [show(p.destinations[0]) for p in paths]
+['(1/2*x0 + 1/2*x1, 1/2*y0 + 1/2*y1)']
+"""
+
+from __future__ import annotations
+
+import itertools
+from collections.abc import Mapping
+from dataclasses import dataclass
+from fractions import Fraction
+from typing import Any
+
+from algorithms.geometry.point import Point
+from algorithms.registry import AlgorithmSpec
+from verify.errors import ToolkitError
+
+__all__ = [
+    "Condition",
+    "NotSymbolic",
+    "Path",
+    "Poly",
+    "affine_coefficients",
+    "convex_certificate",
+    "robogram_paths",
+    "show",
+]
+
+Monomial = tuple[int, ...]  # exponent of each variable
+
+
+class NotSymbolic(ToolkitError):
+    """The robogram did something the polynomial executor cannot follow."""
+
+
+class _Decider:
+    """Outcomes of the branches of one run: a prescribed prefix, then False."""
+
+    def __init__(self, prefix: list[bool], limit: int) -> None:
+        self.prefix = prefix
+        self.taken: list[bool] = []
+        self.conditions: list[Condition] = []
+        self.limit = limit
+
+    def decide(self, poly: Poly, relation: str) -> bool:
+        if len(self.taken) >= self.limit:
+            raise NotSymbolic(f"more than {self.limit} branches on one path")
+        i = len(self.taken)
+        outcome = self.prefix[i] if i < len(self.prefix) else False
+        self.taken.append(outcome)
+        self.conditions.append(Condition(poly, relation, outcome))
+        return outcome
+
+
+@dataclass(frozen=True, slots=True)
+class Condition:
+    """``poly <relation> 0`` held (``holds``) or failed on this path; relation in == < <=."""
+
+    poly: Poly
+    relation: str
+    holds: bool
+
+    def __str__(self) -> str:
+        rel = self.relation if self.holds else {"==": "!=", "<": ">=", "<=": ">"}[self.relation]
+        return f"{self.poly} {rel} 0"
+
+
+class Poly:
+    """A polynomial with rational coefficients; comparisons branch through the decider."""
+
+    __slots__ = ("terms", "nvars", "decider")
+
+    def __init__(self, terms: Mapping[Monomial, Fraction], nvars: int, decider: _Decider | None) -> None:
+        self.terms = {m: c for m, c in terms.items() if c}
+        self.nvars = nvars
+        self.decider = decider
+
+    # -- construction ---------------------------------------------------------------
+    @classmethod
+    def variable(cls, index: int, nvars: int, decider: _Decider | None) -> Poly:
+        m = tuple(1 if j == index else 0 for j in range(nvars))
+        return cls({m: Fraction(1)}, nvars, decider)
+
+    def _lift(self, other: object) -> Poly:
+        if isinstance(other, Poly):
+            return other
+        if isinstance(other, bool) or not isinstance(other, (int, Fraction)):
+            raise NotSymbolic(f"the robogram combined a coordinate with {type(other).__name__} {other!r:.40}")
+        return Poly({(0,) * self.nvars: Fraction(other)}, self.nvars, self.decider)
+
+    # -- arithmetic -----------------------------------------------------------------
+    def __add__(self, other: object) -> Poly:
+        o = self._lift(other)
+        terms = dict(self.terms)
+        for m, c in o.terms.items():
+            terms[m] = terms.get(m, Fraction(0)) + c
+        return Poly(terms, self.nvars, self.decider)
+
+    __radd__ = __add__
+
+    def __neg__(self) -> Poly:
+        return Poly({m: -c for m, c in self.terms.items()}, self.nvars, self.decider)
+
+    def __sub__(self, other: object) -> Poly:
+        return self + (-self._lift(other))
+
+    def __rsub__(self, other: object) -> Poly:
+        return self._lift(other) - self
+
+    def __mul__(self, other: object) -> Poly:
+        o = self._lift(other)
+        terms: dict[Monomial, Fraction] = {}
+        for (m1, c1), (m2, c2) in itertools.product(self.terms.items(), o.terms.items()):
+            m = tuple(a + b for a, b in zip(m1, m2, strict=True))
+            terms[m] = terms.get(m, Fraction(0)) + c1 * c2
+        return Poly(terms, self.nvars, self.decider)
+
+    __rmul__ = __mul__
+
+    def __truediv__(self, other: object) -> Poly:
+        o = self._lift(other)
+        c = o.constant()
+        if c is None or c == 0:
+            raise NotSymbolic("the robogram divided by a coordinate-dependent value")
+        return Poly({m: v / c for m, v in self.terms.items()}, self.nvars, self.decider)
+
+    def __pow__(self, k: int) -> Poly:
+        if not isinstance(k, int) or k < 0:
+            raise NotSymbolic(f"power {k!r} of a coordinate")
+        out = self._lift(1)
+        for _ in range(k):
+            out = out * self
+        return out
+
+    # -- comparisons: branches ------------------------------------------------------
+    def constant(self) -> Fraction | None:
+        if not self.terms:
+            return Fraction(0)
+        if set(self.terms) == {(0,) * self.nvars}:
+            return self.terms[(0,) * self.nvars]
+        return None
+
+    def _branch(self, relation: str) -> bool:
+        c = self.constant()
+        if c is not None:  # decided without branching
+            return {"==": c == 0, "<": c < 0, "<=": c <= 0}[relation]
+        if self.decider is None:
+            raise NotSymbolic("a comparison outside a symbolic run")
+        return self.decider.decide(self, relation)
+
+    def __eq__(self, other: object) -> bool:  # type: ignore[override]
+        return (self - self._lift(other))._branch("==")
+
+    def __ne__(self, other: object) -> bool:  # type: ignore[override]
+        return not self.__eq__(other)
+
+    def __lt__(self, other: object) -> bool:
+        return (self - self._lift(other))._branch("<")
+
+    def __le__(self, other: object) -> bool:
+        return (self - self._lift(other))._branch("<=")
+
+    def __gt__(self, other: object) -> bool:
+        return (self._lift(other) - self)._branch("<")
+
+    def __ge__(self, other: object) -> bool:
+        return (self._lift(other) - self)._branch("<=")
+
+    def __bool__(self) -> bool:
+        return not self._branch("==")
+
+    def __hash__(self) -> int:
+        raise NotSymbolic("the robogram hashed a coordinate (a set or dict of points)")
+
+    def __float__(self) -> float:
+        raise NotSymbolic("the robogram converted a coordinate to float")
+
+    def __getattr__(self, name: str) -> Any:
+        raise NotSymbolic(f"the robogram used {name!r}, which a polynomial coordinate does not have")
+
+    # -- reading --------------------------------------------------------------------
+    def degree(self) -> int:
+        return max((sum(m) for m in self.terms), default=0)
+
+    def __str__(self) -> str:
+        if not self.terms:
+            return "0"
+        parts = []
+        for m in sorted(self.terms, reverse=True):
+            c = self.terms[m]
+            names = "*".join(
+                (f"{'xy'[j % 2]}{j // 2}" + (f"^{e}" if e > 1 else "")) for j, e in enumerate(m) if e
+            )
+            if not names:
+                parts.append(str(c))
+            elif c == 1:
+                parts.append(names)
+            elif c == -1:
+                parts.append("-" + names)
+            else:
+                parts.append(f"{c}*{names}")
+        return " + ".join(parts).replace("+ -", "- ")
+
+    __repr__ = __str__
+
+
+@dataclass(frozen=True, slots=True)
+class Path:
+    """One path through the robogram: its branch conditions and returned destinations."""
+
+    seen: int  # number of other points observed
+    conditions: tuple[Condition, ...]
+    destinations: tuple[Point, ...]
+
+
+def robogram_paths(
+    spec: AlgorithmSpec, variant: str | None, seen: int, max_paths: int = 20000, max_branches: int = 200
+) -> list[Path]:
+    """Every path of ``spec``'s robogram for a robot that observes ``seen`` other points."""
+    nvars = 2 * (seen + 1)
+    out: list[Path] = []
+    prefix: list[bool] = []
+    while True:
+        dec = _Decider(prefix, max_branches)
+        v = [Poly.variable(j, nvars, dec) for j in range(nvars)]
+        pts = [Point(v[2 * j], v[2 * j + 1]) for j in range(seen + 1)]  # type: ignore[arg-type]
+        try:
+            result = spec.destinations(pts[0], tuple(pts[1:]), variant)
+        except NotSymbolic:
+            raise
+        except Exception as exc:  # the robogram's own failure on a symbolic input
+            raise NotSymbolic(f"the robogram raised {type(exc).__name__}: {exc}") from exc
+        if not isinstance(result, tuple) or not all(
+            isinstance(p, Point) and isinstance(p.x, Poly) and isinstance(p.y, Poly) for p in result
+        ):
+            raise NotSymbolic(f"the robogram returned {result!r:.60}, not a tuple of points of its inputs")
+        out.append(Path(seen, tuple(dec.conditions), result))
+        if len(out) > max_paths:
+            raise NotSymbolic(f"more than {max_paths} paths")
+        taken = dec.taken
+        while taken and taken[-1]:
+            taken.pop()
+        if not taken:
+            return out
+        taken[-1] = True
+        prefix = taken
+
+
+def show(p: Point) -> str:
+    """A symbolic point as text."""
+    return f"({p.x}, {p.y})"
+
+
+def affine_coefficients(p: Point, seen: int) -> list[Fraction] | None:
+    """The constants c_j with p = sum_j c_j * (x_j, y_j), if p is such a combination."""
+    nvars = 2 * (seen + 1)
+    coeffs: list[Fraction] = []
+    for j in range(seen + 1):
+        mx = tuple(1 if i == 2 * j else 0 for i in range(nvars))
+        my = tuple(1 if i == 2 * j + 1 else 0 for i in range(nvars))
+        cx = p.x.terms.get(mx, Fraction(0))  # type: ignore[attr-defined]
+        cy = p.y.terms.get(my, Fraction(0))  # type: ignore[attr-defined]
+        if cx != cy:
+            return None
+        coeffs.append(cx)
+    for coord, axis in ((p.x, 0), (p.y, 1)):
+        expected = {tuple(1 if i == 2 * j + axis else 0 for i in range(nvars)) for j in range(seen + 1)}
+        if any(m not in expected for m in coord.terms):  # type: ignore[attr-defined]
+            return None
+    return coeffs
+
+
+def convex_certificate(spec: AlgorithmSpec, variant: str | None, max_seen: int) -> tuple[bool, str, int]:
+    """Whether every destination on every path, for 0..max_seen observed points, is a
+    convex combination (constant non-negative weights summing to 1) of the robot's own
+    position and the points it sees. Returns (holds, detail, number of paths)."""
+    total = 0
+    for seen in range(max_seen + 1):
+        paths = robogram_paths(spec, variant, seen)
+        total += len(paths)
+        for path in paths:
+            for dest in path.destinations:
+                c = affine_coefficients(dest, seen)
+                if c is None or any(w < 0 for w in c) or sum(c) != 1:
+                    conds = " and ".join(map(str, path.conditions)) or "always"
+                    return False, f"destination {show(dest)} (seeing {seen} points) when {conds}", total
+    return True, f"{total} paths for 0..{max_seen} observed points", total
+
