@@ -34,6 +34,7 @@ from verify.replay import ReplayResult, replay_file, replay_trace
 from verify.search import random_search, shapes_for
 from verify.smt import lemma2, lemma4_scalene
 from verify.symbolic import NotSymbolic, convex_certificate
+from verify.synthesis import SYNTHESIZERS, synthesize
 from verify.trace import Trace, rounds_as_events
 
 __all__ = ["DEFAULT_BUDGET", "METHODS", "CheckResult", "Verdict", "applicable", "check_claim", "search_claim"]
@@ -252,9 +253,37 @@ def _check(claim: Claim, variant: str | None, budget: float, seed: int, folder: 
     committed = _committed(claim, variant, folder)
     if committed is not None:
         return committed
+    cmd += f" --seed {seed}"
     if claim.algorithm == "gather42" and claim.id in _EVENTUAL:
-        return _explore(claim, variant, budget, seed, folder, save, cmd + f" --seed {seed}")
-    return _search(claim, claim.algorithm or "", variant, budget, seed, folder, save, None, cmd + f" --seed {seed}")
+        first = _explore(claim, variant, budget, seed, folder, save, cmd)
+    else:
+        first = _search(claim, claim.algorithm or "", variant, budget, seed, folder, save, None, cmd)
+    if first.verdict is not Verdict.NOT_REFUTED or budget <= 0.5:  # a tiny budget: a quick look only
+        return first
+    results = [first]
+    # the other bounded methods, each with its own work bound (the time is only a guard)
+    results.append(_hypothesis(claim, variant, max(budget, GUARD), seed, folder, save, cmd))
+    if claim.id in SYNTHESIZERS and results[-1].verdict is Verdict.NOT_REFUTED:
+        results.append(_synthesis(claim, variant, max(budget, SYNTHESIS_GUARD), folder, save, cmd, ("fsync", "others")))
+    return _combined(results)
+
+
+GUARD = 30.0  # seconds at most for a work-bounded search in verify check / verify all
+SYNTHESIS_GUARD = 120.0
+
+
+def _combined(results: list[CheckResult]) -> CheckResult:
+    """One verdict from several bounded methods: the first refutation, else all the evidence."""
+    for r in results:
+        if r.verdict is not Verdict.NOT_REFUTED:
+            return r
+    first = results[0]
+    return dataclasses.replace(
+        first,
+        method=" + ".join(r.method.replace(" (bounded)", "") for r in results) + " (bounded)",
+        evidence="; ".join(f"{r.method.replace(' (bounded)', '')}: {r.evidence}" for r in results),
+        stats={r.method: r.stats for r in results},
+    )
 
 
 #: Claims that follow from "every destination is a convex combination of what the robot
@@ -523,7 +552,7 @@ METHODS = ("random", "hypothesis", "exhaustive", "smt")
 
 def applicable(claim: Claim, method: str) -> bool:
     if method == "smt":
-        return claim.method.startswith("smt:")
+        return claim.method.startswith("smt:") or claim.id in SYNTHESIZERS
     if method == "exhaustive":
         return claim.algorithm == "gather42" and claim.id in PROPERTIES
     return claim.method == "search" and claim.algorithm not in (None, "*")  # random, hypothesis
@@ -571,6 +600,42 @@ def _hypothesis(
     )
 
 
+def _synthesis(
+    claim: Claim,
+    variant: str | None,
+    budget: float,
+    folder: Path,
+    save: bool,
+    cmd: str,
+    reading: tuple[str, str],
+) -> CheckResult:
+    """z3 asked for a one-round violation over the robogram's symbolic paths."""
+    model = dataclasses.replace(_default_model(), view_rule=reading[1])
+    out = synthesize(claim.id, claim.algorithm or "", variant, model, budget)
+    s = out.stats
+    if out.found is not None:
+        return _confirm(claim, variant, out.found, folder, save, "z3 synthesis, replayed", s, cmd)
+    if out.status == "timeout":
+        detail = f"the synthesis did not finish within {budget:g} s"
+    else:
+        detail = (
+            f"{s['queries']} queries over {s['families']} patterns of shared points, every view of the two robots "
+            f"and every path of the robogram for each: {s['unsat']} unsat, {s['unknown']} unknown"
+            + (f", {s['skipped_irrational']} models outside Q(sqrt3) skipped" if s["skipped_irrational"] else "")
+        )
+    return CheckResult(
+        claim.id,
+        variant,
+        Verdict.NOT_REFUTED,
+        "z3 synthesis (bounded)",
+        f"no one-round violation with rigid moves and global axes ({SYNTHESIZERS[claim.id]}): {detail}"
+        + ("" if reading[0] == "fsync" else "; FSYNC rounds only, a part of the SSYNC adversary"),
+        cmd,
+        None,
+        s,
+    )
+
+
 def search_claim(
     claim: Claim,
     method: str,
@@ -589,7 +654,9 @@ def search_claim(
         cmd = f"verify search {claim.id} --method {method} --seed {seed}" + (
             f" --model {reading}" if reading != "stated" else ""
         )
-        if method == "smt":
+        if method == "smt" and claim.id in SYNTHESIZERS:
+            r = _synthesis(claim, v, budget, folder, save, cmd, sched_rule or ("fsync", "others"))
+        elif method == "smt":
             r = _check(claim, v, budget, seed, folder, save)
         elif method == "hypothesis":
             r = _hypothesis(claim, v, budget, seed, folder, save, cmd, sched_rule)

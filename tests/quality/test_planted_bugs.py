@@ -9,14 +9,14 @@ import pytest
 
 from algorithms import gather42, golines
 from algorithms.field import SQRT3
-from algorithms.geometry import Point, centroid, is_collinear, is_equilateral
+from algorithms.geometry import Point, centroid, dist2, is_collinear, is_equilateral
 from algorithms.registry import ALGORITHMS
 from verify import views
 from verify.check import Verdict, search_claim
 from verify.claims import resolve
 from verify.errors import IllegalChoice
 
-BUDGET = 20.0  # seconds per method; each bug below is found far sooner
+BUDGET = 60.0  # seconds per method (a guard: each bug below is found far sooner)
 
 
 def internal_robot_stays(own, others, variant=None):
@@ -33,6 +33,15 @@ def equilateral_overshoot(own, others, variant=None):
     if len(others) == 2 and is_equilateral(own, *others):
         g = centroid(own, *others)
         return (Point(2 * g.x - own.x, 2 * g.y - own.y),)
+    return gather42.destinations(own, others, variant)
+
+
+def isosceles_vertex_stays(own, others, variant=None):
+    """Planted: the 120-degree rule applied to every isosceles apex (the robot waits)."""
+    if len(others) == 2 and not is_collinear(own, *others):
+        a, b = others
+        if dist2(own, a) == dist2(own, b) != dist2(a, b):
+            return (own,)
     return gather42.destinations(own, others, variant)
 
 
@@ -55,6 +64,7 @@ def _plant(monkeypatch, algorithm, robogram):
 CASES = [
     ("gather42", internal_robot_stays, "lemma-1/same-midpoint", ("random", "hypothesis", "exhaustive")),
     ("gather42", equilateral_overshoot, "hull", ("random", "hypothesis", "exhaustive")),
+    ("gather42", isosceles_vertex_stays, "lemma-5/strict", ("smt",)),
     ("golines", go_lines_at_45_degrees, "lemma-7/go-lines", ("random", "hypothesis")),
 ]
 
