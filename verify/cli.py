@@ -245,6 +245,19 @@ def cmd_search(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
     return _verdict_code(results, args.strict)
 
 
+def cmd_show(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
+    from verify.show import load_execution, output_format, write_picture
+
+    output_format(args.out)  # an unknown suffix fails before any work
+    if args.algorithm:
+        load_user_algorithm(args.algorithm)
+    execution = load_execution(args.file)
+    fmt = write_picture(execution, args.out, args.step)
+    states = len(execution.frames)
+    print(f"Wrote {args.out} ({fmt.upper()}, {states} state{'s' if states != 1 else ''})", file=stdout)
+    return EXIT_OK
+
+
 def cmd_report(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
     try:
         results = load_results(REPO_ROOT)
@@ -365,6 +378,22 @@ def build_parser() -> argparse.ArgumentParser:
         help="search under this reading of the model (docs/model.md; default: the paper's)",
     )
     p.set_defaults(func=cmd_search)
+    p = command(
+        "show",
+        help="draw an execution: PNG, SVG, GIF or a self-contained HTML page with a step slider",
+        description="Validate and re-execute a trace file exactly (as replay does), then draw it: "
+        "trajectories, positions, whom each robot saw, computed destinations, the repeated part of a "
+        "loop, and for Algorithm 2 the horizontal levels, Go-lines, extremal lines and T. The format "
+        "comes from the suffix of --out: .png and .svg show one state (--step, default 0), .gif one "
+        "frame per state, .html a page with a slider and exact coordinates on hover. docs/pictures.md",
+    )
+    p.add_argument("file", metavar="FILE")
+    p.add_argument("--out", required=True, metavar="PATH", help="the picture to write (.png, .svg, .gif or .html)")
+    p.add_argument("--step", type=int, metavar="I", help="the state drawn (0 = initial; PNG and SVG) or shown first")
+    p.add_argument(
+        "--algorithm", metavar="MODULE:FUNCTION", help="load this robogram of yours, for traces that name it"
+    )
+    p.set_defaults(func=cmd_show)
     p = command(
         "report",
         help="rewrite paper_checks.md from the stored results (paper_checks.json), without checking",

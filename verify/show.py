@@ -1,0 +1,369 @@
+"""Pictures of executions: what ``verify show`` draws, computed exactly from a trace.
+
+A trace is validated and re-executed exactly as ``verify replay`` does
+(:func:`verify.replay.replay_trace`); then each state of the execution becomes a
+:class:`Frame`: the positions, and the Looks taken in that state by the step or event
+that follows it (whom each robot saw, the destination it computed, where its move
+stops). For Algorithm 2 a frame also carries what the robots compute from their views:
+the topmost observed line, the two Go-lines up to it, and the apex T of
+Case B(1.2)(ii); the scene carries the horizontal levels and the two extremal lines of
+the initial configuration, which meet at the point T of the paper's Lemma 9.
+
+Everything here is exact (Q(sqrt3)); the renderers (``verify.drawing`` for PNG, SVG and
+GIF, ``verify.html_view`` for HTML) convert to float only to place things on the page,
+and print the exact numbers (:func:`algorithms.field.format_number`) in labels and tooltips.
+"""
+
+from __future__ import annotations
+
+import os
+import tempfile
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import BinaryIO
+
+from algorithms.field import SQRT3, QSqrt3, format_number
+from algorithms.geometry.point import Point
+from algorithms.registry import get_algorithm
+from verify.asynchrony import Cycle, End, Look, MoveTo
+from verify.errors import TraceFormatError, UsageError
+from verify.execution import run_steps
+from verify.loops import LoopCheck
+from verify.replay import replay_trace
+from verify.semantics import Configuration, apply_step
+from verify.trace import Trace, read_trace
+
+__all__ = [
+    "FORMATS",
+    "MAX_FRAMES",
+    "Execution",
+    "Frame",
+    "LookInfo",
+    "Segment",
+    "build_execution",
+    "caption",
+    "load_execution",
+    "output_format",
+    "write_atomic",
+    "write_picture",
+]
+
+#: Output formats, chosen by the suffix of the output path.
+FORMATS = ("png", "svg", "gif", "html")
+#: Animated outputs (GIF, HTML) hold one frame per state; longer executions are refused.
+MAX_FRAMES = 5000
+
+_INV_SQRT3 = SQRT3 / 3
+
+
+@dataclass(frozen=True, slots=True)
+class Segment:
+    """A straight segment from ``a`` to ``b`` (exact)."""
+
+    a: Point
+    b: Point
+
+
+@dataclass(frozen=True, slots=True)
+class LookInfo:
+    """One Look taken in a frame's state: who looked, whom it saw, what it computed."""
+
+    robot: int
+    own: Point
+    seen: tuple[int, ...]
+    dest: Point
+    #: Where the move of this round stops (rounds; equal to ``dest`` for a full move).
+    stop_at: Point
+    #: Algorithm 2 only: the robot's topmost observed line y = top (None when nothing
+    #: seen is above it), its two Go-lines up to that line, and the apex T it goes to in
+    #: Case B(1.2)(ii) (None in the other cases).
+    top: QSqrt3 | None = None
+    go_lines: tuple[Segment, ...] = ()
+    apex: Point | None = None
+
+
+@dataclass(frozen=True, slots=True)
+class Frame:
+    """State ``index`` of the execution (0 = initial) and what happens next."""
+
+    index: int
+    positions: Configuration
+    #: What the next step or event does, in words ("" after the last one).
+    action: str
+    #: The Looks of the next round (all active robots) or the next event (one robot).
+    looks: tuple[LookInfo, ...]
+    #: ASYNC: robots inside a cycle in this state, with their (start, destination).
+    cycles: tuple[tuple[int, Segment], ...]
+    #: Whether the next step belongs to the repeated part of the trace's loop.
+    repeated: bool
+
+
+@dataclass(frozen=True, slots=True)
+class Execution:
+    """A validated, re-executed trace, ready to be drawn."""
+
+    file: str
+    trace: Trace
+    frames: tuple[Frame, ...]
+    #: "step" (rounds) or "event" (ASYNC).
+    unit: str
+    loop: LoopCheck | None
+    title: str
+    #: Algorithm 2 overlays of the initial configuration: the two extremal lines
+    #: (as segments from the lowest robot's level up to T) and their meeting point T.
+    extremal: tuple[Segment, ...] = ()
+    extremal_t: Point | None = None
+
+    @property
+    def n(self) -> int:
+        return self.trace.model.n
+
+    @property
+    def golines(self) -> bool:
+        return self.trace.algorithm == "golines"
+
+    def bounds(self) -> tuple[float, float, float, float]:
+        """(xmin, xmax, ymin, ymax) of everything drawn, with a margin (floats: for plots only)."""
+        points: list[Point] = []
+        for f in self.frames:
+            points.extend(f.positions)
+            for look in f.looks:
+                points.extend((look.dest, look.stop_at))
+                points.extend(s.b for s in look.go_lines)
+            points.extend(s.b for _, s in f.cycles)
+        for s in self.extremal:
+            points.extend((s.a, s.b))
+        xs = [float(p.x) for p in points]
+        ys = [float(p.y) for p in points]
+        x0, x1, y0, y1 = min(xs), max(xs), min(ys), max(ys)
+        span = max(x1 - x0, y1 - y0) or 1.0
+        pad = 0.08 * span
+        cx, cy = (x0 + x1) / 2, (y0 + y1) / 2
+        half = span / 2 + pad
+        return cx - half, cx + half, cy - half, cy + half
+
+    def levels(self, index: int) -> tuple[QSqrt3, ...]:
+        """The distinct horizontal levels (y) of the robots in state ``index``, bottom to top."""
+        return tuple(sorted({p.y for p in self.frames[index].positions}))
+
+
+def _go_lines(own: Point, seen: Sequence[Point]) -> tuple[QSqrt3 | None, tuple[Segment, ...]]:
+    """The topmost observed line and the Go-lines up to it (docs/algorithm2.md).
+
+    Computed in global coordinates: Algorithm 2's frames keep the y axis (positive scale,
+    x possibly mirrored), so "above", the topmost line and the pair of 60- and 120-degree
+    rays are the same in every robot's frame and in the global one.
+    """
+    above = [p.y for p in seen if p.y > own.y]
+    if not above:
+        return None, ()
+    top = max(above)
+    h = top - own.y
+    return top, (
+        Segment(own, Point(own.x - h * _INV_SQRT3, top)),
+        Segment(own, Point(own.x + h * _INV_SQRT3, top)),
+    )
+
+
+def _extremal(config: Configuration) -> tuple[tuple[Segment, ...], Point]:
+    """The extremal lines of a configuration: the closest 60-degree lines enclosing it.
+
+    The left line has direction (1/2, sqrt3/2) and holds the robots minimising
+    x - y/sqrt3; the right one has direction (-1/2, sqrt3/2) and holds those maximising
+    x + y/sqrt3. They meet at T; both are drawn from the lowest level up to T.
+    """
+    left = min(p.x - p.y * _INV_SQRT3 for p in config)
+    right = max(p.x + p.y * _INV_SQRT3 for p in config)
+    t = Point((left + right) / 2, (right - left) * SQRT3 / 2)
+    low = min(p.y for p in config)
+    return (
+        Segment(Point(left + low * _INV_SQRT3, low), t),
+        Segment(Point(right - low * _INV_SQRT3, low), t),
+    ), t
+
+
+def _look(
+    trace: Trace, config: Configuration, robot: int, view: Sequence[int], dest: Point, stop_at: Point
+) -> LookInfo:
+    own = config[robot]
+    seen = tuple(j for j in view if config[j] != own)
+    if trace.algorithm != "golines":
+        return LookInfo(robot, own, seen, dest, stop_at)
+    top, lines = _go_lines(own, [config[j] for j in seen])
+    # Case B(1.2)(ii): nothing seen above, and the robot leaves its line upwards: the apex T.
+    apex = dest if top is None and dest.y > own.y else None
+    return LookInfo(robot, own, seen, dest, stop_at, top, lines, apex)
+
+
+def _round_frames(trace: Trace, positions: Sequence[Configuration], repeated_from: int | None) -> list[Frame]:
+    alg = get_algorithm(trace.algorithm)
+    frames: list[Frame] = []
+    for k, config in enumerate(positions):
+        looks: tuple[LookInfo, ...] = ()
+        action = ""
+        if k < len(trace.steps):
+            step = trace.steps[k]
+            # The trace was validated by replay_trace, so the round is legal: this only
+            # recovers each robot's computed destination (apply_step returns them).
+            outcome = apply_step(config, step, alg, trace.variant, trace.model)
+            nxt = positions[k + 1]
+            looks = tuple(
+                _look(trace, config, m.robot, m.view, outcome.destinations[m.robot], nxt[m.robot]) for m in step.moves
+            )
+            active = ", ".join(str(m.robot) for m in step.moves)
+            action = f"round {k + 1}: robot{'s' if len(step.moves) > 1 else ''} {active} look and move"
+        repeated = repeated_from is not None and k >= repeated_from and k < len(trace.steps)
+        frames.append(Frame(k, config, action, looks, (), repeated))
+    return frames
+
+
+def _event_frames(
+    trace: Trace,
+    positions: Sequence[Configuration],
+    cycles: Sequence[Sequence[Cycle | None]],
+    repeated_from: int | None,
+) -> list[Frame]:
+    assert trace.events is not None
+    frames: list[Frame] = []
+    for k, config in enumerate(positions):
+        looks: tuple[LookInfo, ...] = ()
+        action = ""
+        if k < len(trace.events):
+            event = trace.events[k]
+            r = event.robot
+            if isinstance(event, Look):
+                c = cycles[k + 1][r]
+                assert c is not None
+                dest = c.dest
+                looks = (_look(trace, config, r, event.view, dest, dest),)
+                seen = ", ".join(str(j) for j in looks[0].seen) or "nobody"
+                action = f"event {k + 1}: robot {r} looks, sees {seen}"
+            elif isinstance(event, MoveTo):
+                action = f"event {k + 1}: robot {r} moves to {format_number(event.to)} of its way"
+            else:
+                assert isinstance(event, End)
+                action = f"event {k + 1}: robot {r} ends its cycle"
+        open_cycles = tuple((i, Segment(c.start, c.dest)) for i, c in enumerate(cycles[k]) if c is not None)
+        repeated = repeated_from is not None and k >= repeated_from and k < len(trace.events)
+        frames.append(Frame(k, config, action, looks, open_cycles, repeated))
+    return frames
+
+
+def build_execution(trace: Trace, file: str = "<trace>") -> Execution:
+    """Validate and re-execute ``trace`` exactly, then describe every state for drawing.
+
+    Raises TraceFormatError (the replay's message) when the trace is not legal.
+    """
+    result = replay_trace(trace, file)
+    if not result.valid:
+        raise TraceFormatError(str(result.error))
+    run = run_steps(trace)
+    repeated_from = trace.loop.to if trace.loop is not None and result.loop is not None else None
+    if run.cycles is None:
+        frames = _round_frames(trace, run.positions, repeated_from)
+        unit = "step"
+    else:
+        frames = _event_frames(trace, run.positions, run.cycles, repeated_from)
+        unit = "event"
+    title = str(trace.meta.get("title") or Path(file).name)
+    extremal: tuple[Segment, ...] = ()
+    extremal_t = None
+    if trace.algorithm == "golines":
+        extremal, extremal_t = _extremal(trace.initial)
+    return Execution(file, trace, tuple(frames), unit, result.loop, title, extremal, extremal_t)
+
+
+def caption(execution: Execution, index: int) -> str:
+    """What state ``index`` is and what happens next, in words (two lines when looping)."""
+    frame = execution.frames[index]
+    last = len(execution.frames) - 1
+    unit = execution.unit
+    text = f"state {index} of {last} (after {unit} {index})" if index else f"state 0 of {last} (initial)"
+    if frame.action:
+        text += f"; next, {frame.action}"
+    loop = execution.loop
+    if loop is not None and loop.valid:
+        part = f"{unit} {last}" if loop.to + 1 == last else f"{unit}s {loop.to + 1}..{last}"
+        text += f"\nloop: {part} repeat for ever, up to a similarity"
+        scale2 = loop.scale2
+        if scale2 is not None:
+            text += f" (scale^2 = {format_number(scale2)})"
+        if frame.repeated:
+            text += "; this state is in the repeated part"
+        elif index == last:
+            text += f"; this state is a similar copy of state {loop.to}"
+    return text
+
+
+def load_execution(path: str | os.PathLike[str]) -> Execution:
+    """Read a trace file and build its :class:`Execution` (TraceFormatError if invalid)."""
+    return build_execution(read_trace(path), os.fspath(path))
+
+
+def _umask() -> int:
+    mask = os.umask(0o022)
+    os.umask(mask)
+    return mask
+
+
+def write_atomic(path: str | os.PathLike[str], write: Callable[[BinaryIO], object]) -> None:
+    """Write a file atomically: ``write`` fills a temporary file in the same folder, then rename."""
+    p = Path(path)
+    folder = p.parent if str(p.parent) else Path(".")
+    if not folder.is_dir():
+        raise UsageError(f"no such folder: {folder}")
+    fd, tmp = tempfile.mkstemp(prefix=f".{p.name}.", suffix=".tmp", dir=folder)
+    try:
+        os.chmod(tmp, 0o666 & ~_umask())  # mkstemp makes the file private; a picture is not
+        with os.fdopen(fd, "wb") as fh:
+            write(fh)
+            fh.flush()
+            os.fsync(fh.fileno())
+        os.replace(tmp, p)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+
+
+def output_format(path: str | os.PathLike[str]) -> str:
+    """The format named by the suffix of ``path`` (UsageError for any other)."""
+    suffix = Path(path).suffix.lower().lstrip(".")
+    if suffix not in FORMATS:
+        got = f"'.{suffix}'" if suffix else "no suffix"
+        raise UsageError(
+            f"cannot tell the picture format from {got}; use one of " + ", ".join(f".{f}" for f in FORMATS)
+        )
+    return suffix
+
+
+def write_picture(execution: Execution, path: str | os.PathLike[str], step: int | None = None) -> str:
+    """Draw ``execution`` to ``path`` in the format of its suffix; returns the format.
+
+    PNG and SVG show one state (``step``, default 0: the initial configuration with the
+    first step's views and destinations) over the whole trajectories; GIF and HTML show
+    every state (``step`` is then the one the HTML slider starts at).
+    """
+    fmt = output_format(path)
+    last = len(execution.frames) - 1
+    if step is not None and not 0 <= step <= last:
+        raise UsageError(f"--step {step} is outside 0..{last} (the states of this execution)")
+    if fmt in ("gif", "html") and len(execution.frames) > MAX_FRAMES:
+        raise UsageError(
+            f"{len(execution.frames)} states are more than the {MAX_FRAMES} an animation holds; "
+            "draw one state as .png or .svg with --step"
+        )
+    if fmt == "html":
+        from verify.html_view import render_html
+
+        text = render_html(execution, step or 0).encode("utf-8")
+        write_atomic(path, lambda fh: fh.write(text))
+    else:
+        from verify import drawing
+
+        if fmt == "gif":
+            write_atomic(path, lambda fh: drawing.write_gif(execution, fh))
+        else:
+            write_atomic(path, lambda fh: drawing.write_still(execution, step or 0, fh, fmt))
+    return fmt
