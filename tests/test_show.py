@@ -335,3 +335,10 @@ def test_html_console_errors_are_caught(tmp_path, browser):
     page.write_text("<!DOCTYPE html><html><body><script>undefinedFunction();</script></body></html>")
     browser.get(page.resolve().as_uri())
     assert _severe(browser)
+
+
+def test_the_readme_picture_is_committed_and_referenced():
+    picture = ROOT / "docs" / "images" / "theorem-1-figure-10.png"
+    with Image.open(picture) as im:
+        assert im.format == "PNG" and im.width >= 600
+    assert "docs/images/theorem-1-figure-10.png" in (ROOT / "README.md").read_text()

@@ -78,7 +78,7 @@ def draw_frame(ax: Axes, execution: Execution, index: int) -> None:
     frame = execution.frames[index]
     frames = execution.frames
     n = execution.n
-    x0, x1, y0, y1 = execution.bounds()
+    x0, x1, y0, y1 = execution.bounds
     ax.set_xlim(x0, x1)
     ax.set_ylim(y0, y1)
     ax.set_aspect("equal")
@@ -141,12 +141,12 @@ def draw_frame(ax: Axes, execution: Execution, index: int) -> None:
         ax.plot([px], [py], marker="o", ms=9, color=robot_colour(i), mec="black", mew=0.6, zorder=6, gid=f"robot-{i}")
         if n <= LABEL_LIMIT:
             ax.annotate(str(i), (px, py), textcoords="offset points", xytext=(-4, 7), fontsize=9, zorder=7)
-    ax.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, -0.05), ncol=2, fontsize=7, frameon=False)
+    ax.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, -0.04), ncol=2, fontsize=7, frameon=False)
     ax.set_title(caption(execution, index), fontsize=8, loc="left")
 
 
 def _figure(execution: Execution, index: int) -> Figure:
-    fig = Figure(figsize=(7.5, 8.6), dpi=100)
+    fig = Figure(figsize=(7.5, 9), dpi=100)
     FigureCanvasAgg(fig)
     title = "\n".join(textwrap.wrap(execution.title, 90)[:2])
     model = execution.trace.model
@@ -158,7 +158,8 @@ def _figure(execution: Execution, index: int) -> Figure:
     )
     ax = fig.add_subplot(1, 1, 1)
     draw_frame(ax, execution, index)
-    fig.tight_layout()
+    # A fixed layout (not tight_layout) so that every frame of a GIF has the same geometry.
+    fig.subplots_adjust(left=0.08, right=0.97, top=0.85, bottom=0.15)
     return fig
 
 

@@ -63,7 +63,7 @@ def page_data(execution: Execution) -> dict[str, Any]:
         f"k = {model.k[0]}..{model.k[1]}",
         "unit": execution.unit,
         "n": execution.n,
-        "bounds": list(execution.bounds()),
+        "bounds": list(execution.bounds),
         "loopFrom": loop.to if loop is not None and loop.valid else None,
         "extremal": [_seg(s) for s in execution.extremal],
         "extremalT": _pt(execution.extremal_t) if execution.extremal_t is not None else None,

@@ -37,6 +37,8 @@ __all__ = [
     "PROPERTIES",
     "MoveRecord",
     "Violation",
+    "extremal_apex",
+    "extremal_lines",
     "model_variant",
     "move_records",
     "violations",
@@ -99,12 +101,12 @@ def _width(config: Sequence[Point]) -> QSqrt3:
     return max(xs) - min(xs)
 
 
-def _extremal(config: Sequence[Point]) -> tuple[QSqrt3, QSqrt3]:
+def extremal_lines(config: Sequence[Point]) -> tuple[QSqrt3, QSqrt3]:
     """The extremal lines of a configuration: y - sqrt3 x <= c1 and y + sqrt3 x <= c2."""
     return max(p.y - SQRT3 * p.x for p in config), max(p.y + SQRT3 * p.x for p in config)
 
 
-def _apex(c1: QSqrt3, c2: QSqrt3) -> Point:
+def extremal_apex(c1: QSqrt3, c2: QSqrt3) -> Point:
     """T, where the extremal lines y - sqrt3 x = c1 and y + sqrt3 x = c2 meet."""
     return Point((c2 - c1) / (2 * SQRT3), (c1 + c2) / 2)
 
@@ -326,7 +328,7 @@ def _width_non_increasing(trace: Trace, run: Run, records: list[MoveRecord], loo
 def _inside_extremal_lines(
     trace: Trace, run: Run, records: list[MoveRecord], loop: LoopCheck | None
 ) -> list[Violation]:
-    c1, c2 = _extremal(trace.initial)
+    c1, c2 = extremal_lines(trace.initial)
     for k, config in enumerate(run.positions):
         for i, p in enumerate(config):
             if p.y - SQRT3 * p.x > c1 or p.y + SQRT3 * p.x > c2:
@@ -335,7 +337,7 @@ def _inside_extremal_lines(
 
 
 def _at_T(trace: Trace, run: Run, records: list[MoveRecord], loop: LoopCheck | None) -> list[Violation]:
-    t = _apex(*_extremal(trace.initial))
+    t = extremal_apex(*extremal_lines(trace.initial))
     if _never_gathers(loop):
         assert loop is not None
         return [Violation("lemma-9", loop.to, f"a valid loop that never gathers (T = {t})")]

@@ -30,6 +30,7 @@ from verify.asynchrony import Cycle, End, Look, MoveTo
 from verify.errors import TraceFormatError, UsageError
 from verify.execution import run_steps
 from verify.loops import LoopCheck
+from verify.properties import extremal_apex, extremal_lines
 from verify.replay import replay_trace
 from verify.semantics import Configuration, apply_step
 from verify.trace import Trace, read_trace
@@ -114,6 +115,8 @@ class Execution:
     #: (as segments from the lowest robot's level up to T) and their meeting point T.
     extremal: tuple[Segment, ...] = ()
     extremal_t: Point | None = None
+    #: (xmin, xmax, ymin, ymax) of everything drawn, square, with a margin (floats: for plots only).
+    bounds: tuple[float, float, float, float] = (-1.0, 1.0, -1.0, 1.0)
 
     @property
     def n(self) -> int:
@@ -123,29 +126,28 @@ class Execution:
     def golines(self) -> bool:
         return self.trace.algorithm == "golines"
 
-    def bounds(self) -> tuple[float, float, float, float]:
-        """(xmin, xmax, ymin, ymax) of everything drawn, with a margin (floats: for plots only)."""
-        points: list[Point] = []
-        for f in self.frames:
-            points.extend(f.positions)
-            for look in f.looks:
-                points.extend((look.dest, look.stop_at))
-                points.extend(s.b for s in look.go_lines)
-            points.extend(s.b for _, s in f.cycles)
-        for s in self.extremal:
-            points.extend((s.a, s.b))
-        xs = [float(p.x) for p in points]
-        ys = [float(p.y) for p in points]
-        x0, x1, y0, y1 = min(xs), max(xs), min(ys), max(ys)
-        span = max(x1 - x0, y1 - y0) or 1.0
-        pad = 0.08 * span
-        cx, cy = (x0 + x1) / 2, (y0 + y1) / 2
-        half = span / 2 + pad
-        return cx - half, cx + half, cy - half, cy + half
-
     def levels(self, index: int) -> tuple[QSqrt3, ...]:
         """The distinct horizontal levels (y) of the robots in state ``index``, bottom to top."""
         return tuple(sorted({p.y for p in self.frames[index].positions}))
+
+
+def _bounds(frames: Sequence[Frame], extremal: Sequence[Segment]) -> tuple[float, float, float, float]:
+    points: list[Point] = []
+    for f in frames:
+        points.extend(f.positions)
+        for look in f.looks:
+            points.extend((look.dest, look.stop_at))
+            points.extend(s.b for s in look.go_lines)
+        points.extend(s.b for _, s in f.cycles)
+    for s in extremal:
+        points.extend((s.a, s.b))
+    xs = [float(p.x) for p in points]
+    ys = [float(p.y) for p in points]
+    x0, x1, y0, y1 = min(xs), max(xs), min(ys), max(ys)
+    span = max(x1 - x0, y1 - y0) or 1.0
+    half = span / 2 + 0.08 * span
+    cx, cy = (x0 + x1) / 2, (y0 + y1) / 2
+    return cx - half, cx + half, cy - half, cy + half
 
 
 def _go_lines(own: Point, seen: Sequence[Point]) -> tuple[QSqrt3 | None, tuple[Segment, ...]]:
@@ -167,19 +169,14 @@ def _go_lines(own: Point, seen: Sequence[Point]) -> tuple[QSqrt3 | None, tuple[S
 
 
 def _extremal(config: Configuration) -> tuple[tuple[Segment, ...], Point]:
-    """The extremal lines of a configuration: the closest 60-degree lines enclosing it.
-
-    The left line has direction (1/2, sqrt3/2) and holds the robots minimising
-    x - y/sqrt3; the right one has direction (-1/2, sqrt3/2) and holds those maximising
-    x + y/sqrt3. They meet at T; both are drawn from the lowest level up to T.
-    """
-    left = min(p.x - p.y * _INV_SQRT3 for p in config)
-    right = max(p.x + p.y * _INV_SQRT3 for p in config)
-    t = Point((left + right) / 2, (right - left) * SQRT3 / 2)
+    """The extremal lines of a configuration (the ones the claims are checked against,
+    :func:`verify.properties.extremal_lines`) as segments from the lowest level up to T."""
+    c1, c2 = extremal_lines(config)  # y - sqrt3 x <= c1 and y + sqrt3 x <= c2
+    t = extremal_apex(c1, c2)
     low = min(p.y for p in config)
     return (
-        Segment(Point(left + low * _INV_SQRT3, low), t),
-        Segment(Point(right - low * _INV_SQRT3, low), t),
+        Segment(Point((low - c1) * _INV_SQRT3, low), t),
+        Segment(Point((c2 - low) * _INV_SQRT3, low), t),
     ), t
 
 
@@ -271,7 +268,8 @@ def build_execution(trace: Trace, file: str = "<trace>") -> Execution:
     extremal_t = None
     if trace.algorithm == "golines":
         extremal, extremal_t = _extremal(trace.initial)
-    return Execution(file, trace, tuple(frames), unit, result.loop, title, extremal, extremal_t)
+    bounds = _bounds(frames, extremal)
+    return Execution(file, trace, tuple(frames), unit, result.loop, title, extremal, extremal_t, bounds)
 
 
 def caption(execution: Execution, index: int) -> str:
