@@ -170,15 +170,40 @@ def test_golines_overlays_are_the_paper_geometry():
     assert e.extremal_t is not None
     assert e.extremal_t.y == top + SQRT3 / 2 * (on_top[-1] - on_top[0])
     assert e.levels(0) == tuple(sorted({p.y for p in initial}))
-    # Go-lines of the robot below the top line: 60 and 120 degrees up to the topmost line seen.
+    assert all(look.apex is None for f in e.frames for look in f.looks)
+
+
+@pytest.mark.parametrize("trace", [LOOP, GOLINES_ROUNDS, CX / "lemma-8-5e6c28c63ff1.json"], ids=lambda p: p.stem)
+def test_go_lines_are_those_the_destinations_lie_on(trace):
+    """Go-lines at 60 and 120 degrees up to the topmost line seen (the traces use y-preserving
+    frames, some mirrored or scaled), and every destination of a robot below that line is on
+    one of them, straight above it, or where it stands."""
+    e = load_execution(trace)
     below = [look for f in e.frames for look in f.looks if look.top is not None]
     assert below
     for look in below:
         assert len(look.go_lines) == 2
         for seg in look.go_lines:
             dx, dy = seg.b.x - seg.a.x, seg.b.y - seg.a.y
-            assert seg.a == look.own and seg.b.y == look.top and dy * dy == 3 * dx * dx
-    assert all(look.apex is None for f in e.frames for look in f.looks)
+            assert seg.a == look.own and seg.b.y == look.top and dy > 0 and dy * dy == 3 * dx * dx
+        assert {seg.b.x > look.own.x for seg in look.go_lines} == {True, False}
+        dx, dy = look.dest.x - look.own.x, look.dest.y - look.own.y
+        assert look.dest == look.own or dx == 0 < dy or (dy > 0 and dy * dy == 3 * dx * dx)
+    def d2(p, q):
+        return (p.x - q.x) ** 2 + (p.y - q.y) ** 2
+
+    for f in e.frames:
+        for look in f.looks:
+            if look.apex is None:
+                continue
+            # Case B(1.2)(ii): up off its own line, nothing seen above it, the apex of an
+            # equilateral triangle on itself and a position it saw on its line.
+            t, own = look.apex, look.own
+            assert look.top is None and t.y > own.y
+            assert any(
+                f.positions[j].y == own.y and d2(t, own) == d2(t, f.positions[j]) == d2(own, f.positions[j])
+                for j in look.seen
+            )
 
 
 def test_html_hover_text_holds_the_exact_coordinates(tmp_path):

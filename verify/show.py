@@ -25,6 +25,7 @@ from typing import BinaryIO
 
 from algorithms.field import SQRT3, QSqrt3, format_number
 from algorithms.geometry.point import Point
+from algorithms.geometry.similarity import Similarity
 from algorithms.registry import get_algorithm
 from verify.asynchrony import Cycle, End, Look, MoveTo
 from verify.errors import TraceFormatError, UsageError
@@ -32,7 +33,7 @@ from verify.execution import run_steps
 from verify.loops import LoopCheck
 from verify.properties import extremal_apex, extremal_lines
 from verify.replay import replay_trace
-from verify.semantics import Configuration, apply_step
+from verify.semantics import Configuration, apply_step, local_frame
 from verify.trace import Trace, read_trace
 
 __all__ = [
@@ -76,9 +77,10 @@ class LookInfo:
     dest: Point
     #: Where the move of this round stops (rounds; equal to ``dest`` for a full move).
     stop_at: Point
-    #: Algorithm 2 only: the robot's topmost observed line y = top (None when nothing
-    #: seen is above it), its two Go-lines up to that line, and the apex T it goes to in
-    #: Case B(1.2)(ii) (None in the other cases).
+    #: Algorithm 2 only, computed in the robot's frame and drawn in the global one: its
+    #: topmost observed line y = top (None when nothing seen is above it), its two
+    #: Go-lines up to that line, and the apex T it goes to in Case B(1.2)(ii) (None in
+    #: the other cases).
     top: QSqrt3 | None = None
     go_lines: tuple[Segment, ...] = ()
     apex: Point | None = None
@@ -153,9 +155,7 @@ def _bounds(frames: Sequence[Frame], extremal: Sequence[Segment]) -> tuple[float
 def _go_lines(own: Point, seen: Sequence[Point]) -> tuple[QSqrt3 | None, tuple[Segment, ...]]:
     """The topmost observed line and the Go-lines up to it (docs/algorithm2.md).
 
-    Computed in global coordinates: Algorithm 2's frames keep the y axis (positive scale,
-    x possibly mirrored), so "above", the topmost line and the pair of 60- and 120-degree
-    rays are the same in every robot's frame and in the global one.
+    ``own`` and ``seen`` are in the robot's own frame, where it computes them.
     """
     above = [p.y for p in seen if p.y > own.y]
     if not above:
@@ -181,16 +181,28 @@ def _extremal(config: Configuration) -> tuple[tuple[Segment, ...], Point]:
 
 
 def _look(
-    trace: Trace, config: Configuration, robot: int, view: Sequence[int], dest: Point, stop_at: Point
+    trace: Trace,
+    config: Configuration,
+    robot: int,
+    view: Sequence[int],
+    frame: Similarity | None,
+    dest: Point,
+    stop_at: Point,
 ) -> LookInfo:
     own = config[robot]
     seen = tuple(j for j in view if config[j] != own)
     if trace.algorithm != "golines":
         return LookInfo(robot, own, seen, dest, stop_at)
-    top, lines = _go_lines(own, [config[j] for j in seen])
+    # What the robot computed, in its own frame, taken back to the global one.
+    local = local_frame(frame, own)
+    back = local.inverse()
+    top, lines = _go_lines(local.apply(own), [local.apply(config[j]) for j in seen])
+    go = tuple(Segment(back.apply(s.a), back.apply(s.b)) for s in lines)
+    # The topmost line is horizontal in the global frame too when the frame keeps the y axis.
+    top_y = go[0].b.y if go and go[0].b.y == go[1].b.y else None
     # Case B(1.2)(ii): nothing seen above, and the robot leaves its line upwards: the apex T.
-    apex = dest if top is None and dest.y > own.y else None
-    return LookInfo(robot, own, seen, dest, stop_at, top, lines, apex)
+    apex = dest if top is None and local.apply(dest).y > 0 else None
+    return LookInfo(robot, own, seen, dest, stop_at, top_y, go, apex)
 
 
 def _round_frames(trace: Trace, positions: Sequence[Configuration], repeated_from: int | None) -> list[Frame]:
@@ -206,7 +218,8 @@ def _round_frames(trace: Trace, positions: Sequence[Configuration], repeated_fro
             outcome = apply_step(config, step, alg, trace.variant, trace.model)
             nxt = positions[k + 1]
             looks = tuple(
-                _look(trace, config, m.robot, m.view, outcome.destinations[m.robot], nxt[m.robot]) for m in step.moves
+                _look(trace, config, m.robot, m.view, m.frame, outcome.destinations[m.robot], nxt[m.robot])
+                for m in step.moves
             )
             active = ", ".join(str(m.robot) for m in step.moves)
             action = f"round {k + 1}: robot{'s' if len(step.moves) > 1 else ''} {active} look and move"
@@ -233,7 +246,7 @@ def _event_frames(
                 c = cycles[k + 1][r]
                 assert c is not None
                 dest = c.dest
-                looks = (_look(trace, config, r, event.view, dest, dest),)
+                looks = (_look(trace, config, r, event.view, event.frame, dest, dest),)
                 seen = ", ".join(str(j) for j in looks[0].seen) or "nobody"
                 action = f"event {k + 1}: robot {r} looks, sees {seen}"
             elif isinstance(event, MoveTo):
@@ -256,7 +269,7 @@ def build_execution(trace: Trace, file: str = "<trace>") -> Execution:
     if not result.valid:
         raise TraceFormatError(str(result.error))
     run = run_steps(trace)
-    repeated_from = trace.loop.to if trace.loop is not None and result.loop is not None else None
+    repeated_from = result.loop.to if result.loop is not None and result.loop.valid else None
     if run.cycles is None:
         frames = _round_frames(trace, run.positions, repeated_from)
         unit = "step"
