@@ -29,26 +29,24 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
-from algorithms.field import SQRT3, QSqrt3
+from algorithms.field import QSqrt3
 from algorithms.geometry.point import Point
+from algorithms.numbers import EXACT, FLOAT, Numbers
 
-__all__ = ["VARIANTS", "destinations"]
+__all__ = ["VARIANTS", "destinations", "float_destinations"]
 
 VARIANTS: dict[str, str] = {
     "pseudocode": "Algorithm 2's pseudocode: branch order and contents as printed",
     "prose": "Section 5's case descriptions B(2.1) and B(2.2.a)-(c)",
 }
 
-_INV_SQRT3 = SQRT3 / 3
-
-
 def _abs(v: QSqrt3) -> QSqrt3:
     return -v if v < 0 else v
 
 
-def _on_go_line(own: Point, xc: QSqrt3) -> Point:
+def _on_go_line(own: Point, xc: QSqrt3, numbers: Numbers) -> Point:
     """Where the perpendicular through abscissa xc meets the Go-line on its side."""
-    return Point(xc, own.y + SQRT3 * _abs(xc - own.x))
+    return Point(xc, own.y + numbers.sqrt3 * _abs(xc - own.x))
 
 
 def _nearest(own: Point, candidates: Sequence[Point]) -> tuple[Point, ...]:
@@ -67,7 +65,7 @@ def _ordered(points: set[Point] | Sequence[Point]) -> tuple[Point, ...]:
     return tuple(sorted(set(points)))
 
 
-def _top_line(own: Point, others: Sequence[Point]) -> tuple[Point, ...]:
+def _top_line(own: Point, others: Sequence[Point], numbers: Numbers) -> tuple[Point, ...]:
     """Destinations of a robot that sees nothing above its own line (Case B(1))."""
     if any(p.y < own.y for p in others):
         return (own,)  # B(1.1): something seen below: wait
@@ -80,15 +78,18 @@ def _top_line(own: Point, others: Sequence[Point]) -> tuple[Point, ...]:
     # (ii) external: the other external visible position is the farthest one seen.
     far = max(others, key=lambda p: _abs(p.x - own.x))
     side = _abs(far.x - own.x)
-    apex = Point((own.x + far.x) / 2, own.y + side * SQRT3 / 2)  # strictly above the line
+    apex = Point((own.x + far.x) / 2, own.y + side * numbers.sqrt3 / 2)  # strictly above the line
     return (apex,)
 
 
-def destinations(own: Point, others: Sequence[Point], variant: str | None = None) -> tuple[Point, ...]:
+def destinations(
+    own: Point, others: Sequence[Point], variant: str | None = None, numbers: Numbers = EXACT
+) -> tuple[Point, ...]:
     """Allowed destinations of a robot at ``own`` observing the distinct points ``others``.
 
     ``others`` are the observed positions other than ``own``, in the robot's local frame
-    (y axis shared with every robot); the result is in the same frame.
+    (y axis shared with every robot); the result is in the same frame. ``numbers`` is the
+    kind of the coordinates: exact (the default) or, for screening only, floats.
     """
     if variant not in (None, "pseudocode", "prose"):
         raise KeyError(variant)
@@ -97,12 +98,12 @@ def destinations(own: Point, others: Sequence[Point], variant: str | None = None
         return (own,)  # Case A: nothing else seen: stop
     top_y = max(p.y for p in others)
     if not top_y > own.y:
-        return _top_line(own, others)
+        return _top_line(own, others, numbers)
     # Case B(2): the robot is below its topmost observed line L1.
     x0 = own.x
     h = top_y - own.y
-    g_left = x0 - h * _INV_SQRT3  # Go-line intersections with L1
-    g_right = x0 + h * _INV_SQRT3
+    g_left = x0 - h * numbers.inv_sqrt3  # Go-line intersections with L1
+    g_right = x0 + h * numbers.inv_sqrt3
     at_left, at_right = Point(g_left, top_y), Point(g_right, top_y)
     tops = sorted(p.x for p in others if p.y == top_y)
     if len(tops) == 1:  # B(2.1)
@@ -115,11 +116,11 @@ def destinations(own: Point, others: Sequence[Point], variant: str | None = None
             return (at_right,)
         # inside the Go-lines (prose), or always (pseudocode): perpendicular from p_j
         # onto the robot's line, intersected with the Go-line on p_j's side.
-        return (_on_go_line(own, xj),)
+        return (_on_go_line(own, xj, numbers),)
     xmin, xmax = tops[0], tops[-1]
     left_between = xmin <= g_left <= xmax
     right_between = xmin <= g_right <= xmax
-    corners = _nearest(own, [_on_go_line(own, xmin), _on_go_line(own, xmax)])
+    corners = _nearest(own, [_on_go_line(own, xmin, numbers), _on_go_line(own, xmax, numbers)])
     if prose:  # B(2.2.a), (b), (c)
         if left_between and right_between:
             return _ordered([at_left, at_right])
@@ -136,3 +137,8 @@ def destinations(own: Point, others: Sequence[Point], variant: str | None = None
     if left_between and right_between:
         return _ordered([at_left, at_right])
     return corners
+
+
+def float_destinations(own: Point, others: Sequence[Point], variant: str | None = None) -> tuple[Point, ...]:
+    """:func:`destinations` over float coordinates (screening and plots; never a verdict)."""
+    return destinations(own, others, variant, FLOAT)

@@ -37,6 +37,9 @@ class AlgorithmSpec:
     robogram: Robogram
     #: The paper's own assumptions for this algorithm (informative; models may differ).
     assumes: Mapping[str, object]
+    #: The same robogram over float coordinates, for screening runs that never decide a
+    #: verdict (None: the algorithm has no float mode).
+    float_robogram: Robogram | None = None
 
     def destinations(self, own: Point, others: Sequence[Point], variant: str | None = None) -> tuple[Point, ...]:
         return self.robogram(own, others, variant)
@@ -57,6 +60,8 @@ ALGORITHMS: Mapping[str, AlgorithmSpec] = {
             "rigid": False,
             "agreement": "none",
         },
+        # ComputeDestination uses only +, -, * and / by an int: the same function runs on floats.
+        float_robogram=gather42.destinations,
     ),
     "golines": AlgorithmSpec(
         id="golines",
@@ -72,6 +77,7 @@ ALGORITHMS: Mapping[str, AlgorithmSpec] = {
             "rigid": False,
             "agreement": "y-axis",
         },
+        float_robogram=golines.float_destinations,
     ),
 }
 

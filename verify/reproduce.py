@@ -1,0 +1,425 @@
+"""The paper's simulation section (Section 6), reproduced: numbers, figures, summary.
+
+:func:`results` runs the experiments and returns the numbers; :func:`write_outputs`
+writes them as PNG figures, CSV files and ``summary.md`` beside the paper's statements.
+The (4,2) FSYNC runs are exact; the (N,K) sweep runs in float mode (the same robogram
+code over floats), with exact runs of a few (N, seed) pairs as spot checks.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import os
+import random
+import tempfile
+import time
+from collections.abc import Callable, Sequence
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass, field
+from fractions import Fraction
+from pathlib import Path
+from typing import Any
+
+from algorithms.field import exact
+from algorithms.geometry.measurement import diameter2
+from algorithms.geometry.point import Point, point
+from algorithms.registry import get_algorithm
+from verify.model import Model
+from verify.semantics import Configuration, is_gathered
+from verify.simulation import Divergence, SimulationRun, float_divergence, hull_area, simulate_steps
+
+__all__ = [
+    "FULL",
+    "QUICK",
+    "Experiment",
+    "Results",
+    "SpotCheck",
+    "SweepRow",
+    "collinear_start",
+    "noncollinear_start",
+    "random_start",
+    "results",
+    "write_outputs",
+]
+
+
+@dataclass(frozen=True, slots=True)
+class Experiment:
+    """The parameters of one reproduction (the paper leaves most of them open)."""
+
+    name: str
+    #: Initial positions: distinct points of the grid (1/100) Z^2 in [0, side]^2.
+    side: int = 10
+    delta: Fraction = Fraction(1, 10)
+    threshold: Fraction = Fraction(1, 10)
+    seed: int = 0
+    rounds42: int = 400
+    ns: tuple[int, ...] = tuple(range(5, 50, 2))
+    seeds: int = 17
+    #: The first ``few_seeds`` seeds give the paper's 5-run averages.
+    few_seeds: int = 5
+    max_steps: int = 20_000
+    variants: tuple[str, ...] = ("pseudocode", "prose")
+    #: (N, seed) pairs run exactly as spot checks of the float sweep, up to ``spot_steps``.
+    spots: tuple[tuple[int, int], ...] = ((5, 0), (5, 1), (9, 0), (13, 0))
+    spot_steps: int = 700
+    movement_n: int = 25
+    processes: int = 2
+
+
+FULL = Experiment("full")
+QUICK = Experiment(
+    "quick",
+    rounds42=400,
+    ns=(5, 7, 9),
+    seeds=3,
+    few_seeds=2,
+    max_steps=3_000,
+    variants=("pseudocode",),
+    spots=((5, 0),),
+    spot_steps=120,
+    movement_n=9,
+    processes=1,
+)
+
+
+def _grid(rng: random.Random, side: int) -> tuple[int, int]:
+    return rng.randint(0, 100 * side), rng.randint(0, 100 * side)
+
+
+def random_start(n: int, seed: int, side: int = 10) -> Configuration:
+    """N distinct points drawn uniformly from the 1/100 grid of [0, side]^2."""
+    rng = random.Random(seed)
+    pts: set[tuple[int, int]] = set()
+    while len(pts) < n:
+        pts.add(_grid(rng, side))
+    order = sorted(pts, key=lambda _: rng.random())
+    return tuple(point(Fraction(x, 100), Fraction(y, 100)) for x, y in order)
+
+
+def collinear_start(seed: int, side: int = 10) -> Configuration:
+    """Four distinct points on the x axis, abscissas uniform on the 1/100 grid of [0, side]."""
+    rng = random.Random(seed)
+    xs: set[int] = set()
+    while len(xs) < 4:
+        xs.add(rng.randint(0, 100 * side))
+    return tuple(point(Fraction(x, 100), 0) for x in sorted(xs, key=lambda _: rng.random()))
+
+
+def noncollinear_start(seed: int, side: int = 10) -> Configuration:
+    """Four distinct points, uniform on the grid, no three on a line."""
+    rng = random.Random(seed)
+    while True:
+        pts = tuple(point(Fraction(x, 100), Fraction(y, 100)) for x, y in (_grid(rng, side) for _ in range(4)))
+        if len(set(pts)) == 4 and all(
+            (b.x - a.x) * (c.y - a.y) != (b.y - a.y) * (c.x - a.x)
+            for a, b, c in ((pts[0], pts[1], pts[2]), (pts[0], pts[1], pts[3]), (pts[0], pts[2], pts[3]), pts[1:])
+        ):
+            return pts
+
+
+def model42(delta: Fraction) -> Model:
+    return Model("fsync", 4, (2, 2), False, exact(delta), "none", "others")
+
+
+def model_nk(n: int, delta: Fraction) -> Model:
+    """(N,K) with K in [1, N-2] per activation, at most K robots including the observer."""
+    return Model("ssync", n, (1, n - 2), False, exact(delta), "y-axis", "k-counts-self")
+
+
+@dataclass(frozen=True, slots=True)
+class SweepRow:
+    variant: str
+    n: int
+    seed: int
+    horizontal: int | None
+    vertical: int | None
+    steps: int
+    width0: float
+    height0: float
+
+
+@dataclass(frozen=True, slots=True)
+class SpotCheck:
+    variant: str
+    n: int
+    seed: int
+    steps: int
+    exact_horizontal: int | None
+    float_horizontal: int | None
+    exact_vertical: int | None
+    float_vertical: int | None
+    divergence: Divergence
+    #: First step at which the float run with the same seed takes another choice than the exact run.
+    first_choice_difference: int | None
+
+
+@dataclass(frozen=True)
+class Results:
+    """Every number behind the figures."""
+
+    experiment: Experiment
+    collinear: SimulationRun
+    noncollinear: SimulationRun
+    #: Exact hull area and span (largest distance) after each round of the non-collinear run.
+    areas: tuple[float, ...]
+    spans: tuple[float, ...]
+    sweep: tuple[SweepRow, ...]
+    spots: tuple[SpotCheck, ...]
+    movement: SimulationRun
+    seconds: dict[str, float] = field(default_factory=dict)
+
+    def gathered_at(self, run: SimulationRun) -> int | None:
+        assert run.states is not None
+        return next((t for t, c in enumerate(run.states) if is_gathered(c)), None)
+
+    def average(self, variant: str, n: int, which: str, seeds: int) -> tuple[float | None, int]:
+        """Mean steps to convergence over the first ``seeds`` seeds, and how many converged."""
+        rows = [r for r in self.sweep if r.variant == variant and r.n == n and r.seed < seeds]
+        got = [v for v in (r.horizontal if which == "horizontal" else r.vertical for r in rows) if v is not None]
+        return (sum(got) / len(got) if got else None), len(got)
+
+
+def _converged(threshold: Fraction) -> Callable[[Configuration], bool]:
+    """Both spans below the threshold (decided exactly on exact points)."""
+    as_float = float(threshold)
+
+    def done(c: Configuration) -> bool:
+        thr: Any = as_float if type(c[0].x) is float else threshold
+        xs = [p.x for p in c]
+        ys = [p.y for p in c]
+        return bool(max(xs) - min(xs) < thr and max(ys) - min(ys) < thr)
+
+    return done
+
+
+def _sweep_one(args: tuple[Experiment, str, int, int]) -> SweepRow:
+    ex, variant, n, seed = args
+    alg = get_algorithm("golines")
+    run = simulate_steps(
+        alg,
+        variant,
+        model_nk(n, ex.delta),
+        random_start(n, seed, ex.side),
+        ex.max_steps,
+        seed,
+        "float",
+        stop_when=_converged(ex.threshold),
+    )
+    return SweepRow(
+        variant,
+        n,
+        seed,
+        run.first_below(float(ex.threshold), "horizontal"),
+        run.first_below(float(ex.threshold), "vertical"),
+        run.steps,
+        run.widths[0],
+        run.heights[0],
+    )
+
+
+def _spot(ex: Experiment, variant: str, n: int, seed: int) -> SpotCheck:
+    alg = get_algorithm("golines")
+    model = model_nk(n, ex.delta)
+    start = random_start(n, seed, ex.side)
+    done = _converged(ex.threshold)
+    e = simulate_steps(alg, variant, model, start, ex.spot_steps, seed, "exact", stop_when=done)
+    f = simulate_steps(alg, variant, model, start, ex.spot_steps, seed, "float", stop_when=done)
+    first = next((t + 1 for t, (a, b) in enumerate(zip(e.choices, f.choices, strict=False)) if a != b), None)
+    if first is None and e.steps != f.steps:
+        first = min(e.steps, f.steps) + 1
+    return SpotCheck(
+        variant,
+        n,
+        seed,
+        e.steps,
+        e.first_below(float(ex.threshold), "horizontal"),
+        f.first_below(float(ex.threshold), "horizontal"),
+        e.first_below(float(ex.threshold), "vertical"),
+        f.first_below(float(ex.threshold), "vertical"),
+        float_divergence(alg, e),
+        first,
+    )
+
+
+Progress = Callable[[str, int, int], None]
+
+
+def results(ex: Experiment = FULL, progress: Progress | None = None) -> Results:
+    """Run every experiment of the reproduction and return the numbers."""
+    seconds: dict[str, float] = {}
+    tell: Progress = progress or (lambda what, done, total: None)
+    t0 = time.perf_counter()
+    gather = get_algorithm("gather42")
+    m42 = model42(ex.delta)
+    tell("(4,2) FSYNC, exact", 0, 2)
+    col = simulate_steps(gather, None, m42, collinear_start(ex.seed, ex.side), ex.rounds42, ex.seed, "exact",
+                         stop_when=is_gathered)
+    tell("(4,2) FSYNC, exact", 1, 2)
+    non = simulate_steps(gather, None, m42, noncollinear_start(ex.seed, ex.side), ex.rounds42, ex.seed, "exact",
+                         stop_when=is_gathered)
+    tell("(4,2) FSYNC, exact", 2, 2)
+    assert non.states is not None
+    areas = tuple(float(hull_area(c)) for c in non.states)
+    spans = tuple(float(diameter2(c)) ** 0.5 for c in non.states)
+    seconds["fsync42"] = time.perf_counter() - t0
+
+    t0 = time.perf_counter()
+    tasks = [(ex, v, n, s) for v in ex.variants for n in ex.ns for s in range(ex.seeds)]
+    rows: list[SweepRow] = []
+    if ex.processes > 1:
+        with ProcessPoolExecutor(ex.processes) as pool:
+            for row in pool.map(_sweep_one, tasks, chunksize=4):
+                rows.append(row)
+                tell("(N,K) sweep, float", len(rows), len(tasks))
+    else:
+        for task in tasks:
+            rows.append(_sweep_one(task))
+            tell("(N,K) sweep, float", len(rows), len(tasks))
+    seconds["sweep"] = time.perf_counter() - t0
+
+    t0 = time.perf_counter()
+    spots = []
+    pairs = [(v, n, s) for v in ex.variants for n, s in ex.spots]
+    for k, (v, n, s) in enumerate(pairs):
+        spots.append(_spot(ex, v, n, s))
+        tell("spot checks, exact", k + 1, len(pairs))
+    seconds["spot_checks"] = time.perf_counter() - t0
+
+    t0 = time.perf_counter()
+    n = ex.movement_n
+    movement = simulate_steps(
+        get_algorithm("golines"),
+        ex.variants[0],
+        model_nk(n, ex.delta),
+        random_start(n, ex.seed, ex.side),
+        ex.max_steps,
+        ex.seed,
+        "float",
+        stop_when=_converged(ex.threshold),
+        record_states=True,
+    )
+    seconds["movement"] = time.perf_counter() - t0
+    return Results(ex, col, non, areas, spans, tuple(rows), tuple(spots), movement, seconds)
+
+
+# -- files ---------------------------------------------------------------------------
+def write_atomic(path: Path, data: bytes) -> None:
+    """Write ``data`` to ``path`` through a temporary file in the same folder, then rename."""
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    try:
+        with os.fdopen(fd, "wb") as fh:
+            fh.write(data)
+            fh.flush()
+            os.fsync(fh.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+
+
+def _csv(header: Sequence[str], rows: Sequence[Sequence[Any]]) -> bytes:
+    buf = io.StringIO()
+    w = csv.writer(buf, lineterminator="\n")
+    w.writerow(header)
+    w.writerows(["" if v is None else v for v in row] for row in rows)
+    return buf.getvalue().encode()
+
+
+def fsync42_rows(res: Results) -> list[list[Any]]:
+    """Rows of fsync42.csv: round, collinear width and height, non-collinear area and span."""
+    col, non = res.collinear, res.noncollinear
+    rows = []
+    for t in range(max(len(col.widths), len(non.widths))):
+        rows.append(
+            [
+                t,
+                f"{col.widths[t]:.10g}" if t < len(col.widths) else None,
+                f"{col.heights[t]:.10g}" if t < len(col.heights) else None,
+                f"{res.areas[t]:.10g}" if t < len(res.areas) else None,
+                f"{res.spans[t]:.10g}" if t < len(res.spans) else None,
+            ]
+        )
+    return rows
+
+
+FSYNC42_HEADER = ("round", "collinear_width", "collinear_height", "noncollinear_hull_area", "noncollinear_span")
+SWEEP_HEADER = ("variant", "n", "seed", "steps_horizontal", "steps_vertical", "steps_run", "width0", "height0")
+AVERAGES_HEADER = (
+    "variant",
+    "n",
+    "horizontal_5",
+    "converged_h5",
+    "horizontal_17",
+    "converged_h17",
+    "vertical_5",
+    "converged_v5",
+    "vertical_17",
+    "converged_v17",
+)
+SPOT_HEADER = (
+    "variant",
+    "n",
+    "seed",
+    "steps",
+    "exact_horizontal",
+    "float_horizontal",
+    "exact_vertical",
+    "float_vertical",
+    "decisions",
+    "differing_decisions",
+    "steps_with_other_coincidences",
+    "max_drift",
+    "first_choice_difference",
+)
+
+
+def average_rows(res: Results) -> list[list[Any]]:
+    ex = res.experiment
+    rows: list[list[Any]] = []
+    for v in ex.variants:
+        for n in ex.ns:
+            row: list[Any] = [v, n]
+            for which in ("horizontal", "vertical"):
+                for seeds in (ex.few_seeds, ex.seeds):
+                    mean, got = res.average(v, n, which, seeds)
+                    row += [None if mean is None else f"{mean:.1f}", got]
+            rows.append(row)
+    return rows
+
+
+def write_outputs(res: Results, out: Path) -> list[Path]:
+    """Write figures, CSV files and summary.md into ``out``; return the paths written."""
+    from verify import figures, summary  # matplotlib only when writing
+
+    out.mkdir(parents=True, exist_ok=True)
+    written: list[Path] = []
+
+    def put(name: str, data: bytes) -> None:
+        path = out / name
+        write_atomic(path, data)
+        written.append(path)
+
+    put("fsync42.csv", _csv(FSYNC42_HEADER, fsync42_rows(res)))
+    put("sweep.csv", _csv(SWEEP_HEADER, [[r.variant, r.n, r.seed, r.horizontal, r.vertical, r.steps,
+                                          f"{r.width0:.4f}", f"{r.height0:.4f}"] for r in res.sweep]))
+    put("averages.csv", _csv(AVERAGES_HEADER, average_rows(res)))
+    put(
+        "spot_checks.csv",
+        _csv(
+            SPOT_HEADER,
+            [
+                [s.variant, s.n, s.seed, s.steps, s.exact_horizontal, s.float_horizontal, s.exact_vertical,
+                 s.float_vertical, s.divergence.decisions, s.divergence.differing, s.divergence.coincidences,
+                 f"{s.divergence.max_drift:.3g}", s.first_choice_difference]
+                for s in res.spots
+            ],
+        ),
+    )
+    for name, data in figures.all_figures(res).items():
+        put(name, data)
+    put("summary.md", summary.summary(res).encode())
+    return written
+
