@@ -10,7 +10,9 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any, TextIO
 
-from algorithms.field import exact, format_number
+from algorithms.errors import NumberFormatError
+from algorithms.field import exact, format_number, parse_number
+from algorithms.registry import get_algorithm
 from verify.check import (
     DEFAULT_BUDGET,
     EXPLORE_DEPTH,
@@ -23,10 +25,12 @@ from verify.check import (
 )
 from verify.claims import CLAIMS, GENERIC_CLAIMS, Claim, resolve
 from verify.custom import load_user_algorithm
-from verify.errors import ModelError, ToolkitError, UsageError
-from verify.model import Model
+from verify.errors import ModelError, ToolkitError, TraceFormatError, UsageError
+from verify.model import VIEW_RULES, Model
 from verify.replay import ReplayResult, replay_file
 from verify.report import load_results, write_report
+from verify.semantics import is_gathered
+from verify.trace import Trace, encode_trace, write_json_atomic
 from verify.variants import check_under, readings
 
 __all__ = ["main"]
@@ -255,6 +259,118 @@ def cmd_report(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
     return EXIT_OK
 
 
+def _sim_model(args: argparse.Namespace, alg_id: str) -> Model:
+    assumes = get_algorithm(alg_id).assumes
+    n = args.n if args.n is not None else (4 if alg_id == "gather42" else 9)
+    k = tuple(args.k) if args.k else ((2, 2) if alg_id == "gather42" else (1, max(1, n - 2)))
+    agreement = args.agreement or str(assumes.get("agreement", "none"))
+    try:
+        delta = None if args.rigid else parse_number(args.delta)
+        return Model(args.scheduler, n, k, bool(args.rigid), delta, agreement, args.view_rule)  # type: ignore[arg-type]
+    except (ModelError, NumberFormatError) as e:
+        raise UsageError(str(e)) from None
+
+
+def cmd_simulate(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
+    from verify.adversary import simulate_async
+    from verify.progress import progress
+    from verify.reproduce import collinear_start, random_start
+    from verify.simulation import float_run_json, simulate_steps
+
+    try:
+        alg = get_algorithm(args.algorithm)
+    except KeyError as e:
+        raise UsageError(str(e.args[0])) from None
+    if args.variant is not None and args.variant not in alg.variants:
+        raise UsageError(f"{alg.id} has no variant {args.variant!r}; variants: {', '.join(alg.variants)}")
+    if args.steps < 0:
+        raise UsageError(f"--steps must be at least 0, got {args.steps}")
+    model = _sim_model(args, alg.id)
+    mode = "float" if args.float else "exact"
+    if args.start == "collinear":
+        initial = collinear_start(args.seed, args.side) if model.n == 4 else None
+        if initial is None:
+            raise UsageError("--start collinear places four robots (--n 4)")
+    else:
+        initial = random_start(model.n, args.seed, args.side)
+    if model.scheduler == "async":
+        if mode == "float":
+            raise UsageError("float mode runs rounds (--scheduler fsync or ssync); ASYNC events run exactly")
+        trace: Trace | None = simulate_async(alg, args.variant, model, initial, args.steps, args.seed)
+        assert trace is not None and trace.states is not None
+        last, count, unit, data = (trace.states or (initial,))[-1], len(trace.events or ()), "events", None
+    else:
+        with progress(stderr, not args.quiet) as report:
+            run = simulate_steps(
+                alg,
+                args.variant,
+                model,
+                initial,
+                args.steps,
+                args.seed,
+                mode,
+                stop_when=is_gathered,
+                record_states=True,
+                on_step=lambda t: report("simulate", t, args.steps),
+            )
+        trace = run.trace
+        assert run.states is not None
+        last = run.states[-1]
+        count, unit = run.steps, "rounds"
+        data = None if trace is not None else float_run_json(run)
+    xs = [float(p.x) for p in last]
+    ys = [float(p.y) for p in last]
+    label = "float run (screening only, not exact)" if mode == "float" else "exact run"
+    print(
+        f"{label}: {alg.id}, n = {model.n}, K in [{model.k[0]}, {model.k[1]}], {model.scheduler}, "
+        f"seed {args.seed}, {count} {unit}",
+        file=stdout,
+    )
+    print(
+        f"final horizontal width {max(xs) - min(xs):.6g}, vertical span {max(ys) - min(ys):.6g}, "
+        f"gathered: {is_gathered(last)}",
+        file=stdout,
+    )
+    if args.out:
+        try:
+            write_json_atomic(args.out, encode_trace(trace) if trace is not None else data, overwrite=True)
+        except (OSError, TraceFormatError) as e:
+            raise UsageError(f"cannot write {args.out}: {e}") from None
+        if trace is not None:
+            print(f"trace written to {args.out} (verify replay {args.out})", file=stdout)
+        else:
+            print(f"float run written to {args.out} (not a trace: verify replay refuses it)", file=stdout)
+    return EXIT_OK
+
+
+def cmd_reproduce(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
+    import dataclasses
+
+    from verify.progress import progress
+    from verify.reproduce import FULL, QUICK, results, write_outputs
+
+    ex = QUICK if args.quick else FULL
+    if args.processes is not None:
+        if args.processes < 1:
+            raise UsageError(f"--processes must be at least 1, got {args.processes}")
+        ex = dataclasses.replace(ex, processes=args.processes)
+    out = Path(args.out) if args.out else REPO_ROOT / "reproduction"
+    if out.exists() and not out.is_dir():
+        raise UsageError(f"{out} exists and is not a folder")
+    with progress(stderr, not args.quiet) as report:
+        res = results(ex, report)
+    try:
+        written = write_outputs(res, out)
+    except OSError as e:
+        raise UsageError(f"cannot write into {out}: {e}") from None
+    total = sum(res.seconds.values())
+    print(f"Reproduced Section 6 ({ex.name} configuration) in {total:.1f} s; wrote {len(written)} files to {out}:",
+          file=stdout)
+    for p in written:
+        print(f"  {p.name}", file=stdout)
+    return EXIT_OK
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="verify",
@@ -370,6 +486,47 @@ def build_parser() -> argparse.ArgumentParser:
         help="rewrite paper_checks.md from the stored results (paper_checks.json), without checking",
     )
     p.set_defaults(func=cmd_report)
+    p = command(
+        "simulate",
+        help="one random execution of the paper's simulator, exact (a replayable trace) or float",
+        description="Rounds of the paper's simulator (Section 6): a random nonempty set of robots "
+        "(all under FSYNC) looks, each with K drawn from --k, and moves delta towards its destination "
+        "(rounded up to 1/1024 of its way), from random grid positions in [0, SIDE]^2. --scheduler async "
+        "runs ASYNC events of the random adversary instead (exact only). Exact runs are written as trace "
+        "files that `verify replay` re-executes; float runs are screening only and are not traces.",
+    )
+    p.add_argument("--algorithm", required=True, metavar="ID", help="gather42 or golines")
+    p.add_argument("--variant", metavar="V", help="a reading of the algorithm (e.g. prose for golines)")
+    p.add_argument("--n", type=int, metavar="N", help="robots (default 4 for gather42, 9 for golines)")
+    p.add_argument("--k", type=int, nargs=2, metavar=("A", "B"), help="K range (default 2 2; golines 1 N-2)")
+    p.add_argument("--scheduler", default="fsync", choices=["fsync", "ssync", "async"])
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--steps", type=int, default=200, metavar="T", help="rounds, or events under async (default 200)")
+    motion = p.add_mutually_exclusive_group()
+    motion.add_argument("--rigid", action="store_true", help="robots always reach their destination")
+    motion.add_argument("--delta", default="1/10", metavar="D", help="the non-rigid move length (default 1/10)")
+    numbers = p.add_mutually_exclusive_group()
+    numbers.add_argument("--exact", action="store_true", help="exact arithmetic (the default)")
+    numbers.add_argument("--float", action="store_true", help="float arithmetic: fast, screening only")
+    p.add_argument("--view-rule", default="others", choices=list(VIEW_RULES), help="reading of the view rule")
+    p.add_argument("--agreement", choices=["none", "y-axis"], help="frame agreement (default: the algorithm's)")
+    p.add_argument("--start", default="random", choices=["random", "collinear"], help="initial placement")
+    p.add_argument("--side", type=int, default=10, help="initial positions in [0, SIDE]^2 (default 10)")
+    p.add_argument("--out", metavar="FILE", help="write the trace (exact) or the float run here")
+    p.add_argument("--quiet", action="store_true", help="no progress report on stderr")
+    p.set_defaults(func=cmd_simulate)
+    p = command(
+        "reproduce",
+        help="reproduce the paper's simulation section: figures, CSV and summary.md",
+        description="Run the experiments of Section 6 of the paper ((4,2) FSYNC exactly; the (N,K) sweep "
+        "for N = 5, 7, ..., 49 over 17 seeds in float mode, with exact spot checks) and write PNG figures, "
+        "CSV files and summary.md, which sets the numbers beside the paper's statements.",
+    )
+    p.add_argument("--out", metavar="DIR", help="output folder (default: reproduction/ in the repository)")
+    p.add_argument("--quick", action="store_true", help="a small configuration (a few seconds), for tests")
+    p.add_argument("--processes", type=int, help="worker processes for the sweep (default 2; quick 1)")
+    p.add_argument("--quiet", action="store_true", help="no progress report on stderr")
+    p.set_defaults(func=cmd_reproduce)
     return parser
 
 

@@ -83,7 +83,7 @@ def _convergence(res: Results, seeds: int) -> bytes:
             ms = [m for _, m in pts if m is not None]
             ax.plot(ns, ms, style, markersize=3, label=f"{which}, {v}")
     ax.set_xlabel("N (robots)")
-    ax.set_ylabel(f"mean steps to < {ex.threshold:g}")
+    ax.set_ylabel(f"mean steps to < {float(ex.threshold):g}")
     ax.set_title(f"(N,K) Algorithm 2, K in [1, N-2], float mode: {seeds}-run averages")
     ax.legend(fontsize=8)
     ax.grid(alpha=0.3)
@@ -109,8 +109,9 @@ def _movement(res: Results) -> bytes:
     fig, axes = plt.subplots(1, 3, figsize=(13, 4.6))
     for ax, m in zip(axes, marks, strict=True):
         for i in range(len(states[0])):
-            ax.plot([float(c[i].x) for c in states[: m + 1]], [float(c[i].y) for c in states[: m + 1]],
-                    lw=0.6, color="0.6")
+            ax.plot(
+                [float(c[i].x) for c in states[: m + 1]], [float(c[i].y) for c in states[: m + 1]], lw=0.6, color="0.6"
+            )
         ax.scatter([float(p.x) for p in states[m]], [float(p.y) for p in states[m]], s=12, color="k", zorder=3)
         ax.plot([left, tx, right], [yl, ty, yr], color="tab:blue", lw=1.2)
         ax.set_aspect("equal")

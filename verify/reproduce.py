@@ -23,7 +23,7 @@ from typing import Any
 
 from algorithms.field import exact
 from algorithms.geometry.measurement import diameter2
-from algorithms.geometry.point import Point, point
+from algorithms.geometry.point import point
 from algorithms.registry import get_algorithm
 from verify.model import Model
 from verify.semantics import Configuration, is_gathered
@@ -254,11 +254,13 @@ def results(ex: Experiment = FULL, progress: Progress | None = None) -> Results:
     gather = get_algorithm("gather42")
     m42 = model42(ex.delta)
     tell("(4,2) FSYNC, exact", 0, 2)
-    col = simulate_steps(gather, None, m42, collinear_start(ex.seed, ex.side), ex.rounds42, ex.seed, "exact",
-                         stop_when=is_gathered)
+    col = simulate_steps(
+        gather, None, m42, collinear_start(ex.seed, ex.side), ex.rounds42, ex.seed, "exact", stop_when=is_gathered
+    )
     tell("(4,2) FSYNC, exact", 1, 2)
-    non = simulate_steps(gather, None, m42, noncollinear_start(ex.seed, ex.side), ex.rounds42, ex.seed, "exact",
-                         stop_when=is_gathered)
+    non = simulate_steps(
+        gather, None, m42, noncollinear_start(ex.seed, ex.side), ex.rounds42, ex.seed, "exact", stop_when=is_gathered
+    )
     tell("(4,2) FSYNC, exact", 2, 2)
     assert non.states is not None
     areas = tuple(float(hull_area(c)) for c in non.states)
@@ -403,17 +405,37 @@ def write_outputs(res: Results, out: Path) -> list[Path]:
         written.append(path)
 
     put("fsync42.csv", _csv(FSYNC42_HEADER, fsync42_rows(res)))
-    put("sweep.csv", _csv(SWEEP_HEADER, [[r.variant, r.n, r.seed, r.horizontal, r.vertical, r.steps,
-                                          f"{r.width0:.4f}", f"{r.height0:.4f}"] for r in res.sweep]))
+    put(
+        "sweep.csv",
+        _csv(
+            SWEEP_HEADER,
+            [
+                [r.variant, r.n, r.seed, r.horizontal, r.vertical, r.steps, f"{r.width0:.4f}", f"{r.height0:.4f}"]
+                for r in res.sweep
+            ],
+        ),
+    )
     put("averages.csv", _csv(AVERAGES_HEADER, average_rows(res)))
     put(
         "spot_checks.csv",
         _csv(
             SPOT_HEADER,
             [
-                [s.variant, s.n, s.seed, s.steps, s.exact_horizontal, s.float_horizontal, s.exact_vertical,
-                 s.float_vertical, s.divergence.decisions, s.divergence.differing, s.divergence.coincidences,
-                 f"{s.divergence.max_drift:.3g}", s.first_choice_difference]
+                [
+                    s.variant,
+                    s.n,
+                    s.seed,
+                    s.steps,
+                    s.exact_horizontal,
+                    s.float_horizontal,
+                    s.exact_vertical,
+                    s.float_vertical,
+                    s.divergence.decisions,
+                    s.divergence.differing,
+                    s.divergence.coincidences,
+                    f"{s.divergence.max_drift:.3g}",
+                    s.first_choice_difference,
+                ]
                 for s in res.spots
             ],
         ),
@@ -422,4 +444,3 @@ def write_outputs(res: Results, out: Path) -> list[Path]:
         put(name, data)
     put("summary.md", summary.summary(res).encode())
     return written
-

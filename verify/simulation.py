@@ -33,8 +33,8 @@ from algorithms.geometry.point import Point
 from algorithms.registry import AlgorithmSpec
 from verify.errors import UsageError
 from verify.model import Model
-from verify.semantics import ONE, Configuration, Move, Step, apply_step, observe
-from verify.trace import Trace
+from verify.semantics import Configuration, Move, Step, apply_step, observe
+from verify.trace import FLOAT_RUN_FORMAT, Trace
 from verify.views import random_view, shown_candidates
 
 __all__ = [
@@ -55,8 +55,6 @@ __all__ = [
 MODES = ("exact", "float")
 #: A partial move stops at a multiple of 1/STOP_GRID of the robot's way.
 STOP_GRID = 1024
-#: The ``format`` of a float run's file: deliberately not a trace (``verify replay`` refuses it).
-FLOAT_RUN_FORMAT = "defected-view-float-run"
 
 
 def to_float(config: Sequence[Point]) -> tuple[Point, ...]:
@@ -334,9 +332,10 @@ def float_run_json(run: SimulationRun) -> dict[str, Any]:
             "view_rule": run.model.view_rule,
         },
         "seed": run.seed,
-        "initial": [[str(p.x), str(p.y)] for p in run.initial],
+        "initial": [[str(p.x), str(p.y)] for p in run.initial],  # exact grid points
         "choices": [[[i, list(v), c, u] for i, v, c, u in step] for step in run.choices],
-        "widths": list(run.widths),
-        "heights": list(run.heights),
+        # Floats as text: a float run has no exact numbers to offer.
+        "widths": [repr(v) for v in run.widths],
+        "heights": [repr(v) for v in run.heights],
         "meta": run.meta,
     }

@@ -30,6 +30,7 @@ from verify.semantics import ONE, Configuration, Move, Step
 
 __all__ = [
     "EXPECT_KEYS",
+    "FLOAT_RUN_FORMAT",
     "FORMAT",
     "MAX_FILE_BYTES",
     "MAX_ROBOTS",
@@ -46,6 +47,8 @@ __all__ = [
 ]
 
 FORMAT = "defected-view-trace"
+#: The ``format`` of a float run written by ``verify simulate --float``: never a trace.
+FLOAT_RUN_FORMAT = "defected-view-float-run"
 VERSION = 1
 MAX_FILE_BYTES = 32 * 1024 * 1024
 MAX_ROBOTS = 10_000
@@ -307,6 +310,9 @@ def _model(v: Any) -> Model:
 def decode_trace(data: Any) -> Trace:
     """Build a Trace from parsed JSON, checking its shape (not yet its legality)."""
     obj = _obj(data, "file")
+    if obj.get("format") == FLOAT_RUN_FORMAT:
+        raise TraceFormatError("a float run (screening only, not exact) cannot be replayed; "
+                               "`verify simulate --exact` writes a replayable trace", "format")
     if obj.get("format") != FORMAT:
         raise TraceFormatError(f'expected "format": "{FORMAT}"', "format")
     if type(obj.get("version")) is not int or obj.get("version") != VERSION:
