@@ -11,6 +11,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+from algorithms.geometry.constructive import convex_hull  # noqa: E402
+
 if TYPE_CHECKING:
     from verify.reproduce import Results
 
@@ -63,6 +65,9 @@ def _snapshots(res: Results) -> bytes:
     for ax, r in zip(axes[0], rounds, strict=True):
         xs = [float(p.x) for p in states[r]]
         ys = [float(p.y) for p in states[r]]
+        hull = convex_hull(states[r])
+        if len(hull) >= 3:
+            ax.fill([float(p.x) for p in hull], [float(p.y) for p in hull], alpha=0.2)
         ax.scatter(xs, ys, s=30)
         ax.set_xlim(min(xs0) - pad, max(xs0) + pad)
         ax.set_ylim(min(ys0) - pad, max(ys0) + pad)
@@ -106,22 +111,40 @@ def _movement(res: Results) -> bytes:
     # y = yl + s3 (x - left) and y = yr - s3 (x - right) meet at tx.
     tx = (yr - yl + s3 * (left + right)) / (2 * s3)
     ty = yl + s3 * (tx - left)
-    fig, axes = plt.subplots(1, 3, figsize=(13, 4.6))
+    tpx, tpy = paper_gathering_point(x0, y0)
+    allx = [float(p.x) for c in states for p in c] + [tx, tpx]
+    ally = [float(p.y) for c in states for p in c] + [ty, tpy]
+    pad = 0.03 * max(max(allx) - min(allx), max(ally) - min(ally))
+    fig, axes = plt.subplots(1, 3, figsize=(13, 5))
     for ax, m in zip(axes, marks, strict=True):
         for i in range(len(states[0])):
             ax.plot(
-                [float(c[i].x) for c in states[: m + 1]], [float(c[i].y) for c in states[: m + 1]], lw=0.6, color="0.6"
+                [float(c[i].x) for c in states[: m + 1]],
+                [float(c[i].y) for c in states[: m + 1]],
+                lw=0.6,
+                color="0.6",
             )
         ax.scatter([float(p.x) for p in states[m]], [float(p.y) for p in states[m]], s=12, color="k", zorder=3)
         ax.plot([left, tx, right], [yl, ty, yr], color="tab:blue", lw=1.2)
+        ax.scatter([tpx], [tpy], marker="*", s=90, color="tab:red", zorder=4)
+        ax.set_xlim(min(allx) - pad, max(allx) + pad)
+        ax.set_ylim(min(ally) - pad, max(ally) + pad)
         ax.set_aspect("equal")
         ax.set_title(f"step {m}")
     fig.suptitle(
-        f"(N,K) Algorithm 2, N = {run.model.n}, K in [1, {run.model.n - 2}] per activation (float mode); "
-        "blue: 60-degree lines through the extremal robots"
+        f"(N,K) Algorithm 2, N = {run.model.n}, K in [1, {run.model.n - 2}] per activation (float mode)\n"
+        "blue: 60-degree lines up from the leftmost and rightmost robots; red star: the point T of Theorem 2's proof"
     )
     fig.tight_layout()
     return _png(fig)
+
+
+def paper_gathering_point(xs: list[float], ys: list[float]) -> tuple[float, float]:
+    """T of the proof of Theorem 2: sqrt3/2 d above the top line, d the distance of its extreme robots."""
+    top = max(ys)
+    on_top = [x for x, y in zip(xs, ys, strict=True) if y == top]
+    d = max(on_top) - min(on_top)
+    return (max(on_top) + min(on_top)) / 2, top + math.sqrt(3) / 2 * d
 
 
 def all_figures(res: Results) -> dict[str, bytes]:

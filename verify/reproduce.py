@@ -138,6 +138,9 @@ class SweepRow:
     steps: int
     width0: float
     height0: float
+    #: The same moments counted in robot activations instead of steps.
+    activations_horizontal: int | None = None
+    activations_vertical: int | None = None
 
 
 @dataclass(frozen=True, slots=True)
@@ -174,10 +177,14 @@ class Results:
         assert run.states is not None
         return next((t for t, c in enumerate(run.states) if is_gathered(c)), None)
 
-    def average(self, variant: str, n: int, which: str, seeds: int) -> tuple[float | None, int]:
-        """Mean steps to convergence over the first ``seeds`` seeds, and how many converged."""
+    def average(self, variant: str, n: int, which: str, seeds: int, unit: str = "steps") -> tuple[float | None, int]:
+        """Mean steps (or activations) to convergence over the first ``seeds`` seeds, and how many converged."""
         rows = [r for r in self.sweep if r.variant == variant and r.n == n and r.seed < seeds]
-        got = [v for v in (r.horizontal if which == "horizontal" else r.vertical for r in rows) if v is not None]
+        if unit == "steps":
+            values = [r.horizontal if which == "horizontal" else r.vertical for r in rows]
+        else:
+            values = [r.activations_horizontal if which == "horizontal" else r.activations_vertical for r in rows]
+        got = [v for v in values if v is not None]
         return (sum(got) / len(got) if got else None), len(got)
 
 
@@ -207,15 +214,10 @@ def _sweep_one(args: tuple[Experiment, str, int, int]) -> SweepRow:
         "float",
         stop_when=_converged(ex.threshold),
     )
+    h = run.first_below(float(ex.threshold), "horizontal")
+    v = run.first_below(float(ex.threshold), "vertical")
     return SweepRow(
-        variant,
-        n,
-        seed,
-        run.first_below(float(ex.threshold), "horizontal"),
-        run.first_below(float(ex.threshold), "vertical"),
-        run.steps,
-        run.widths[0],
-        run.heights[0],
+        variant, n, seed, h, v, run.steps, run.widths[0], run.heights[0], run.activations(h), run.activations(v)
     )
 
 
@@ -348,7 +350,18 @@ def fsync42_rows(res: Results) -> list[list[Any]]:
 
 
 FSYNC42_HEADER = ("round", "collinear_width", "collinear_height", "noncollinear_hull_area", "noncollinear_span")
-SWEEP_HEADER = ("variant", "n", "seed", "steps_horizontal", "steps_vertical", "steps_run", "width0", "height0")
+SWEEP_HEADER = (
+    "variant",
+    "n",
+    "seed",
+    "steps_horizontal",
+    "steps_vertical",
+    "steps_run",
+    "width0",
+    "height0",
+    "activations_horizontal",
+    "activations_vertical",
+)
 AVERAGES_HEADER = (
     "variant",
     "n",
@@ -410,7 +423,18 @@ def write_outputs(res: Results, out: Path) -> list[Path]:
         _csv(
             SWEEP_HEADER,
             [
-                [r.variant, r.n, r.seed, r.horizontal, r.vertical, r.steps, f"{r.width0:.4f}", f"{r.height0:.4f}"]
+                [
+                    r.variant,
+                    r.n,
+                    r.seed,
+                    r.horizontal,
+                    r.vertical,
+                    r.steps,
+                    f"{r.width0:.4f}",
+                    f"{r.height0:.4f}",
+                    r.activations_horizontal,
+                    r.activations_vertical,
+                ]
                 for r in res.sweep
             ],
         ),

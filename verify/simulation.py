@@ -109,6 +109,10 @@ class SimulationRun:
     def steps(self) -> int:
         return len(self.choices)
 
+    def activations(self, steps: int | None) -> int | None:
+        """Robot activations (Look-Compute-Move cycles) in the first ``steps`` steps."""
+        return None if steps is None else sum(len(s) for s in self.choices[:steps])
+
     def first_below(self, threshold: float, which: str) -> int | None:
         """The first step count after which the measure is below ``threshold`` (None: never)."""
         series = self.widths if which == "horizontal" else self.heights

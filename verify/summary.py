@@ -61,8 +61,10 @@ PAPER_QUOTES = {
 }
 
 
-def _averages(res: Results, variant: str, which: str, seeds: int) -> list[tuple[int, float | None, int]]:
-    return [(n, *res.average(variant, n, which, seeds)) for n in res.experiment.ns]
+def _averages(
+    res: Results, variant: str, which: str, seeds: int, unit: str = "steps"
+) -> list[tuple[int, float | None, int]]:
+    return [(n, *res.average(variant, n, which, seeds, unit)) for n in res.experiment.ns]
 
 
 def _slope(points: Sequence[tuple[int, float]]) -> float:
@@ -219,6 +221,15 @@ def summary(res: Results) -> str:
                 f"{lo:.0f} to {hi:.0f} steps (N = {vt[0][0]}: {vt[0][1]:.0f}, N = {vt[-1][0]}: {vt[-1][1]:.0f}; "
                 f"slope {_slope(vt):+.1f} steps per robot); {miss_v} run(s) did not converge |"
             )
+    for v in ex.variants:
+        ha = [m for _, m, _ in _averages(res, v, "horizontal", ex.few_seeds, "activations") if m is not None]
+        va = [(n, m) for n, m, _ in _averages(res, v, "vertical", ex.seeds, "activations") if m is not None]
+        if ha and va:
+            w(
+                f'| (another reading of "step", {v}) | a step is one robot\'s activation | {ex.few_seeds}-run '
+                f"horizontal means from {min(ha):.0f} to {max(ha):.0f} activations; {ex.seeds}-run vertical means "
+                f"from {va[0][1]:.0f} (N = {va[0][0]}) to {va[-1][1]:.0f} (N = {va[-1][0]}) activations |"
+            )
     w("")
     w(
         "What the comparison can and cannot say: the paper gives neither the region of the initial positions nor "
@@ -255,11 +266,19 @@ def summary(res: Results) -> str:
 
     w("## Movement picture\n")
     m = res.movement
+    assert m.states is not None
+    from verify.figures import paper_gathering_point
+
+    tx, ty = paper_gathering_point([float(p.x) for p in m.states[0]], [float(p.y) for p in m.states[0]])
+    fx = sum(float(p.x) for p in m.states[-1]) / m.model.n
+    fy = sum(float(p.y) for p in m.states[-1]) / m.model.n
     w(
         f"`nk_movement_n{m.model.n}.png`: N = {m.model.n}, K in [1, {m.model.n - 2}], reading `{m.variant}`, seed "
         f"{m.seed}, float mode; trajectories at steps 0, {m.steps // 3} and {m.steps} (the run's end: horizontal "
         f"width {m.widths[-1]:.3g}, vertical span {m.heights[-1]:.3g}). The blue lines are our reading of the "
         "paper's extremal lines: the 60-degree lines up from the leftmost and the rightmost robot, meeting above "
-        "them.\n"
+        "them. The red star is the point T where the proof of Theorem 2 says the robots gather (sqrt3/2 d above "
+        f"the top line, d the distance between the extreme robots on it): T = ({tx:.3f}, {ty:.3f}); the robots "
+        f"end near ({fx:.3f}, {fy:.3f}).\n"
     )
     return "\n".join(out)
