@@ -76,6 +76,29 @@ def _slope(points: Sequence[tuple[int, float]]) -> float:
     return sum((n - mx) * (v - my) for n, v in points) / sxx
 
 
+def _horizontal_agrees(points: Sequence[tuple[int, float]]) -> str:
+    """The statement: about 500-650 steps, mild growth in N."""
+    inside = sum(450 <= m <= 700 for _, m in points)
+    trend = "grows" if _slope(points) > 0 else "falls"
+    ok = inside == len(points) and trend == "grows"
+    return (
+        f"{'yes' if ok else 'no'}: {inside} of {len(points)} means within 450-700, and the mean {trend} with N "
+        "(float sweep)"
+    )
+
+
+def _vertical_agrees(points: Sequence[tuple[int, float]]) -> str:
+    """The statement: more dependence on N than horizontal, several thousand steps for large N."""
+    last = points[-1][1]
+    big = max(m for _, m in points)
+    trend = "grows" if _slope(points) > 0 else "falls"
+    ok = last >= 2000 and trend == "grows"
+    return (
+        f"{'yes' if ok else 'no'}: the mean {trend} with N, at most {big:.0f} steps, {last:.0f} at the largest N "
+        "(float sweep)"
+    )
+
+
 def summary(res: Results) -> str:
     ex = res.experiment
     col, non = res.collinear, res.noncollinear
@@ -189,18 +212,19 @@ def summary(res: Results) -> str:
         w("")
 
     w("## The paper's statements beside our numbers\n")
-    w("| claim | the paper | our reproduction |")
-    w("|---|---|---|")
+    w("| claim | the paper | our reproduction | agrees? |")
+    w("|---|---|---|---|")
+    col_ok = not increases(col.widths) and not max(col.heights) and r2 >= 0.98
     w(
         f'| `sim-42-collinear` | "{PAPER_QUOTES["sim-42-collinear"]}"; vertical span zero | '
-        f"exact run: span never grows ({increases(col.widths)} increases), falls in {strict_decreases(col.widths)} of "
-        f"{col.steps} rounds, straight-line R^2 {r2:.4f}, gathered at round {_fmt(gcol)}; vertical span "
-        f"{max(col.heights):g} throughout |"
+        f"exact run: span grew in {increases(col.widths)} rounds, fell in {strict_decreases(col.widths)} of "
+        f"{col.steps}, straight-line R^2 {r2:.4f}, gathered at round {_fmt(gcol)}; vertical span "
+        f"{max(col.heights):g} throughout | {'yes' if col_ok else 'no'} (one exact run) |"
     )
     w(
-        f'| `sim-42-area` | "{PAPER_QUOTES["sim-42-area"]}" | exact run: area never grows '
-        f"({increases(res.areas)} increases), falls in {strict_decreases(res.areas)} of {non.steps} rounds, gathered "
-        f"at round {_fmt(gnon)} |"
+        f'| `sim-42-area` | "{PAPER_QUOTES["sim-42-area"]}" | exact run: area grew in '
+        f"{increases(res.areas)} rounds, fell in {strict_decreases(res.areas)} of {non.steps}, gathered "
+        f"at round {_fmt(gnon)} | {'yes' if not increases(res.areas) else 'no'} (one exact run) |"
     )
     for v in ex.variants:
         h = [(n, m) for n, m, _ in _averages(res, v, "horizontal", ex.few_seeds) if m is not None]
@@ -212,23 +236,27 @@ def summary(res: Results) -> str:
             w(
                 f'| `sim-nk-horizontal` ({v}) | "{PAPER_QUOTES["sim-nk-horizontal"]}" | {ex.few_seeds}-run means '
                 f"from {lo:.0f} to {hi:.0f} steps (N = {h[0][0]}: {h[0][1]:.0f}, N = {h[-1][0]}: {h[-1][1]:.0f}; "
-                f"least-squares slope {_slope(h):+.1f} steps per robot); {miss_h} run(s) did not converge |"
+                f"least-squares slope {_slope(h):+.1f} steps per robot); {miss_h} run(s) did not converge | "
+                f"{_horizontal_agrees(h)} |"
             )
         if vt:
             lo, hi = min(m for _, m in vt), max(m for _, m in vt)
             w(
                 f'| `sim-nk-vertical` ({v}) | "{PAPER_QUOTES["sim-nk-vertical"]}" | {ex.seeds}-run means from '
                 f"{lo:.0f} to {hi:.0f} steps (N = {vt[0][0]}: {vt[0][1]:.0f}, N = {vt[-1][0]}: {vt[-1][1]:.0f}; "
-                f"slope {_slope(vt):+.1f} steps per robot); {miss_v} run(s) did not converge |"
+                f"slope {_slope(vt):+.1f} steps per robot); {miss_v} run(s) did not converge | "
+                f"{_vertical_agrees(vt)} |"
             )
     for v in ex.variants:
-        ha = [m for _, m, _ in _averages(res, v, "horizontal", ex.few_seeds, "activations") if m is not None]
+        ha = [(n, m) for n, m, _ in _averages(res, v, "horizontal", ex.few_seeds, "activations") if m is not None]
         va = [(n, m) for n, m, _ in _averages(res, v, "vertical", ex.seeds, "activations") if m is not None]
         if ha and va:
             w(
                 f'| (another reading of "step", {v}) | a step is one robot\'s activation | {ex.few_seeds}-run '
-                f"horizontal means from {min(ha):.0f} to {max(ha):.0f} activations; {ex.seeds}-run vertical means "
-                f"from {va[0][1]:.0f} (N = {va[0][0]}) to {va[-1][1]:.0f} (N = {va[-1][0]}) activations |"
+                f"horizontal means from {ha[0][1]:.0f} (N = {ha[0][0]}) to {ha[-1][1]:.0f} (N = {ha[-1][0]}) "
+                f"activations; {ex.seeds}-run vertical means from {va[0][1]:.0f} (N = {va[0][0]}) to "
+                f"{va[-1][1]:.0f} (N = {va[-1][0]}) activations | horizontal {_horizontal_agrees(ha)}; vertical "
+                f"{_vertical_agrees(va)} |"
             )
     w("")
     w(
@@ -250,19 +278,23 @@ def summary(res: Results) -> str:
     )
     w(
         "| reading | N | seed | steps | horizontal exact / float | vertical exact / float | decisions | differing "
-        "| other coincidences | max drift | first other choice |"
+        "| first differing step | other coincidences | max drift | first other choice |"
     )
-    w("|---|---|---|---|---|---|---|---|---|---|---|")
+    w("|---|---|---|---|---|---|---|---|---|---|---|---|")
     for s in res.spots:
         d = s.divergence
         w(
             f"| {s.variant} | {s.n} | {s.seed} | {s.steps} | {_fmt(s.exact_horizontal)} / {_fmt(s.float_horizontal)} "
-            f"| {_fmt(s.exact_vertical)} / {_fmt(s.float_vertical)} | {d.decisions} | {d.differing} | {d.coincidences} "
-            f"| {d.max_drift:.2g} | {_fmt(s.first_choice_difference)} |"
+            f"| {_fmt(s.exact_vertical)} / {_fmt(s.float_vertical)} | {d.decisions} | {d.differing} "
+            f"| {_fmt(d.first_step)} | {d.coincidences} | {d.max_drift:.2g} | {_fmt(s.first_choice_difference)} |"
         )
     total_d = sum(s.divergence.decisions for s in res.spots)
     total_x = sum(s.divergence.differing for s in res.spots)
-    w(f"\nIn all: {total_x} of {total_d} decisions differ between float and exact arithmetic.\n")
+    w(
+        f"\nIn all: {total_x} of {total_d} decisions differ between float and exact arithmetic. After the first "
+        "differing decision the float replay follows other positions, so later differences are partly its "
+        "consequences; the first differing step is the sharper number.\n"
+    )
 
     w("## Movement picture\n")
     m = res.movement
