@@ -40,6 +40,7 @@ VARIANTS: dict[str, str] = {
     "prose": "Section 5's case descriptions B(2.1) and B(2.2.a)-(c)",
 }
 
+
 def _abs(v: QSqrt3) -> QSqrt3:
     return -v if v < 0 else v
 

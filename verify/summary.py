@@ -87,14 +87,14 @@ def _horizontal_agrees(points: Sequence[tuple[int, float]]) -> str:
     )
 
 
-def _vertical_agrees(points: Sequence[tuple[int, float]]) -> str:
+def _vertical_agrees(points: Sequence[tuple[int, float]], unit: str = "steps") -> str:
     """The statement: more dependence on N than horizontal, several thousand steps for large N."""
     last = points[-1][1]
     big = max(m for _, m in points)
     trend = "grows" if _slope(points) > 0 else "falls"
     ok = last >= 2000 and trend == "grows"
     return (
-        f"{'yes' if ok else 'no'}: the mean {trend} with N, at most {big:.0f} steps, {last:.0f} at the largest N "
+        f"{'yes' if ok else 'no'}: the mean {trend} with N, at most {big:.0f} {unit}, {last:.0f} at the largest N "
         "(float sweep)"
     )
 
@@ -255,8 +255,8 @@ def summary(res: Results) -> str:
                 f'| (another reading of "step", {v}) | a step is one robot\'s activation | {ex.few_seeds}-run '
                 f"horizontal means from {ha[0][1]:.0f} (N = {ha[0][0]}) to {ha[-1][1]:.0f} (N = {ha[-1][0]}) "
                 f"activations; {ex.seeds}-run vertical means from {va[0][1]:.0f} (N = {va[0][0]}) to "
-                f"{va[-1][1]:.0f} (N = {va[-1][0]}) activations | horizontal {_horizontal_agrees(ha)}; vertical "
-                f"{_vertical_agrees(va)} |"
+                f"{va[-1][1]:.0f} (N = {va[-1][0]}) activations | horizontal {_horizontal_agrees(ha)}; "
+                f"vertical {_vertical_agrees(va, 'activations')} |"
             )
     w("")
     w(
