@@ -219,7 +219,7 @@ def _relaxed(z3: Any, query: list[Any]) -> tuple[Any, Any]:
     answer = solver.check()
     if answer == z3.sat:
         m = solver.model()
-        if all(z3.is_true(m.eval(c, model_completion=True)) for c in diseq):
+        if all(z3.is_true(m.evaluate(c, model_completion=True)) for c in diseq):
             return solver, answer
         solver = z3.SolverFor("QF_NRA")
         solver.set("rlimit", QUERY_RLIMIT)
@@ -265,8 +265,8 @@ def _trace(
 ) -> Trace | None:
     spots = []
     for x, y in zip(xs, ys, strict=True):
-        ex = _exact_value(z3model.eval(x, model_completion=True))
-        ey = _exact_value(z3model.eval(y, model_completion=True))
+        ex = _exact_value(z3model.evaluate(x, model_completion=True))
+        ey = _exact_value(z3model.evaluate(y, model_completion=True))
         if ex is None or ey is None:
             return None
         spots.append(Point(ex, ey))
