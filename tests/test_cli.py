@@ -15,7 +15,7 @@ import pytest
 from verify.cli import main
 
 ROOT = Path(__file__).resolve().parent.parent
-FIG10 = ROOT / "counterexamples" / "theorem-1-9e5f3b277d7e.json"  # the Figure 10 lasso
+FIG10 = ROOT / "counterexamples" / "theorem-1-8e985c382cef.json"  # the Figure 10 lasso
 GOOD = json.loads(FIG10.read_text())
 
 

@@ -21,10 +21,10 @@ from verify.show import load_execution
 
 ROOT = Path(__file__).resolve().parent.parent
 CX = ROOT / "counterexamples"
-ROUND = CX / "theorem-1-9e5f3b277d7e.json"  # FSYNC, the Figure-10 lasso (one round, a loop)
-ASYNC = CX / "lemma-5-non-increasing-a912121af228.json"  # ASYNC events, no loop, robots move
-LOOP = CX / "theorem-2-ffbe334fc54c.json"  # ASYNC Algorithm 2, the freeze, a loop over 8 events
-GOLINES_ROUNDS = CX / "lemma-8-c05ab0693d44.json"  # FSYNC Algorithm 2, robots move
+ROUND = CX / "theorem-1-8e985c382cef.json"  # FSYNC, the Figure-10 lasso (one round, a loop)
+ASYNC = CX / "lemma-5-non-increasing-d4405779347f.json"  # ASYNC events, no loop, robots move
+LOOP = CX / "theorem-2-043beb5522ed.json"  # ASYNC Algorithm 2, the freeze, a loop over 8 events
+GOLINES_ROUNDS = CX / "lemma-8-62c945703d31.json"  # FSYNC Algorithm 2, robots move
 TRACES = {"round": ROUND, "async": ASYNC, "loop": LOOP, "golines-rounds": GOLINES_ROUNDS}
 
 
@@ -173,7 +173,7 @@ def test_golines_overlays_are_the_paper_geometry():
     assert all(look.apex is None for f in e.frames for look in f.looks)
 
 
-@pytest.mark.parametrize("trace", [LOOP, GOLINES_ROUNDS, CX / "lemma-8-5e6c28c63ff1.json"], ids=lambda p: p.stem)
+@pytest.mark.parametrize("trace", [LOOP, GOLINES_ROUNDS, CX / "lemma-8-022622f05a80.json"], ids=lambda p: p.stem)
 def test_go_lines_are_those_the_destinations_lie_on(trace):
     """Go-lines at 60 and 120 degrees up to the topmost line seen (the traces use y-preserving
     frames, some mirrored or scaled), and every destination of a robot below that line is on

@@ -238,14 +238,9 @@ def _check(claim: Claim, variant: str | None, budget: float, seed: int, folder: 
     if claim.method == "exhaustive:collinear":
         return collinear_check(claim, variant, _default_model(), folder, save, cmd)
     if claim.method == "simulation":
-        return CheckResult(
-            claim.id,
-            variant,
-            Verdict.UNKNOWN,
-            "simulation (not yet implemented)",
-            "a statement about the paper's experiments; they are not reproduced yet",
-            cmd,
-        )
+        from verify.simclaims import check_simulation_claim  # it builds on this module
+
+        return check_simulation_claim(claim, variant, cmd)
     if claim.id in CONVEXITY_PROOFS:
         proof = convexity_proof(claim, variant, _default_model(), cmd)
         if proof is not None:

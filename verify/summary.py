@@ -76,7 +76,7 @@ def _slope(points: Sequence[tuple[int, float]]) -> float:
     return sum((n - mx) * (v - my) for n, v in points) / sxx
 
 
-def _horizontal_agrees(points: Sequence[tuple[int, float]]) -> str:
+def horizontal_agrees(points: Sequence[tuple[int, float]]) -> str:
     """The statement: about 500-650 steps, mild growth in N."""
     inside = sum(450 <= m <= 700 for _, m in points)
     trend = "grows" if _slope(points) > 0 else "falls"
@@ -87,7 +87,7 @@ def _horizontal_agrees(points: Sequence[tuple[int, float]]) -> str:
     )
 
 
-def _vertical_agrees(points: Sequence[tuple[int, float]], unit: str = "steps") -> str:
+def vertical_agrees(points: Sequence[tuple[int, float]], unit: str = "steps") -> str:
     """The statement: more dependence on N than horizontal, several thousand steps for large N."""
     last = points[-1][1]
     big = max(m for _, m in points)
@@ -237,7 +237,7 @@ def summary(res: Results) -> str:
                 f'| `sim-nk-horizontal` ({v}) | "{PAPER_QUOTES["sim-nk-horizontal"]}" | {ex.few_seeds}-run means '
                 f"from {lo:.0f} to {hi:.0f} steps (N = {h[0][0]}: {h[0][1]:.0f}, N = {h[-1][0]}: {h[-1][1]:.0f}; "
                 f"least-squares slope {_slope(h):+.1f} steps per robot); {miss_h} run(s) did not converge | "
-                f"{_horizontal_agrees(h)} |"
+                f"{horizontal_agrees(h)} |"
             )
         if vt:
             lo, hi = min(m for _, m in vt), max(m for _, m in vt)
@@ -245,7 +245,7 @@ def summary(res: Results) -> str:
                 f'| `sim-nk-vertical` ({v}) | "{PAPER_QUOTES["sim-nk-vertical"]}" | {ex.seeds}-run means from '
                 f"{lo:.0f} to {hi:.0f} steps (N = {vt[0][0]}: {vt[0][1]:.0f}, N = {vt[-1][0]}: {vt[-1][1]:.0f}; "
                 f"slope {_slope(vt):+.1f} steps per robot); {miss_v} run(s) did not converge | "
-                f"{_vertical_agrees(vt)} |"
+                f"{vertical_agrees(vt)} |"
             )
     for v in ex.variants:
         ha = [(n, m) for n, m, _ in _averages(res, v, "horizontal", ex.few_seeds, "activations") if m is not None]
@@ -255,8 +255,8 @@ def summary(res: Results) -> str:
                 f'| (another reading of "step", {v}) | a step is one robot\'s activation | {ex.few_seeds}-run '
                 f"horizontal means from {ha[0][1]:.0f} (N = {ha[0][0]}) to {ha[-1][1]:.0f} (N = {ha[-1][0]}) "
                 f"activations; {ex.seeds}-run vertical means from {va[0][1]:.0f} (N = {va[0][0]}) to "
-                f"{va[-1][1]:.0f} (N = {va[-1][0]}) activations | horizontal {_horizontal_agrees(ha)}; "
-                f"vertical {_vertical_agrees(va, 'activations')} |"
+                f"{va[-1][1]:.0f} (N = {va[-1][0]}) activations | horizontal {horizontal_agrees(ha)}; "
+                f"vertical {vertical_agrees(va, 'activations')} |"
             )
     w("")
     w(

@@ -50,8 +50,9 @@ def readings(claim: Claim) -> list[str]:
     names = list(MODEL_VARIANTS[claim.algorithm or "gather42"])
     if claim.algorithm == "gather42" and claim.id in ROUND_CLAIMS:
         names = [n for n in names if MODEL_VARIANTS["gather42"][n][0] != "async"]
-    if claim.algorithm == "golines" and claim.method == "simulation":
-        names = [n for n in names if MODEL_VARIANTS["golines"][n][0] == "async"]
+    if claim.method == "simulation":
+        # one experiment, run as the paper describes it (docs/simulation.md)
+        names = ["stated"]
     return names
 
 
