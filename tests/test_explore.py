@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 import io
 import json
 import time
@@ -16,6 +17,7 @@ from verify.cli import main
 from verify.explore import canonical_key, explore
 from verify.model import Model
 from verify.replay import replay_trace
+from verify.semantics import Step, apply_step
 
 RIGID = Model("fsync", 4, (2, 2), True, None)
 FIG10 = (point(2, 0), Point(exact(-1), SQRT3), Point(exact(-1), -SQRT3), point(0, 0))
@@ -112,3 +114,24 @@ def test_search_under_another_reading_of_the_model(tmp_path):
     err = io.StringIO()
     assert main(["search", "hull", "--model", "nope"], io.StringIO(), err) == 2
     assert "no reading 'nope'" in err.getvalue()
+
+
+def test_stop_fractions_are_offered_only_where_they_travel_at_least_delta():
+    from fractions import Fraction
+
+    from algorithms.registry import get_algorithm
+    from verify.explore import _move_options
+
+    model = Model("fsync", 4, (2, 2), False, exact(Fraction(1, 10)))
+    half = exact(Fraction(1, 2))
+    big = (point(0, 0), point(4, 0), point(1, 3), point(3, 2))
+    small = tuple(point(p.x / 100, p.y / 100) for p in big)
+    alg = get_algorithm("gather42")
+    for config, expect_partial in ((big, True), (small, False)):
+        moves = _move_options(config, 0, model, alg, None, (half,))
+        partial = [m for m in moves if m.stop != 1]
+        assert bool(partial) is expect_partial
+        for m in partial:  # each is a legal move of the model: the round applies
+            apply_step(config, Step((m,)), alg, None, dataclasses.replace(model, scheduler="ssync"))
+    rigid = dataclasses.replace(model, rigid=True, delta=None)
+    assert all(m.stop == 1 for m in _move_options(big, 0, rigid, alg, None, (half,)))

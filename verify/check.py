@@ -15,10 +15,11 @@ import random
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from fractions import Fraction
 from pathlib import Path
 from typing import Any
 
-from algorithms.field import exact
+from algorithms.field import QSqrt3, exact, format_number
 from algorithms.registry import get_algorithm
 from verify.claims import Claim
 from verify.errors import UsageError
@@ -250,7 +251,7 @@ def _check(claim: Claim, variant: str | None, budget: float, seed: int, folder: 
         return committed
     cmd += f" --seed {seed}"
     if claim.algorithm == "gather42" and claim.id in _EVENTUAL:
-        first = _explore(claim, variant, budget, seed, folder, save, cmd)
+        first = explore_both(claim, variant, budget, seed, folder, save, cmd)
     else:
         first = _search(claim, claim.algorithm or "", variant, budget, seed, folder, save, None, cmd)
     if first.verdict is not Verdict.NOT_REFUTED or budget <= 0.5:  # a tiny budget: a quick look only
@@ -329,6 +330,40 @@ def convexity_proof(
 EXPLORE_STARTS = 40
 EXPLORE_DEPTH = 4
 EXPLORE_ROUNDS = 8000  # rounds applied at most per claim (the time budget is only a guard)
+#: Where a non-rigid move may stop short of its destination, besides reaching it.
+EXPLORE_STOPS: tuple[QSqrt3, ...] = (exact(Fraction(1, 2)),)
+EXPLORE_STOPS_DEPTH = 2  # the stops multiply the choices of a round: a shallower search
+
+
+def explore_both(
+    claim: Claim,
+    variant: str | None,
+    budget: float,
+    seed: int,
+    folder: Path,
+    save: bool,
+    cmd: str,
+    reading: tuple[str, str] = ("fsync", "others"),
+) -> CheckResult:
+    """The exhaustive search of ``verify check``: rigid moves to EXPLORE_DEPTH rounds, then
+    moves that may also stop at EXPLORE_STOPS to EXPLORE_STOPS_DEPTH rounds."""
+    rigid = _explore(claim, variant, budget, seed, folder, save, cmd, EXPLORE_DEPTH, reading, ())
+    if rigid.verdict is not Verdict.NOT_REFUTED:
+        return rigid
+    stops = _explore(claim, variant, budget, seed, folder, save, cmd, EXPLORE_STOPS_DEPTH, reading, EXPLORE_STOPS)
+    return _combined([rigid, stops]) if stops.verdict is Verdict.NOT_REFUTED else stops
+
+
+def explore_model(algorithm: str, reading: tuple[str, str], stops: tuple[QSqrt3, ...]) -> Model:
+    """The model the exhaustive search plays: the algorithm's own (4 robots), with rigid
+    moves when no stop fractions are given; under ASYNC, SSYNC rounds (each is an ASYNC
+    execution), rewritten as events when a finding is saved."""
+    scheduler = "ssync" if reading[0] == "async" else reading[0]
+    rigid = not stops
+    delta = None if rigid else exact(Fraction(1, 10))
+    if algorithm == "golines":
+        return Model(scheduler, 4, (1, 2), rigid, delta, "y-axis", reading[1])
+    return Model(scheduler, 4, (2, 2), rigid, delta, "none", reading[1])
 
 
 def _explore(
@@ -341,15 +376,16 @@ def _explore(
     cmd: str,
     depth: int = EXPLORE_DEPTH,
     reading: tuple[str, str] = ("fsync", "others"),
+    stops: tuple[QSqrt3, ...] = EXPLORE_STOPS,
 ) -> CheckResult:
-    """Every view assignment, rigid moves, depth-first up to EXPLORE_DEPTH rounds from
-    EXPLORE_STARTS generated configurations, looking for a lasso that never gathers.
-    ``reading``: the (scheduler, view rule) of the model played by; under ASYNC the
-    SSYNC rounds are explored (each is an ASYNC execution) and a finding is rewritten as
-    events."""
+    """Every legal adversary choice of each round (views, destinations, stops at the given
+    fractions, global axes), depth first up to ``depth`` rounds from EXPLORE_STARTS
+    generated configurations: for an eventual claim a lasso that never gathers, for any
+    other claim a round that breaks it. ``reading``: the (scheduler, view rule) played."""
     rng = random.Random(f"{claim.id}/{seed}")
+    algorithm = claim.algorithm or ""
     as_events = reading[0] == "async"
-    model = Model("ssync" if as_events else reading[0], 4, (2, 2), True, None, "none", reading[1])
+    model = explore_model(algorithm, reading, stops)
     shapes = shapes_for(claim.id) or SHAPES
     t_end = time.monotonic() + budget
     states = distinct = starts = 0
@@ -360,7 +396,7 @@ def _explore(
             break
         start = configuration(rng, 4, shapes)
         out = explore(
-            "gather42",
+            algorithm,
             variant,
             model,
             start,
@@ -369,6 +405,7 @@ def _explore(
             claim.id,
             _breaks(claim.id),
             max_states=EXPLORE_ROUNDS - states,
+            stops=stops,
         )
         starts += 1
         states += out.states
@@ -376,7 +413,10 @@ def _explore(
         complete = complete and out.complete
         if out.found is not None:
             found_trace = rounds_as_events(out.found, reading[1]) if as_events else out.found
-            expect = {"never_gathers": True} if found_trace.loop is not None else {"gathered": False}
+            if found_trace.loop is not None:
+                expect: dict[str, bool] = {"never_gathers": True}
+            else:
+                expect = {"gathered": replay_trace(found_trace).gathered_at is not None}
             trace = dataclasses.replace(
                 found_trace,
                 expect=expect,
@@ -396,14 +436,18 @@ def _explore(
                 cmd,
             )
     stats = {"starts": starts, "rounds_applied": states, "canonical_states": distinct, "depth": depth}
+    moves = "rigid moves" if not stops else "moves that reach their destination or stop at " + ", ".join(
+        format_number(f) for f in stops
+    ) + " of the way (when that travels at least delta = 1/10)"
     return CheckResult(
         claim.id,
         variant,
         Verdict.NOT_REFUTED,
         "exhaustive search (bounded)",
-        ("no explored round breaks the claim " if claim.id in STEP_LOCAL else "no lasso that avoids gathering ")
+        ("no explored round breaks the claim " if claim.id not in _EVENTUAL else "no lasso that avoids gathering ")
         + f"within {depth} rounds of {starts} generated configurations: "
-        f"every view assignment, rigid moves, configurations identified modulo similarity and relabelling "
+        f"every view assignment and destination, {moves}, global axes; configurations identified modulo "
+        f"{'y-preserving similarities' if model.agreement == 'y-axis' else 'similarity'} and relabelling "
         f"({states} rounds applied, {distinct} distinct configurations"
         + ("" if complete else "; cut short by the bound on rounds or time")
         + ")"
@@ -520,23 +564,13 @@ def _search(
 _EVENTUAL = {"lemma-1/gathers", "theorem-1", "theorem-2", "lemma-9", "lemma-6", "generic/gathers"}
 
 
-#: Claims decided by one round at a time: exhaustive search checks each explored round.
-STEP_LOCAL = {
-    "lemma-1/same-midpoint",
-    "lemma-3",
-    "lemma-4/as-stated",
-    "lemma-5/non-increasing",
-    "lemma-5/strict",
-    "hull",
-}
-
-
 def _breaks(claim: str) -> Callable[[Trace], bool] | None:
-    if claim not in STEP_LOCAL:
+    """For a claim about each step (not an eventual one): does an execution break it?"""
+    if claim in _EVENTUAL:
         return None
 
-    def breaks(one_round: Trace) -> bool:
-        return bool(violations(one_round, run_steps(one_round), None, [claim]))
+    def breaks(execution: Trace) -> bool:
+        return bool(violations(execution, run_steps(execution), None, [claim]))
 
     return breaks
 
@@ -549,7 +583,7 @@ def applicable(claim: Claim, method: str) -> bool:
     if method == "smt":
         return claim.method.startswith("smt:") or claim.id in SYNTHESIZERS
     if method == "exhaustive":
-        return claim.algorithm == "gather42" and claim.id in PROPERTIES
+        return claim.algorithm in ("gather42", "golines") and claim.id in PROPERTIES
     return claim.method == "search" and claim.algorithm not in (None, "*")  # random, hypothesis
 
 
@@ -640,6 +674,7 @@ def search_claim(
     max_depth: int = EXPLORE_DEPTH,
     save: bool = True,
     reading: str = "stated",
+    stops: tuple[QSqrt3, ...] = (),
 ) -> list[CheckResult]:
     """A fresh search by one method (committed findings are not consulted), under the
     paper's model or another ``reading`` of it (docs/model.md)."""
@@ -663,9 +698,10 @@ def search_claim(
                 seed,
                 folder,
                 save,
-                cmd + f" --max-depth {max_depth}",
+                cmd + f" --max-depth {max_depth}" + (f" --stops {','.join(map(format_number, stops))}" * bool(stops)),
                 max_depth,
                 sched_rule or ("fsync", "others"),
+                stops,
             )
         else:
             r = _search(claim, claim.algorithm or "", v, budget, seed, folder, save, None, cmd, sched_rule)

@@ -6,6 +6,7 @@ import argparse
 import contextlib
 import json
 import sys
+import time
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any, TextIO
@@ -222,30 +223,74 @@ def cmd_all(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
     return _verdict_code(results, args.strict)
 
 
+def _stops(text: str | None) -> tuple[Any, ...]:
+    if not text:
+        return ()
+    out = []
+    for part in text.split(","):
+        f = parse_number(part.strip())
+        if not exact(0) < f < exact(1):  # type: ignore[operator]
+            raise UsageError(f"--stops takes fractions strictly between 0 and 1, got {part.strip()!r}")
+        out.append(f)
+    return tuple(sorted(set(out), reverse=True))
+
+
+#: Work counters of the search methods, summed in ``verify search``'s statistics line.
+WORK = {
+    "runs": "random executions",
+    "examples": "Hypothesis executions",
+    "rounds_applied": "rounds explored",
+    "canonical_states": "distinct configurations",
+    "queries": "z3 queries",
+}
+
+
+def _work(stats: dict[str, Any], into: dict[str, int]) -> None:
+    for k, v in stats.items():
+        if isinstance(v, dict):
+            _work(v, into)
+        elif k in WORK and isinstance(v, int) and not isinstance(v, bool):
+            into[k] = into.get(k, 0) + v
+
+
 def cmd_search(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
+    from verify.progress import progress
+
     claims = _claims(args.claims)
     methods = METHODS if args.method == "all" else (args.method,)
     folder = Path(args.dir) if args.dir else DEFAULT_COUNTEREXAMPLES
-    results: list[CheckResult] = []
+    stops = _stops(args.stops)
     for c in claims:
-        usable = [m for m in methods if applicable(c, m)]
-        if not usable:
-            print(
-                f"{c.id:<24} {'-':<11} {'-':<12} no {args.method} search applies to this claim ({c.method})",
-                file=stdout,
+        if args.model not in readings(c):
+            raise UsageError(f"{c.id}: no reading {args.model!r}; readings: {', '.join(readings(c))}")
+    plan = [(c, m) for c in claims for m in methods if applicable(c, m)]
+    results: list[CheckResult] = []
+    t0 = time.monotonic()
+    with progress(stderr, stderr.isatty() and not args.json) as report:
+        for c in claims:
+            if not any(pc is c for pc, _ in plan):
+                print(
+                    f"{c.id:<24} {'-':<11} {'-':<12} no {args.method} search applies to this claim ({c.method})",
+                    file=stdout,
+                )
+        for done, (c, m) in enumerate(plan):
+            report(f"searching ({len(plan)} claim and method pairs)", done, len(plan))
+            found = search_claim(
+                c, m, args.time_budget, args.seed, folder, args.max_depth, reading=args.model, stops=stops
             )
-            continue
-        for m in usable:
-            if sys.stderr.isatty() and not args.json:
-                print(f"searching {c.id} ({m}) ...", file=stderr)
-            if args.model not in readings(c):
-                raise UsageError(f"{c.id}: no reading {args.model!r}; readings: {', '.join(readings(c))}")
-            for r in search_claim(c, m, args.time_budget, args.seed, folder, args.max_depth, reading=args.model):
+            for r in found:
                 results.append(r)
                 print(json.dumps(r.to_json()) if args.json else _result_line(r), file=stdout)
+        report(f"searching ({len(plan)} claim and method pairs)", len(plan), len(plan))
     counts = {v: sum(r.verdict is v for r in results) for v in Verdict}
     if not args.json:
+        work: dict[str, int] = {}
+        for r in results:
+            _work(r.stats, work)
         print("Searched: " + ", ".join(f"{v.value} {n}" for v, n in counts.items()), file=stdout)
+        if work:
+            spent = ", ".join(f"{n} {WORK[k]}" for k, n in work.items())
+            print(f"Work: {spent}; {time.monotonic() - t0:.1f} s", file=stdout)
     return _verdict_code(results, args.strict)
 
 
@@ -468,7 +513,8 @@ def build_parser() -> argparse.ArgumentParser:
         help="search for counterexamples to claims with a chosen method",
         description="A fresh search (committed findings are not consulted): random executions, "
         "Hypothesis (choices drawn from data, failures shrunk), exhaustive exploration modulo "
-        "similarity (Algorithm 1), or the z3 case split. Findings are "
+        "similarity (rigid moves, or also stops at --stops fractions), or z3 (the case split of the proofs, or "
+        "synthesis of a one-round violation). Findings are "
         "replayed, then saved under counterexamples/ (a finding already saved is not saved again).",
     )
     p.add_argument("claims", nargs="+", metavar="CLAIM")
@@ -483,6 +529,12 @@ def build_parser() -> argparse.ArgumentParser:
         default=EXPLORE_DEPTH,
         metavar="D",
         help=f"rounds explored by the exhaustive search (default {EXPLORE_DEPTH})",
+    )
+    p.add_argument(
+        "--stops",
+        metavar="F,F",
+        help="exhaustive search: fractions of the way where a non-rigid move may also stop, e.g. 1/2,1/3 "
+        "(default: rigid moves only)",
     )
     p.add_argument("--json", action="store_true")
     p.add_argument("--strict", action="store_true", help="exit 1 when a claim is refuted")

@@ -1,13 +1,16 @@
 """Exhaustive search of round-based executions, modulo the model's frame group.
 
-From an initial configuration, every legal adversary choice of a round (each robot's
-view, and under SSYNC the set of active robots; moves are rigid, which a non-rigid
-adversary may always choose) is explored depth first up to a depth bound. Configurations
-are identified by an exact canonical form modulo the frame group (agreement ``none``:
-rotations, reflections, scalings and translations; ``y-axis``: those keeping the y
-direction) and robot relabelling. Robots are oblivious and anonymous, so when a round
-leads back to a configuration on the current path, the steps since then repeat for ever:
-the search emits the execution as a trace with a ``loop``, and replay validates it.
+From an initial configuration, every legal adversary choice of a round is explored depth
+first up to a depth bound: each robot's view, which allowed destination it takes when
+there are several, under SSYNC the set of active robots, and where each move stops (at
+the destination, or, under a non-rigid model, at each fraction of a given finite set
+that travels at least delta). Frames are the global axes. Configurations are identified
+by an exact canonical form modulo the frame group (agreement ``none``: rotations,
+reflections, scalings and translations; ``y-axis``: those keeping the y direction) and
+robot relabelling. Robots are oblivious and anonymous, so when a round leads back to a
+configuration on the current path, the steps since then repeat for ever: the search
+emits the execution as a trace with a ``loop``, and replay validates it (the similarity,
+fairness, and the delta rule under repetition).
 """
 
 from __future__ import annotations
@@ -17,19 +20,21 @@ import time
 from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass
 
-from algorithms.field import QSqrt3
-from algorithms.geometry import Point, dist2
-from algorithms.registry import get_algorithm
+from algorithms.field import QSqrt3, exact
+from algorithms.geometry import Point, diameter2, dist2
+from algorithms.registry import AlgorithmSpec, get_algorithm
 from verify.loops import find_similarity
 from verify.model import Model
 from verify.replay import replay_trace
-from verify.semantics import Configuration, Move, Step, apply_step, is_gathered
+from verify.semantics import Configuration, Move, Step, apply_step, is_gathered, observe
 from verify.trace import Loop, Trace
 from verify.views import legal_views
 
 __all__ = ["ExploreOutcome", "canonical_key", "explore"]
 
 Key = tuple[tuple[QSqrt3, QSqrt3, int], ...]
+ONE = exact(1)
+ZERO = exact(0)
 
 
 def _normalised(config: Sequence[Point], p: Point, q: Point, mirror: bool) -> Key:
@@ -92,16 +97,43 @@ class ExploreOutcome:
     complete: bool  # the whole space up to the depth bound was explored
 
 
-def _steps(config: Configuration, model: Model) -> Iterator[Step]:
+def _move_options(
+    config: Configuration, i: int, model: Model, alg: AlgorithmSpec, variant: str | None, stops: Sequence[QSqrt3]
+) -> list[Move]:
+    """Every choice of the adversary for robot i in a round: its view, which allowed
+    destination (when several), and where the move stops: at the destination, or at a
+    fraction of the way from ``stops`` when the model is non-rigid and that fraction
+    travels at least delta. Frames are the global axes."""
+    out = []
+    for view in legal_views(config, i, model):
+        _, local_own, local_others = observe(config, i, view, None, model)
+        options = alg.destinations(local_own, local_others, variant)
+        for c, d in enumerate(options):
+            choice = None if len(options) == 1 else c
+            out.append(Move(i, view, ONE, None, choice))
+            dx, dy = d.x - local_own.x, d.y - local_own.y  # global axes: local and global lengths agree
+            travel2 = dx * dx + dy * dy
+            if model.rigid or not travel2:
+                continue
+            delta2 = model.delta * model.delta if model.delta is not None else ZERO
+            for f in stops:
+                if ZERO < f < ONE and f * f * travel2 >= delta2:  # type: ignore[operator]
+                    out.append(Move(i, view, f, None, choice))
+    return out
+
+
+def _steps(
+    config: Configuration, model: Model, alg: AlgorithmSpec, variant: str | None, stops: Sequence[QSqrt3]
+) -> Iterator[Step]:
     n = len(config)
-    views = [list(legal_views(config, i, model)) for i in range(n)]
+    options = [_move_options(config, i, model, alg, variant, stops) for i in range(n)]
     if model.scheduler == "fsync":
         actives: list[tuple[int, ...]] = [tuple(range(n))]
     else:
         actives = [s for k in range(1, n + 1) for s in itertools.combinations(range(n), k)]
     for active in actives:
-        for choice in itertools.product(*(views[i] for i in active)):
-            yield Step(tuple(Move(i, v) for i, v in zip(active, choice, strict=True)))
+        for choice in itertools.product(*(options[i] for i in active)):
+            yield Step(tuple(choice))
 
 
 def _robot_maps(base: Configuration, final: Configuration, model: Model) -> Iterator[tuple[int, ...]]:
@@ -121,38 +153,53 @@ def explore(
     claim: str | None = None,
     breaks: Callable[[Trace], bool] | None = None,
     max_states: int | None = None,
+    stops: Sequence[QSqrt3] = (),
 ) -> ExploreOutcome:
     """Depth-first search for a reachable cycle of configurations that avoids gathering.
 
-    ``breaks``, if given, is asked about every explored round (as a one-round trace from
-    the configuration it starts in) instead: the first round it accepts ends the search,
-    and the execution from ``initial`` through that round is returned.
+    ``breaks``, if given, is asked about every explored round (as the execution from
+    ``initial`` through that round) instead: the first round it accepts ends the search,
+    and that execution is returned. ``stops``: fractions of the way where a non-rigid
+    model's moves may also stop (each checked against delta).
+
+    Under a non-rigid model the rounds a configuration allows depend on its size (a stop
+    short of the destination must travel at least delta), so a configuration's subtree
+    counts as explored only for its own size; a cycle is still looked for modulo the
+    whole frame group, and replay decides whether it is a real execution.
     """
     alg = get_algorithm(algorithm)
-    done: set[Key] = set()  # configurations whose subtree was fully explored
+    sized = not model.rigid and any(ZERO < f < ONE for f in stops)
+
+    def done_key(config: Configuration, key: Key) -> object:
+        return (key, diameter2(config)) if sized else key
+
+    done: set[object] = set()  # configurations whose subtree was fully explored
     path_keys: list[Key] = [canonical_key(initial, model.agreement)]
     path_configs: list[Configuration] = [initial]
     path_steps: list[Step] = []
     stats = {"states": 0, "depth": 0, "complete": True}
-    seen: set[Key] = {path_keys[0]}
+    seen: set[object] = {done_key(initial, path_keys[0])}
 
     def dfs() -> Trace | None:
         config = path_configs[-1]
         if len(path_steps) >= depth:
             stats["complete"] = False
             return None
-        for step in _steps(config, model):
+        for step in _steps(config, model, alg, variant, stops):
             if time.monotonic() > deadline or (max_states is not None and stats["states"] >= max_states):
                 stats["complete"] = False
                 return None
             nxt = apply_step(config, step, alg, variant, model).config
             stats["states"] += 1
-            if breaks is not None and breaks(Trace(algorithm, variant, model, config, (step,))):
-                return Trace(algorithm, variant, model, initial, tuple(path_steps) + (step,), claim=claim)
+            if breaks is not None:
+                execution = Trace(algorithm, variant, model, initial, tuple(path_steps) + (step,), claim=claim)
+                if breaks(execution):
+                    return execution
             if is_gathered(nxt):
                 continue
             key = canonical_key(nxt, model.agreement)
-            seen.add(key)
+            full = done_key(nxt, key)
+            seen.add(full)
             if key in path_keys and breaks is None:  # looking for lassos
                 to = path_keys.index(key)
                 for rmap in _robot_maps(path_configs[to], nxt, model):
@@ -168,7 +215,7 @@ def explore(
                     check = replay_trace(lasso).loop  # fairness and the delta rule, exactly
                     if check is not None and check.valid:
                         return lasso
-            if key in done or key in path_keys:
+            if full in done or key in path_keys:
                 continue
             path_keys.append(key)
             path_configs.append(nxt)
@@ -180,7 +227,7 @@ def explore(
             path_steps.pop()
             if found is not None:
                 return found
-            done.add(key)
+            done.add(full)
         return None
 
     found = dfs()

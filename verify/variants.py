@@ -17,17 +17,16 @@ from verify.check import (
     CONVEXITY_PROOFS,
     COUNTEREXAMPLES,
     DEFAULT_BUDGET,
-    EXPLORE_DEPTH,
     CheckResult,
     Verdict,
     _committed,
     _confirm,
-    _explore,
     _replayed,
     _search,
     check_claim,
     collinear_check,
     convexity_proof,
+    explore_both,
 )
 from verify.claims import Claim
 from verify.model import Model
@@ -144,8 +143,8 @@ def check_under(
     if claim.method == "exhaustive:collinear":
         model = Model(scheduler, 4, (2, 2), False, exact(1) / 10, "none", rule)
         return dataclasses.replace(collinear_check(claim, variant, model, folder, True, cmd), model=reading)
-    if claim.algorithm == "gather42" and claim.id in _EVENTUAL:
-        out = _explore(claim, variant, budget, seed, folder, True, cmd, EXPLORE_DEPTH, (scheduler, rule))
+    if claim.id in _EVENTUAL:
+        out = explore_both(claim, variant, budget, seed, folder, True, cmd, (scheduler, rule))
         return dataclasses.replace(out, model=reading)
     if claim.id in PROPERTIES:
         out = _search(claim, claim.algorithm or "", variant, budget, seed, folder, True, None, cmd, (scheduler, rule))

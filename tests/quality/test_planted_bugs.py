@@ -65,7 +65,7 @@ CASES = [
     ("gather42", internal_robot_stays, "lemma-1/same-midpoint", ("random", "hypothesis", "exhaustive")),
     ("gather42", equilateral_overshoot, "hull", ("random", "hypothesis", "exhaustive")),
     ("gather42", isosceles_vertex_stays, "lemma-5/strict", ("smt",)),
-    ("golines", go_lines_at_45_degrees, "lemma-7/go-lines", ("random", "hypothesis")),
+    ("golines", go_lines_at_45_degrees, "lemma-7/go-lines", ("random", "hypothesis", "exhaustive")),
 ]
 
 
