@@ -27,6 +27,7 @@ from verify.errors import ModelError, ToolkitError, UsageError
 from verify.model import Model
 from verify.replay import ReplayResult, replay_file
 from verify.report import load_results, write_report
+from verify.split_cli import EXIT_INTERRUPTED, Interrupted, add_split_arguments, split_results
 from verify.variants import check_under, readings
 
 __all__ = ["main"]
@@ -42,6 +43,8 @@ exit codes:
   1  a valid file whose stated expectation ("expect") is not met; with --strict, a refuted claim
   2  usage or input error: bad arguments, or an invalid or unreadable file
   3  internal error of the tool (a bug; please report it)
+  130  interrupted (SIGINT or SIGTERM): findings so far are saved; verify search leaves a
+       checkpoint that --resume continues
 """
 
 #: The repository: ``verify all`` reads counterexamples/ and writes paper_checks.md here.
@@ -222,6 +225,11 @@ def cmd_search(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
     claims = _claims(args.claims)
     methods = METHODS if args.method == "all" else (args.method,)
     folder = Path(args.dir) if args.dir else DEFAULT_COUNTEREXAMPLES
+    for c in claims:
+        if any(applicable(c, m) for m in methods) and args.model not in readings(c):
+            raise UsageError(f"{c.id}: no reading {args.model!r}; readings: {', '.join(readings(c))}")
+    # Random and exhaustive searches split into tasks, run on local workers or a Dask cluster.
+    split = split_results(claims, methods, args, folder, stderr)
     results: list[CheckResult] = []
     for c in claims:
         usable = [m for m in methods if applicable(c, m)]
@@ -232,11 +240,13 @@ def cmd_search(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
             )
             continue
         for m in usable:
-            if sys.stderr.isatty() and not args.json:
-                print(f"searching {c.id} ({m}) ...", file=stderr)
-            if args.model not in readings(c):
-                raise UsageError(f"{c.id}: no reading {args.model!r}; readings: {', '.join(readings(c))}")
-            for r in search_claim(c, m, args.time_budget, args.seed, folder, args.max_depth, reading=args.model):
+            if m in split:
+                found = split[m][c.id]
+            else:
+                if sys.stderr.isatty() and not args.json:
+                    print(f"searching {c.id} ({m}) ...", file=stderr)
+                found = search_claim(c, m, args.time_budget, args.seed, folder, args.max_depth, reading=args.model)
+            for r in found:
                 results.append(r)
                 print(json.dumps(r.to_json()) if args.json else _result_line(r), file=stdout)
     counts = {v: sum(r.verdict is v for r in results) for v in Verdict}
@@ -364,6 +374,7 @@ def build_parser() -> argparse.ArgumentParser:
         metavar="READING",
         help="search under this reading of the model (docs/model.md; default: the paper's)",
     )
+    add_split_arguments(p)
     p.set_defaults(func=cmd_search)
     p = command(
         "report",
@@ -388,12 +399,15 @@ def main(argv: Sequence[str] | None = None, stdout: TextIO | None = None, stderr
         return EXIT_ERROR
     try:
         return int(args.func(args, out, err))
+    except Interrupted as e:
+        print(f"verify: {e}", file=err)
+        return EXIT_INTERRUPTED
     except ToolkitError as e:
         print(f"verify: error: {e}", file=err)
         return EXIT_ERROR
     except KeyboardInterrupt:
         print("verify: interrupted", file=err)
-        return 130
+        return EXIT_INTERRUPTED
     except Exception as e:  # a bug: still one line, and a distinct exit code
         print(f"verify: internal error: {type(e).__name__}: {e}", file=err)
         return EXIT_INTERNAL

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from algorithms.errors import ToolkitError
 
-__all__ = ["IllegalChoice", "ModelError", "ToolkitError", "TraceFormatError", "UsageError"]
+__all__ = ["CheckpointError", "IllegalChoice", "ModelError", "ToolkitError", "TraceFormatError", "UsageError"]
 
 
 class TraceFormatError(ToolkitError, ValueError):
@@ -28,3 +28,7 @@ class ModelError(ToolkitError, ValueError):
 
 class UsageError(ToolkitError):
     """The command line asked for something that cannot be done."""
+
+
+class CheckpointError(ToolkitError, ValueError):
+    """A search checkpoint file that is unreadable, malformed, or of another search."""
