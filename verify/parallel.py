@@ -87,7 +87,7 @@ class _Worker:
         self.process = ctx.Process(target=_worker_main, args=(child, fn), daemon=True)
         self.process.start()
         child.close()
-        self.task: Task | None = None
+        self.tasks: deque[Task] = deque()  # sent, in order; the first is running
 
     def stop(self) -> None:
         with contextlib.suppress(OSError):
@@ -98,7 +98,13 @@ class _Worker:
 
 
 class LocalExecutor:
-    """``workers`` local processes (spawned, so each imports the toolkit afresh)."""
+    """``workers`` local processes (spawned, so each imports the toolkit afresh).
+
+    Each worker holds up to ``PREFETCH`` tasks, so it never waits while the driver saves
+    the findings of its last one.
+    """
+
+    PREFETCH = 2
 
     def __init__(self, workers: int, fn: TaskFn = run_task, max_attempts: int = 3) -> None:
         if workers < 1:
@@ -119,24 +125,26 @@ class LocalExecutor:
         if not queue:
             return
         ctx = multiprocessing.get_context("spawn")
-        attempts: dict[str, int] = {}
+        deaths: dict[str, int] = {}
         pool = [_Worker(ctx, self.fn) for _ in range(min(self.workers, len(queue)))]
         try:
             while True:
                 for i, w in enumerate(pool):
-                    if w.task is None and queue and not w.process.is_alive():  # died between tasks
+                    if not w.tasks and queue and not w.process.is_alive():  # died between tasks
                         w.stop()
                         pool[i] = w = _Worker(ctx, self.fn)
-                    if w.task is None and queue:
-                        w.task = queue.popleft()
-                        attempts[w.task.id] = attempts.get(w.task.id, 0) + 1
-                        w.conn.send((w.task, deadline))
-                busy = [w for w in pool if w.task is not None]
+                    while len(w.tasks) < self.PREFETCH and queue:
+                        w.tasks.append(queue.popleft())
+                        try:
+                            w.conn.send((w.tasks[-1], deadline))
+                        except OSError:  # it died: its sentinel says so below, and its tasks go back
+                            break
+                busy = [w for w in pool if w.tasks]
                 if not busy or should_stop():
                     return
                 ready = set(wait([w.conn for w in busy] + [w.process.sentinel for w in busy], timeout=POLL))
                 for i, w in enumerate(pool):
-                    if w.task is None or (w.conn not in ready and w.process.sentinel not in ready):
+                    if not w.tasks or (w.conn not in ready and w.process.sentinel not in ready):
                         continue
                     msg = None
                     try:
@@ -144,24 +152,25 @@ class LocalExecutor:
                             msg = w.conn.recv()
                     except (EOFError, OSError):
                         msg = None
-                    if msg is None:  # the worker died mid-task: run its task again, in a new worker
-                        task = w.task
-                        code = w.process.exitcode
+                    if msg is None:  # the worker died mid-task: its tasks go to a new worker
+                        task = w.tasks[0]
                         w.stop()
-                        if attempts[task.id] >= self.max_attempts:
-                            raise TaskFailed(f"task {task.id} killed its worker {attempts[task.id]} times")
+                        deaths[task.id] = deaths.get(task.id, 0) + 1
+                        if deaths[task.id] >= self.max_attempts:
+                            raise TaskFailed(f"task {task.id} killed its worker {deaths[task.id]} times")
+                        code = w.process.exitcode
                         on_note(f"worker {w.process.pid} died (exit code {code}) during task {task.id}; re-running it")
-                        queue.appendleft(task)
+                        queue.extendleft(reversed(w.tasks))
                         pool[i] = _Worker(ctx, self.fn)
                         continue
                     kind, task_id, payload = msg
-                    w.task = None
+                    w.tasks.popleft()
                     if kind == "error":
                         raise TaskFailed(f"task {task_id} failed: {payload}")
                     on_result(payload)
         finally:
             for w in pool:
-                if w.task is None and w.process.is_alive():
+                if w.process.is_alive():
                     with contextlib.suppress(OSError):
                         w.conn.send(None)
             for w in pool:

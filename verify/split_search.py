@@ -23,7 +23,7 @@ from typing import Any, TextIO
 from verify.check import CheckResult, Verdict, _confirm
 from verify.checkpoint import checkpoint_path, read_checkpoint, validate_result, write_checkpoint
 from verify.claims import Claim, resolve
-from verify.errors import CheckpointError, UsageError
+from verify.errors import CheckpointError, TraceFormatError, UsageError
 from verify.findings import save_finding
 from verify.parallel import Executor
 from verify.replay import replay_trace
@@ -53,7 +53,7 @@ class SearchRun:
     done: dict[str, TaskResult] = field(default_factory=dict)
     #: task id -> (file name, encoded trace) of each finding saved, in the task's order
     files: dict[str, list[tuple[str, dict[str, Any]]]] = field(default_factory=dict)
-    unconfirmed: int = 0
+    unconfirmed: dict[str, int] = field(default_factory=dict)  # group name -> findings replay refused
     interrupted_by: str | None = None
     timed_out: bool = False
 
@@ -124,7 +124,7 @@ def split_search(
         for res in read_checkpoint(path, sig, ids).values():
             _record(run, res, folder)
         note(f"resuming from {path}: {len(run.done)} of {len(run.tasks)} tasks already done")
-    last = [time.monotonic()]
+    last = [0.0]  # the first result is checkpointed at once
 
     def on_result(res: TaskResult) -> None:
         _record(run, validate_result(res, ids), folder)
@@ -172,9 +172,13 @@ def _record(run: SearchRun, res: TaskResult, folder: Path) -> None:
         trace = decode_trace(data)
         hits = [v for v in replay_trace(trace).violations if v.claim == task.group.claim]
         if not hits:
-            run.unconfirmed += 1
+            run.unconfirmed[task.group.name] = run.unconfirmed.get(task.group.name, 0) + 1
             continue
-        name = save_finding(trace, folder).name
+        try:
+            name = save_finding(trace, folder).name
+        except TraceFormatError:  # replay refuses it: reported, never saved
+            run.unconfirmed[task.group.name] = run.unconfirmed.get(task.group.name, 0) + 1
+            continue
         if all(name != n for n, _ in saved):
             saved.append((name, data))
     if res["stats"]["complete"]:
@@ -207,6 +211,18 @@ def _verdict(run: SearchRun, g: Group, folder: Path) -> CheckResult:
         if out.verdict is Verdict.REFUTED and len(files) > 1:
             out = dataclasses.replace(out, evidence=out.evidence + f" ({len(files)} distinct findings saved)")
         return dataclasses.replace(out, model=g.reading)
+    if run.unconfirmed.get(g.name):
+        return CheckResult(
+            g.claim,
+            g.variant,
+            Verdict.UNKNOWN,
+            f"{g.method} search (split)",
+            f"the search reported {run.unconfirmed[g.name]} violation(s) that exact replay does not confirm{cut}",
+            cmd,
+            None,
+            stats,
+            g.reading,
+        )
     if g.method == "random":
         unit = "rounds" if g.algorithm == "gather42" and g.reading not in ("async",) else "events"
         evidence = (
@@ -219,7 +235,7 @@ def _verdict(run: SearchRun, g: Group, folder: Path) -> CheckResult:
             f"no execution breaking the claim within {b.depth} rounds of {len(tasks)} generated configurations "
             f"(every view assignment, rigid moves, modulo similarity and relabelling, at most {b.rounds} rounds "
             f"from each: {total.get('rounds_applied', 0)} rounds applied, {total.get('exhausted', 0)} starts "
-            f"explored completely{cut})"
+            f"whose whole reachable space was explored{cut})"
         )
         method = "exhaustive search (bounded, split)"
     return CheckResult(g.claim, g.variant, Verdict.NOT_REFUTED, method, evidence, cmd, None, stats, g.reading)

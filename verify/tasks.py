@@ -27,12 +27,14 @@ from verify.explore import explore
 from verify.generators import SHAPES, configuration
 from verify.model import Model
 from verify.properties import MODEL_VARIANTS
+from verify.replay import replay_trace
 from verify.search import random_search, shapes_for
 from verify.trace import encode_config, encode_trace, rounds_as_events
 
 __all__ = [
     "SPLIT_METHODS",
     "Budget",
+    "batch_seed",
     "Group",
     "Task",
     "TaskResult",
@@ -174,7 +176,10 @@ def _explore_task(task: Task, deadline: float | None) -> TaskResult:
     findings = []
     if out.found is not None:
         found = rounds_as_events(out.found, reading[1]) if as_events else out.found
-        expect = {"never_gathers": True} if found.loop is not None else {"gathered": False}
+        if found.loop is not None:
+            expect = {"never_gathers": True}
+        else:  # the round that breaks a one-round claim may itself gather the robots
+            expect = {"gathered": replay_trace(found).gathered_at is not None}
         trace = dataclasses.replace(
             found,
             expect=expect,
@@ -185,8 +190,8 @@ def _explore_task(task: Task, deadline: float | None) -> TaskResult:
             },
         )
         findings.append(encode_trace(trace))
-    # Out of time (not out of rounds) means the task did not finish its work.
-    finished = out.found is not None or out.complete or out.states >= b.rounds
+    # Only the deadline truncates a task: the depth and the rounds bound are its work.
+    finished = out.found is not None or out.complete or out.states >= b.rounds or time.monotonic() <= t_end
     stats = {
         "rounds_applied": out.states,
         "canonical_states": out.distinct,
