@@ -117,7 +117,19 @@ def test_a_task_that_always_kills_its_worker_fails_after_three_attempts(tmp_path
 
 
 # -- the command line, with real signals --------------------------------------------------
-SEARCH = ["search", "theorem-1", "lemma-3", "--method", "exhaustive", "--starts", "60", "--max-depth", "5", "--seed", "1"]
+SEARCH = [
+    "search",
+    "theorem-1",
+    "lemma-3",
+    "--method",
+    "exhaustive",
+    "--starts",
+    "60",
+    "--max-depth",
+    "5",
+    "--seed",
+    "1",
+]
 
 
 def _verify(*args: str) -> subprocess.Popen:
@@ -228,7 +240,7 @@ def test_resume_without_a_checkpoint_is_an_input_error(tmp_path):
 
 BAD_CHECKPOINTS = {
     "not-json": ("{", "not valid JSON"),
-    "wrong-format": ('{"format": "x"}', "expected \"format\""),
+    "wrong-format": ('{"format": "x"}', 'expected "format"'),
     "other-search": (
         '{"format": "defected-view-search-checkpoint", "version": 1, "search": {}, "done": []}',
         "another search",
@@ -242,7 +254,9 @@ def test_a_bad_checkpoint_is_rejected_with_one_line(tmp_path, name):
     text, message = BAD_CHECKPOINTS[name]
     path = tmp_path / "c.checkpoint"
     path.write_text(text)
-    p = _verify("search", "lemma-3", "--method", "random", "--dir", str(tmp_path), "--checkpoint", str(path), "--resume")
+    p = _verify(
+        "search", "lemma-3", "--method", "random", "--dir", str(tmp_path), "--checkpoint", str(path), "--resume"
+    )
     out, err = p.communicate(timeout=60)
     assert p.returncode == 2 and err.count("\n") == 1 and message in err, err
 
