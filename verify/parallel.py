@@ -212,7 +212,7 @@ class DaskExecutor:
             return
         distributed = _distributed()
         try:
-            client = distributed.Client(self.address, timeout=self.connect_timeout, set_as_default=False)
+            client = distributed.Client(self.address, timeout=self.connect_timeout, set_as_default=True)
         except (OSError, TimeoutError, ValueError) as e:
             raise UsageError(f"cannot reach the Dask scheduler at {self.address}: {e}") from None
         token = uuid.uuid4().hex[:8]
