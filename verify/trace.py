@@ -34,6 +34,7 @@ __all__ = [
     "MAX_FILE_BYTES",
     "MAX_ROBOTS",
     "MAX_STEPS",
+    "MAX_WORK",
     "Loop",
     "Trace",
     "decode_trace",
@@ -48,8 +49,11 @@ __all__ = [
 FORMAT = "defected-view-trace"
 VERSION = 1
 MAX_FILE_BYTES = 32 * 1024 * 1024
-MAX_ROBOTS = 10_000
+MAX_ROBOTS = 1_000
 MAX_STEPS = 1_000_000
+#: Replay checks every move against every robot's position: robots x moves (or events)
+#: bounds its work, so a downloaded file cannot keep it busy for hours.
+MAX_WORK = 10_000_000
 #: Expectations a trace may state about its own replay.
 EXPECT_KEYS = ("gathered", "gathered_at", "loop_valid", "never_gathers")
 
@@ -276,6 +280,13 @@ def _event(v: Any, where: str, n: int) -> Event:
     return End(robot)
 
 
+def _work(n: int, moves: int, where: str) -> None:
+    if n * moves > MAX_WORK:
+        raise TraceFormatError(
+            f"{n} robots and {moves} moves or events exceed the replay limit of {MAX_WORK:,} robots x moves", where
+        )
+
+
 def _model(v: Any) -> Model:
     obj = _obj(v, "model")
     _keys(obj, {"scheduler", "n", "k", "rigid", "delta", "agreement", "view_rule"}, "model")
@@ -340,16 +351,20 @@ def decode_trace(data: Any) -> Trace:
         if "steps" in obj or "events" not in obj:
             raise TraceFormatError('an async trace lists "events", not "steps"', "file")
         raw_events = _list(obj["events"], "events", MAX_STEPS)
+        _work(model.n, len(raw_events), "events")
         events = [_event(e, f"events[{x}]", model.n) for x, e in enumerate(raw_events)]
     else:
         if "events" in obj or "steps" not in obj:
             raise TraceFormatError(f'a {model.scheduler} trace lists "steps" (rounds), not "events"', "file")
+        total_moves = 0
         for x, st in enumerate(_list(obj["steps"], "steps", MAX_STEPS)):
             sobj = _obj(st, f"steps[{x}]")
             _keys(sobj, {"moves"}, f"steps[{x}]")
             if "moves" not in sobj:
                 raise TraceFormatError("missing field 'moves'", f"steps[{x}]")
             moves = _list(sobj["moves"], f"steps[{x}].moves", model.n)
+            total_moves += len(moves)
+            _work(model.n, total_moves, f"steps[{x}]")
             steps.append(Step(tuple(_move(m, f"steps[{x}].moves[{y}]", model.n) for y, m in enumerate(moves))))
     states = None
     if obj.get("states") is not None:
