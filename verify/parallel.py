@@ -100,8 +100,8 @@ class _Worker:
 class LocalExecutor:
     """``workers`` local processes (spawned, so each imports the toolkit afresh).
 
-    Each worker holds up to ``PREFETCH`` tasks, so it never waits while the driver saves
-    the findings of its last one.
+    Each worker holds up to ``PREFETCH`` tasks while many are left, so it never waits
+    while the driver saves the findings of its last one.
     """
 
     PREFETCH = 2
@@ -133,7 +133,9 @@ class LocalExecutor:
                     if not w.tasks and queue and not w.process.is_alive():  # died between tasks
                         w.stop()
                         pool[i] = w = _Worker(ctx, self.fn)
-                    while len(w.tasks) < self.PREFETCH and queue:
+                    # Near the end, one task each: a queued task must not wait behind a long one.
+                    depth = self.PREFETCH if len(queue) >= self.PREFETCH * len(pool) else 1
+                    while len(w.tasks) < depth and queue:
                         w.tasks.append(queue.popleft())
                         try:
                             w.conn.send((w.tasks[-1], deadline))
