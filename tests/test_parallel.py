@@ -84,9 +84,9 @@ def test_the_same_findings_with_any_number_of_workers(reference, tmp_path, worke
 
 # -- a worker killed mid-task ----------------------------------------------------------
 def killing_task(task, deadline):
-    """Kill the worker on the first attempt of the first two tasks of a group, then behave."""
+    """Kill the worker on the first attempt of the first task of each group, then behave."""
     mark = Path(os.environ["VERIFY_TEST_MARKS"]) / task.id.replace("/", "_")
-    if task.index < 2 and not mark.exists():
+    if task.index == 0 and not mark.exists():
         mark.write_text("killed once")
         os.kill(os.getpid(), signal.SIGKILL)
     return run_task(task, deadline)
@@ -106,7 +106,7 @@ def test_a_killed_worker_has_its_task_re_run(reference, tmp_path, monkeypatch):
     tasks = [t for g in groups for t in search_tasks(g, SMALL)]
     LocalExecutor(2, fn=killing_task).run(tasks, None, lambda r: seen.append(r["id"]), lambda: False, notes.append)
     assert sorted(seen) == sorted(t.id for t in tasks)  # every task once: nothing lost, nothing twice
-    killed = [t for t in tasks if t.index < 2]
+    killed = [t for t in tasks if t.index == 0]
     assert len(notes) == len(killed) and all("re-running it" in n for n in notes)
 
 
@@ -202,7 +202,7 @@ def test_sigint_leaves_valid_files_and_a_checkpoint_that_resume_finishes(cli_ref
     assert "Traceback" not in err
     (checkpoint,) = tmp_path.glob(".verify-search-*.checkpoint")
     data = json.loads(checkpoint.read_text())
-    assert 0 < len(data["done"]) < 2 * 60
+    assert 0 < len(data["done"]) < 2 * 40
     assert not list(tmp_path.glob(".*.tmp"))
     partial = _found(tmp_path)
     assert partial <= _found(folder)

@@ -85,7 +85,16 @@ class _Worker:
     def __init__(self, ctx: Any, fn: TaskFn) -> None:
         self.conn, child = ctx.Pipe()
         self.process = ctx.Process(target=_worker_main, args=(child, fn), daemon=True)
-        self.process.start()
+        # Ctrl-C reaches the whole process group: the worker starts with SIGINT ignored (a
+        # disposition that survives exec, and that Python keeps), so only the driver sees
+        # it. Blocked meanwhile, a SIGINT for the driver waits for its own handler.
+        mask = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT})
+        handler = signal.signal(signal.SIGINT, signal.SIG_IGN)
+        try:
+            self.process.start()
+        finally:
+            signal.signal(signal.SIGINT, handler)
+            signal.pthread_sigmask(signal.SIG_SETMASK, mask)
         child.close()
         self.tasks: deque[Task] = deque()  # sent, in order; the first is running
 
