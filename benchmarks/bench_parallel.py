@@ -5,7 +5,9 @@ Workloads (neither finds anything, so every task runs in full): the exhaustive s
 Lemma 5 (strict) from ``--starts`` configurations to depth 5, at most ``--rounds`` rounds
 each; the random search of Theorem 1, ``--runs`` executions in batches of 10. The
 baseline runs the same tasks one after the other in this process. The overhead of a task
-is measured with tasks that do nothing.
+is measured with tasks that do nothing. A control first measures how much parallelism the
+machine gives at the moment (two busy loops in two processes): on a shared machine the
+speed-ups can be no better than that.
 
 Run: ``python benchmarks/bench_parallel.py [--starts 60] [--rounds 1500] [--runs 400] [--no-dask]``.
 """
@@ -41,6 +43,29 @@ class Inline:
 
 def noop_task(task: Task, deadline: float | None) -> TaskResult:
     return {"id": task.id, "findings": [], "stats": {"complete": 1}}
+
+
+def spin(n: int) -> int:
+    s = 0
+    for i in range(n):
+        s += i
+    return s
+
+
+def control() -> float:
+    """The parallelism the machine gives now: two busy loops in 2 processes vs in 1."""
+    import multiprocessing
+
+    n = 10_000_000
+    t0 = time.perf_counter()
+    spin(n)
+    spin(n)
+    serial = time.perf_counter() - t0
+    with multiprocessing.get_context("spawn").Pool(2) as pool:
+        pool.map(spin, [10, 10])  # started
+        t0 = time.perf_counter()
+        pool.map(spin, [n, n], chunksize=1)
+        return serial / (time.perf_counter() - t0)
 
 
 def timed(groups: list[Group], budget: Budget, executor: Any) -> tuple[float, list[str]]:
@@ -97,6 +122,7 @@ def main() -> None:
         ),
     }
     try:
+        print(f"control: two busy loops run {control():.2f}x faster in 2 processes than in 1 (the cores free now)")
         for name, (groups, budget) in workloads.items():
             n_tasks = sum(len(search_tasks(g, budget)) for g in groups)
             print(f"{name}: {n_tasks} tasks")

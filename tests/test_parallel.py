@@ -132,13 +132,14 @@ SEARCH = [
 ]
 
 
-def _verify(*args: str) -> subprocess.Popen:
+def _verify(*args: str, session: bool = False) -> subprocess.Popen:
     return subprocess.Popen(
         [sys.executable, "-m", "verify", *args],
         cwd=ROOT,
         stdout=subprocess.PIPE,
         stderr=subprocess.PIPE,
         text=True,
+        start_new_session=session,
     )
 
 
@@ -231,6 +232,17 @@ def test_sigterm_stops_the_search_too(tmp_path):
     assert p.returncode == 130 and "interrupted by SIGTERM" in err
 
 
+def test_ctrl_c_to_the_process_group_reaches_only_the_driver(tmp_path):
+    """As in a terminal: SIGINT to the driver and its workers alike."""
+    p = _verify(*SEARCH, "--dir", str(tmp_path), "--workers", "2", session=True)
+    assert _wait_for(lambda: list(tmp_path.glob(".verify-search-*.checkpoint")))
+    os.killpg(p.pid, signal.SIGINT)
+    out, err = p.communicate(timeout=30)
+    assert p.returncode == 130, err
+    assert "Traceback" not in err and "died" not in err
+    assert err.strip().splitlines()[-1].startswith("verify: interrupted by SIGINT:")
+
+
 # -- checkpoints are input too ---------------------------------------------------------------
 def test_resume_without_a_checkpoint_is_an_input_error(tmp_path):
     p = _verify("search", "lemma-3", "--method", "random", "--dir", str(tmp_path), "--resume")
@@ -285,3 +297,14 @@ def test_checkpoint_entries_are_validated(tmp_path):
     write_checkpoint(path, sig, {"a": good, "b": good})
     with pytest.raises(CheckpointError, match="listed twice"):
         read_checkpoint(path, sig, ids)
+
+
+def test_a_time_budget_cuts_the_search_short_and_leaves_a_checkpoint(tmp_path):
+    groups = _groups("exhaustive", "theorem-1")
+    results, run = split_search(groups, SMALL, tmp_path, LocalExecutor(1), time_budget=0.0)
+    assert run.timed_out and len(run.done) < len(run.tasks)
+    assert f"cut short: {len(run.done)} of 12 tasks done" in results[0].evidence
+    (checkpoint,) = tmp_path.glob(".verify-search-*.checkpoint")
+    assert len(read_checkpoint(checkpoint, run.signature(), {t.id for t in run.tasks})) == len(run.done)
+    results, run = split_search(groups, SMALL, tmp_path, LocalExecutor(1), resume=True)
+    assert len(run.done) == 12 and "cut short" not in results[0].evidence
