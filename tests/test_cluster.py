@@ -116,3 +116,32 @@ def test_an_unreachable_scheduler_is_a_usage_error():
     task = search_tasks(groups_for(resolve("lemma-3")[0], "random", 0)[0], Budget())[0]
     with pytest.raises(UsageError, match="cannot reach the Dask scheduler at tcp://127.0.0.1:9"):
         DaskExecutor("tcp://127.0.0.1:9", connect_timeout=1).run([task], None, lambda r: None, lambda: False)
+
+
+@pytest.mark.slow
+def test_a_dask_worker_killed_mid_search_loses_no_finding(cluster, tmp_path):
+    """Last in this file: the killed worker's nanny starts a new one, the scheduler re-runs
+    its tasks."""
+    local, remote = tmp_path / "local", tmp_path / "dask"
+    search = [*SEARCH, "--method", "exhaustive", "--starts", "40", "--max-depth", "5"]
+    a = _verify(*search, "--dir", str(local), "--workers", "2")
+    assert a.returncode == 0, a.stderr
+    with distributed.Client(cluster, timeout=30) as client:
+        pids = sorted(client.run(os.getpid).values())
+        p = subprocess.Popen(
+            [sys.executable, "-m", "verify", *search, "--dir", str(remote), "--scheduler", cluster],
+            cwd=ROOT,
+            stdout=subprocess.PIPE,
+            stderr=subprocess.PIPE,
+            text=True,
+        )
+        end = time.monotonic() + 60
+        while not list(remote.glob(".verify-search-*.checkpoint")) and time.monotonic() < end:
+            time.sleep(0.05)
+        os.kill(pids[0], signal.SIGKILL)
+        out, err = p.communicate(timeout=180)
+        assert p.returncode == 0, err
+        client.wait_for_workers(2, timeout=60)
+        assert pids[0] not in client.run(os.getpid).values()  # that worker really died
+    assert out.replace(str(remote), "DIR") == a.stdout.replace(str(local), "DIR")
+    assert sorted(x.name for x in remote.glob("*.json")) == sorted(x.name for x in local.glob("*.json"))

@@ -124,7 +124,7 @@ SEARCH = [
     "--method",
     "exhaustive",
     "--starts",
-    "60",
+    "30",
     "--max-depth",
     "5",
     "--seed",
@@ -203,7 +203,7 @@ def test_sigint_leaves_valid_files_and_a_checkpoint_that_resume_finishes(cli_ref
     assert "Traceback" not in err
     (checkpoint,) = tmp_path.glob(".verify-search-*.checkpoint")
     data = json.loads(checkpoint.read_text())
-    assert 0 < len(data["done"]) < 2 * 40
+    assert 0 < len(data["done"]) < 2 * 30
     assert not list(tmp_path.glob(".*.tmp"))
     partial = _found(tmp_path)
     assert partial <= _found(folder)

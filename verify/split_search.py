@@ -35,7 +35,7 @@ __all__ = ["Interrupted", "SearchRun", "split_search"]
 CHECKPOINT_EVERY = 1.0  # seconds at least between two checkpoint writes while running
 
 
-class Interrupted(Exception):  # noqa: N818 (the command line's name for exit code 130)
+class Interrupted(Exception):
     """The search was stopped by SIGINT or SIGTERM; what was found is saved."""
 
     def __init__(self, message: str, run: SearchRun) -> None:
