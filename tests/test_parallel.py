@@ -308,3 +308,17 @@ def test_a_time_budget_cuts_the_search_short_and_leaves_a_checkpoint(tmp_path):
     assert len(read_checkpoint(checkpoint, run.signature(), {t.id for t in run.tasks})) == len(run.done)
     results, run = split_search(groups, SMALL, tmp_path, LocalExecutor(1), resume=True)
     assert len(run.done) == 12 and "cut short" not in results[0].evidence
+
+
+def test_no_file_of_another_content_is_ever_replaced(reference, tmp_path):
+    groups, folder, _, _ = reference
+    name = sorted(_found(folder))[0]
+    (tmp_path / name).write_text("a file of the user's\n")
+    other = tmp_path / "notes.checkpoint"
+    other.write_text("my notes\n")
+    with pytest.raises(CheckpointError, match="not a checkpoint of this search; not replaced"):
+        split_search(groups, SMALL, tmp_path, _Inline(), checkpoint=other)
+    assert other.read_text() == "my notes\n"
+    split_search(groups, SMALL, tmp_path, _Inline())
+    assert (tmp_path / name).read_text() == "a file of the user's\n"
+    assert _found(tmp_path) == _found(folder)

@@ -124,6 +124,12 @@ def split_search(
         for res in read_checkpoint(path, sig, ids).values():
             _record(run, res, folder)
         note(f"resuming from {path}: {len(run.done)} of {len(run.tasks)} tasks already done")
+    elif path.exists():  # a fresh start replaces a checkpoint of this search, and no other file
+        try:
+            read_checkpoint(path, sig, ids)
+        except CheckpointError as e:
+            raise CheckpointError(f"{path} exists and is not a checkpoint of this search; not replaced ({e})") from None
+        note(f"starting afresh: {path} will be replaced (pass --resume to continue it instead)")
     last = [0.0]  # the first result is checkpointed at once
 
     def on_result(res: TaskResult) -> None:
