@@ -119,6 +119,30 @@ def test_an_unreachable_scheduler_is_a_usage_error():
 
 
 @pytest.mark.slow
+def test_sigint_and_resume_on_the_cluster(cluster, tmp_path):
+    local, remote = tmp_path / "local", tmp_path / "dask"
+    search = [*SEARCH, "--method", "exhaustive", "--starts", "40", "--max-depth", "5"]
+    a = _verify(*search, "--dir", str(local), "--workers", "2")
+    p = subprocess.Popen(
+        [sys.executable, "-m", "verify", *search, "--dir", str(remote), "--scheduler", cluster],
+        cwd=ROOT,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    end = time.monotonic() + 60
+    while not list(remote.glob(".verify-search-*.checkpoint")) and time.monotonic() < end:
+        time.sleep(0.05)
+    p.send_signal(signal.SIGINT)
+    _, err = p.communicate(timeout=30)
+    assert p.returncode == 130 and "interrupted by SIGINT" in err, err
+    b = _verify(*search, "--dir", str(remote), "--scheduler", cluster, "--resume")
+    assert b.returncode == 0, b.stderr
+    assert b.stdout.replace(str(remote), "DIR") == a.stdout.replace(str(local), "DIR")
+    assert sorted(x.name for x in remote.glob("*.json")) == sorted(x.name for x in local.glob("*.json"))
+
+
+@pytest.mark.slow
 def test_a_dask_worker_killed_mid_search_loses_no_finding(cluster, tmp_path):
     """Last in this file: the killed worker's nanny starts a new one, the scheduler re-runs
     its tasks."""
