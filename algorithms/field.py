@@ -141,6 +141,11 @@ class QSqrt3:
         """The coefficient of sqrt3, as a Fraction."""
         return Fraction(self._q, self._d)
 
+    def bits(self) -> int:
+        """An upper bound on the size, in bits, of the numerators and denominators of a and b
+        (the largest of the integers stored for the number)."""
+        return max(abs(self._p).bit_length(), abs(self._q).bit_length(), self._d.bit_length())
+
     def is_rational(self) -> bool:
         """True when the sqrt3 part is zero."""
         return not self._q

@@ -233,3 +233,9 @@ def test_file_size_is_bounded(tmp_path, monkeypatch):
     monkeypatch.setattr("verify.trace.MAX_FILE_BYTES", 1000)
     code, err = _replay_text(tmp_path, json.dumps(SEEDS[0]) + " " * 1000)
     assert code == 2 and "larger than the limit of 1000 bytes" in err
+
+
+def test_numbers_that_grow_past_what_a_file_can_hold_stop_the_replay(tmp_path, monkeypatch):
+    monkeypatch.setattr("verify.execution.MAX_BITS", 8)  # the lemma-6 file's states need more
+    code, err = _replay_text(tmp_path, json.dumps(SEEDS[4]))
+    assert code == 2 and "steps[0]: robot" in err and "numbers of more than 8 bits" in err

@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+from collections.abc import Iterable
 from dataclasses import dataclass
 
+from algorithms.field import MAX_NUMBER_CHARS
 from algorithms.registry import get_algorithm
 from verify.asynchrony import Cycle, End, apply_event, initial_state
 from verify.errors import IllegalChoice
@@ -23,6 +25,22 @@ class Run:
     cycles: tuple[tuple[Cycle | None, ...], ...] | None = None
 
 
+#: A computed coordinate whose rational parts need more bits than this could not be
+#: written to a trace file (numbers there have at most MAX_NUMBER_CHARS characters), so a
+#: replay stops there: a hostile file cannot make its numbers grow without bound.
+MAX_BITS = 4 * MAX_NUMBER_CHARS
+
+
+def _bounded(points: Configuration, robots: Iterable[int]) -> None:
+    for i in robots:
+        p = points[i]
+        if max(p.x.bits(), p.y.bits()) > MAX_BITS:
+            raise IllegalChoice(
+                f"robot {i}'s position needs numbers of more than {MAX_BITS} bits; "
+                "no trace file can record such an execution"
+            )
+
+
 def run_steps(trace: Trace) -> Run:
     """Execute the trace's steps or events, checking every choice against the model.
 
@@ -35,6 +53,7 @@ def run_steps(trace: Trace) -> Run:
         for x, event in enumerate(trace.events):
             try:
                 state = apply_event(state, event, alg, trace.variant, trace.model)
+                _bounded(state.positions, (event.robot,))
             except IllegalChoice as e:
                 raise IllegalChoice(str(e), f"events[{x}]") from None
             positions.append(state.positions)
@@ -45,6 +64,7 @@ def run_steps(trace: Trace) -> Run:
     for x, step in enumerate(trace.steps):
         try:
             config = apply_step(config, step, alg, trace.variant, trace.model).config
+            _bounded(config, (m.robot for m in step.moves))
         except IllegalChoice as e:
             raise IllegalChoice(str(e), f"steps[{x}]") from None
         states.append(config)
