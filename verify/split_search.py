@@ -56,6 +56,12 @@ class SearchRun:
     unconfirmed: dict[str, int] = field(default_factory=dict)  # group name -> findings replay refused
     interrupted_by: str | None = None
     timed_out: bool = False
+    _by_id: dict[str, Task] = field(default_factory=dict, repr=False)
+
+    def task(self, task_id: str) -> Task:
+        if len(self._by_id) != len(self.tasks):
+            self._by_id = {t.id: t for t in self.tasks}
+        return self._by_id[task_id]
 
     def signature(self) -> dict[str, Any]:
         return {
@@ -172,7 +178,7 @@ def _claim(group: Group) -> Claim:
 
 def _record(run: SearchRun, res: TaskResult, folder: Path) -> None:
     """Replay and save the findings of one task result; mark it done if it finished."""
-    task = next(t for t in run.tasks if t.id == res["id"])
+    task = run.task(res["id"])
     saved = run.files.setdefault(task.id, [])
     for data in res["findings"]:
         trace = decode_trace(data)
