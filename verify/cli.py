@@ -6,7 +6,6 @@ import argparse
 import contextlib
 import json
 import sys
-import time
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any, TextIO
@@ -31,6 +30,7 @@ from verify.model import VIEW_RULES, Model
 from verify.replay import ReplayResult, replay_file
 from verify.report import load_results, write_report
 from verify.semantics import is_gathered
+from verify.split_cli import EXIT_INTERRUPTED, Interrupted, add_split_arguments, split_results
 from verify.trace import Trace, encode_trace, write_json_atomic
 from verify.variants import check_under, readings
 
@@ -47,6 +47,8 @@ exit codes:
   1  a valid file whose stated expectation ("expect") is not met; with --strict, a refuted claim
   2  usage or input error: bad arguments, or an invalid or unreadable file
   3  internal error of the tool (a bug; please report it)
+  130  interrupted (SIGINT or SIGTERM): findings so far are saved; verify search leaves a
+       checkpoint that --resume continues
 """
 
 #: The repository: ``verify all`` reads counterexamples/ and writes paper_checks.md here.
@@ -259,13 +261,14 @@ def cmd_search(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
     claims = _claims(args.claims)
     methods = METHODS if args.method == "all" else (args.method,)
     folder = Path(args.dir) if args.dir else DEFAULT_COUNTEREXAMPLES
-    stops = _stops(args.stops)
+    args.stops_parsed = stops = _stops(args.stops)
     for c in claims:
-        if args.model not in readings(c):
+        if any(applicable(c, m) for m in methods) and args.model not in readings(c):
             raise UsageError(f"{c.id}: no reading {args.model!r}; readings: {', '.join(readings(c))}")
     plan = [(c, m) for c in claims for m in methods if applicable(c, m)]
     results: list[CheckResult] = []
-    t0 = time.monotonic()
+    # Random and exhaustive searches split into tasks, run on local workers or a Dask cluster.
+    split = split_results(claims, methods, args, folder, stderr)
     with progress(stderr, stderr.isatty() and not args.json) as report:
         for c in claims:
             if not any(pc is c for pc, _ in plan):
@@ -275,9 +278,12 @@ def cmd_search(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
                 )
         for done, (c, m) in enumerate(plan):
             report(f"searching ({len(plan)} claim and method pairs)", done, len(plan))
-            found = search_claim(
-                c, m, args.time_budget, args.seed, folder, args.max_depth, reading=args.model, stops=stops
-            )
+            if m in split:
+                found = split[m][c.id]
+            else:
+                found = search_claim(
+                    c, m, args.time_budget, args.seed, folder, args.max_depth, reading=args.model, stops=stops
+                )
             for r in found:
                 results.append(r)
                 print(json.dumps(r.to_json()) if args.json else _result_line(r), file=stdout)
@@ -290,7 +296,7 @@ def cmd_search(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
         print("Searched: " + ", ".join(f"{v.value} {n}" for v, n in counts.items()), file=stdout)
         if work:
             spent = ", ".join(f"{n} {WORK[k]}" for k, n in work.items())
-            print(f"Work: {spent}; {time.monotonic() - t0:.1f} s", file=stdout)
+            print(f"Work: {spent}", file=stdout)  # no times: the same search prints the same lines
     return _verdict_code(results, args.strict)
 
 
@@ -545,6 +551,7 @@ def build_parser() -> argparse.ArgumentParser:
         metavar="READING",
         help="search under this reading of the model (docs/model.md; default: the paper's)",
     )
+    add_split_arguments(p)
     p.set_defaults(func=cmd_search)
     p = command(
         "show",
@@ -626,12 +633,15 @@ def main(argv: Sequence[str] | None = None, stdout: TextIO | None = None, stderr
         return EXIT_ERROR
     try:
         return int(args.func(args, out, err))
+    except Interrupted as e:
+        print(f"verify: {e}", file=err)
+        return EXIT_INTERRUPTED
     except ToolkitError as e:
         print(f"verify: error: {e}", file=err)
         return EXIT_ERROR
     except KeyboardInterrupt:
         print("verify: interrupted", file=err)
-        return 130
+        return EXIT_INTERRUPTED
     except Exception as e:  # a bug: still one line, and a distinct exit code
         print(f"verify: internal error: {type(e).__name__}: {e}", file=err)
         return EXIT_INTERNAL
