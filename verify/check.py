@@ -347,11 +347,20 @@ def explore_both(
 ) -> CheckResult:
     """The exhaustive search of ``verify check``: rigid moves to EXPLORE_DEPTH rounds, then
     moves that may also stop at EXPLORE_STOPS to EXPLORE_STOPS_DEPTH rounds."""
-    rigid = _explore(claim, variant, budget, seed, folder, save, cmd, EXPLORE_DEPTH, reading, ())
+    guard = max(budget, GUARD)  # the rounds bound, not the clock, ends these searches
+    rigid = _explore(claim, variant, guard, seed, folder, save, cmd, EXPLORE_DEPTH, reading, ())
     if rigid.verdict is not Verdict.NOT_REFUTED:
         return rigid
-    stops = _explore(claim, variant, budget, seed, folder, save, cmd, EXPLORE_STOPS_DEPTH, reading, EXPLORE_STOPS)
-    return _combined([rigid, stops]) if stops.verdict is Verdict.NOT_REFUTED else stops
+    stops = _explore(claim, variant, guard, seed, folder, save, cmd, EXPLORE_STOPS_DEPTH, reading, EXPLORE_STOPS)
+    if stops.verdict is not Verdict.NOT_REFUTED:
+        return stops
+    fractions = ", ".join(map(format_number, EXPLORE_STOPS))
+    return _combined(
+        [
+            dataclasses.replace(rigid, method="exhaustive search, rigid moves (bounded)"),
+            dataclasses.replace(stops, method=f"exhaustive search, stops at {fractions} (bounded)"),
+        ]
+    )
 
 
 def explore_model(algorithm: str, reading: tuple[str, str], stops: tuple[QSqrt3, ...]) -> Model:
