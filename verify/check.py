@@ -30,7 +30,7 @@ from verify.findings import save_finding
 from verify.generators import SHAPES, configuration
 from verify.hypothesis_search import hypothesis_model, hypothesis_search
 from verify.model import Model
-from verify.properties import MODEL_VARIANTS, PROPERTIES, model_variant, violations
+from verify.properties import MODEL_VARIANTS, PROPERTIES, model_variant, reading_model, violations
 from verify.replay import ReplayResult, replay_file, replay_trace
 from verify.search import random_search, shapes_for
 from verify.smt import lemma2, lemma4_scalene
@@ -260,7 +260,8 @@ def _check(claim: Claim, variant: str | None, budget: float, seed: int, folder: 
     # the other bounded methods, each with its own work bound (the time is only a guard)
     results.append(_hypothesis(claim, variant, max(budget, GUARD), seed, folder, save, cmd))
     if claim.id in SYNTHESIZERS and results[-1].verdict is Verdict.NOT_REFUTED:
-        results.append(_synthesis(claim, variant, max(budget, SYNTHESIS_GUARD), folder, save, cmd, ("fsync", "others")))
+        stated = ("fsync", "others", False)
+        results.append(_synthesis(claim, variant, max(budget, SYNTHESIS_GUARD), folder, save, cmd, stated))
     return _combined(results)
 
 
@@ -277,8 +278,11 @@ def _combined(results: list[CheckResult]) -> CheckResult:
     return dataclasses.replace(
         first,
         method=" + ".join(r.method.replace(" (bounded)", "") for r in results) + " (bounded)",
-        evidence="; ".join(f"{r.method.replace(' (bounded)', '')}: {r.evidence}" for r in results),
-        stats={r.method: r.stats for r in results},
+        # an already combined result keeps its own labels
+        evidence="; ".join(
+            r.evidence if " + " in r.method else f"{r.method.replace(' (bounded)', '')}: {r.evidence}" for r in results
+        ),
+        stats={k: v for r in results for k, v in (r.stats if " + " in r.method else {r.method: r.stats}).items()},
     )
 
 
@@ -343,13 +347,13 @@ def explore_both(
     folder: Path,
     save: bool,
     cmd: str,
-    reading: tuple[str, str] = ("fsync", "others"),
+    reading: tuple[str, str, bool] = ("fsync", "others", False),
 ) -> CheckResult:
     """The exhaustive search of ``verify check``: rigid moves to EXPLORE_DEPTH rounds, then
     moves that may also stop at EXPLORE_STOPS to EXPLORE_STOPS_DEPTH rounds."""
     guard = max(budget, GUARD)  # the rounds bound, not the clock, ends these searches
     rigid = _explore(claim, variant, guard, seed, folder, save, cmd, EXPLORE_DEPTH, reading, ())
-    if rigid.verdict is not Verdict.NOT_REFUTED:
+    if rigid.verdict is not Verdict.NOT_REFUTED or reading[2]:  # a rigid reading has no stops
         return rigid
     stops = _explore(claim, variant, guard, seed, folder, save, cmd, EXPLORE_STOPS_DEPTH, reading, EXPLORE_STOPS)
     if stops.verdict is not Verdict.NOT_REFUTED:
@@ -363,13 +367,13 @@ def explore_both(
     )
 
 
-def explore_model(algorithm: str, reading: tuple[str, str], stops: tuple[QSqrt3, ...]) -> Model:
+def explore_model(algorithm: str, reading: tuple[str, str, bool], stops: tuple[QSqrt3, ...]) -> Model:
     """The model the exhaustive search plays: the algorithm's own (4 robots), with rigid
     moves when no stop fractions are given; under ASYNC, SSYNC rounds (each is an ASYNC
     execution), rewritten as events when a finding is saved."""
     scheduler = "ssync" if reading[0] == "async" else reading[0]
-    rigid = not stops
-    delta = None if rigid else exact(Fraction(1, 10))
+    rigid = not stops or reading[2]
+    delta = exact(Fraction(1, 10))  # rigid moves do not need it; claims speak of it (Lemma 6)
     if algorithm == "golines":
         return Model(scheduler, 4, (1, 2), rigid, delta, "y-axis", reading[1])
     return Model(scheduler, 4, (2, 2), rigid, delta, "none", reading[1])
@@ -384,7 +388,7 @@ def _explore(
     save: bool,
     cmd: str,
     depth: int = EXPLORE_DEPTH,
-    reading: tuple[str, str] = ("fsync", "others"),
+    reading: tuple[str, str, bool] = ("fsync", "others", False),
     stops: tuple[QSqrt3, ...] = EXPLORE_STOPS,
 ) -> CheckResult:
     """Every legal adversary choice of each round (views, destinations, stops at the given
@@ -415,6 +419,7 @@ def _explore(
             _breaks(claim.id),
             max_states=EXPLORE_ROUNDS - states,
             stops=stops,
+            accept=_breaks_loop(claim.id),
         )
         starts += 1
         states += out.states
@@ -445,7 +450,7 @@ def _explore(
                 cmd,
             )
     stats = {"starts": starts, "rounds_applied": states, "canonical_states": distinct, "depth": depth}
-    moves = "rigid moves" if not stops else "moves that reach their destination or stop at " + ", ".join(
+    moves = "rigid moves" if model.rigid else "moves that reach their destination or stop at " + ", ".join(
         format_number(f) for f in stops
     ) + " of the way (when that travels at least delta = 1/10)"
     return CheckResult(
@@ -453,7 +458,7 @@ def _explore(
         variant,
         Verdict.NOT_REFUTED,
         "exhaustive search (bounded)",
-        ("no explored round breaks the claim " if claim.id not in _EVENTUAL else "no lasso that avoids gathering ")
+        ("no explored round breaks the claim " if claim.id not in _EVENTUAL else "no lasso that breaks the claim ")
         + f"within {depth} rounds of {starts} generated configurations: "
         f"every view assignment and destination, {moves}, global axes; configurations identified modulo "
         f"{'y-preserving similarities' if model.agreement == 'y-axis' else 'similarity'} and relabelling "
@@ -534,7 +539,7 @@ def _search(
     save: bool,
     model: Model | None,
     cmd: str,
-    reading: tuple[str, str] | None = None,
+    reading: tuple[str, str, bool] | None = None,
 ) -> CheckResult:
     found = random_search(claim.id, alg, variant, budget, seed, model=model, reading=reading)
     if found.found is not None:
@@ -584,6 +589,15 @@ def _breaks(claim: str) -> Callable[[Trace], bool] | None:
     return breaks
 
 
+def _breaks_loop(claim: str) -> Callable[[Trace], bool]:
+    """For an eventual claim: does a lasso break it (not every lasso breaks Lemma 6)?"""
+
+    def breaks(lasso: Trace) -> bool:
+        return any(v.claim == claim for v in replay_trace(lasso).violations)
+
+    return breaks
+
+
 #: The methods of ``verify search`` and the claims each applies to.
 METHODS = ("random", "hypothesis", "exhaustive", "smt")
 
@@ -604,12 +618,12 @@ def _hypothesis(
     folder: Path,
     save: bool,
     cmd: str,
-    reading: tuple[str, str] | None = None,
+    reading: tuple[str, str, bool] | None = None,
 ) -> CheckResult:
     model = None
     if reading is not None:
         base = hypothesis_model(claim.algorithm or "")
-        model = dataclasses.replace(base, scheduler=reading[0], view_rule=reading[1])
+        model = reading_model(base, reading)
     out = hypothesis_search(claim.id, claim.algorithm or "", variant, budget, seed, model=model)
     if out.found is not None:
         trace = dataclasses.replace(
@@ -645,10 +659,10 @@ def _synthesis(
     folder: Path,
     save: bool,
     cmd: str,
-    reading: tuple[str, str],
+    reading: tuple[str, str, bool],
 ) -> CheckResult:
     """z3 asked for a one-round violation over the robogram's symbolic paths."""
-    model = dataclasses.replace(_default_model(), view_rule=reading[1])
+    model = reading_model(_default_model(), ("fsync", reading[1], reading[2]))
     out = synthesize(claim.id, claim.algorithm or "", variant, model, budget)
     s = out.stats
     if out.found is not None:
@@ -694,7 +708,7 @@ def search_claim(
             f" --model {reading}" if reading != "stated" else ""
         )
         if method == "smt" and claim.id in SYNTHESIZERS:
-            r = _synthesis(claim, v, budget, folder, save, cmd, sched_rule or ("fsync", "others"))
+            r = _synthesis(claim, v, budget, folder, save, cmd, sched_rule or ("fsync", "others", False))
         elif method == "smt":
             r = _check(claim, v, budget, seed, folder, save)
         elif method == "hypothesis":
@@ -709,7 +723,7 @@ def search_claim(
                 save,
                 cmd + f" --max-depth {max_depth}" + (f" --stops {','.join(map(format_number, stops))}" * bool(stops)),
                 max_depth,
-                sched_rule or ("fsync", "others"),
+                sched_rule or ("fsync", "others", False),
                 stops,
             )
         else:

@@ -154,13 +154,16 @@ def explore(
     breaks: Callable[[Trace], bool] | None = None,
     max_states: int | None = None,
     stops: Sequence[QSqrt3] = (),
+    accept: Callable[[Trace], bool] | None = None,
 ) -> ExploreOutcome:
     """Depth-first search for a reachable cycle of configurations that avoids gathering.
 
     ``breaks``, if given, is asked about every explored round (as the execution from
     ``initial`` through that round) instead: the first round it accepts ends the search,
     and that execution is returned. ``stops``: fractions of the way where a non-rigid
-    model's moves may also stop (each checked against delta).
+    model's moves may also stop (each checked against delta). ``accept``, if given, is asked
+    about each valid lasso: one it refuses (one that does not break the claim searched for)
+    does not end the search.
 
     Under a non-rigid model the rounds a configuration allows depend on its size (a stop
     short of the destination must travel at least delta), so a configuration's subtree
@@ -213,7 +216,7 @@ def explore(
                         claim=claim,
                     )
                     check = replay_trace(lasso).loop  # fairness and the delta rule, exactly
-                    if check is not None and check.valid:
+                    if check is not None and check.valid and (accept is None or accept(lasso)):
                         return lasso
             if full in done or key in path_keys:
                 continue

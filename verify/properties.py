@@ -8,10 +8,12 @@ robots gather) fail on a valid lasso that never gathers.
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from fractions import Fraction
 
-from algorithms.field import SQRT3, QSqrt3, brief
+from algorithms.field import SQRT3, QSqrt3, brief, exact
 from algorithms.geometry import (
     Point,
     convex_hull,
@@ -34,6 +36,7 @@ from verify.trace import Trace
 
 __all__ = [
     "MODEL_VARIANTS",
+    "reading_model",
     "PROPERTIES",
     "MoveRecord",
     "Violation",
@@ -368,31 +371,47 @@ def paper_model_alg2(model: Model) -> bool:
 
 #: The readings of the model each algorithm's claims are checked under (docs/model.md):
 #: name -> (scheduler, view rule). "stated" is the paper's own model for the algorithm.
-MODEL_VARIANTS: dict[str, dict[str, tuple[str, str]]] = {
+MODEL_VARIANTS: dict[str, dict[str, tuple[str, str, bool]]] = {
     "gather42": {
-        "stated": ("fsync", "others"),
-        "own-point": ("fsync", "own-point"),
-        "at-most": ("fsync", "at-most"),
-        "distance": ("fsync", "distance"),
-        "ssync": ("ssync", "others"),
-        "async": ("async", "others"),
+        "stated": ("fsync", "others", False),
+        "own-point": ("fsync", "own-point", False),
+        "at-most": ("fsync", "at-most", False),
+        "distance": ("fsync", "distance", False),
+        "ssync": ("ssync", "others", False),
+        "async": ("async", "others", False),
+        "rigid": ("fsync", "others", True),
     },
     "golines": {
-        "stated": ("async", "others"),
-        "k-counts-self": ("async", "k-counts-self"),
-        "at-most": ("async", "at-most"),
-        "fsync": ("fsync", "others"),
-        "ssync": ("ssync", "others"),
+        "stated": ("async", "others", False),
+        "k-counts-self": ("async", "k-counts-self", False),
+        "at-most": ("async", "at-most", False),
+        "fsync": ("fsync", "others", False),
+        "ssync": ("ssync", "others", False),
+        "rigid": ("async", "others", True),
     },
 }
 
 
 def model_variant(algorithm: str, model: Model) -> str | None:
-    """The name of the reading a trace's model is, for the algorithm's claims."""
-    for name, (sched, rule) in MODEL_VARIANTS.get(algorithm, {}).items():
-        if (sched, rule) == (model.scheduler, model.view_rule):
+    """The name of the reading a trace's model is, for the algorithm's claims. A rigid
+    execution is also one of the non-rigid model (every move reaches its destination), so
+    a rigid trace with no rigid reading of its own belongs to the non-rigid one."""
+    readings = MODEL_VARIANTS.get(algorithm, {})
+    for name, reading in readings.items():
+        if reading == (model.scheduler, model.view_rule, model.rigid):
+            return name
+    for name, reading in readings.items():
+        if model.rigid and reading == (model.scheduler, model.view_rule, False):
             return name
     return None
+
+
+def reading_model(model: Model, reading: tuple[str, str, bool]) -> Model:
+    """``model`` played by another reading: its scheduler, view rule and motion. delta is
+    kept (or 1/10): a rigid move does not need it, but claims speak of it (Lemma 6)."""
+    scheduler, rule, rigid = reading
+    delta = model.delta if model.delta is not None else exact(Fraction(1, 10))
+    return dataclasses.replace(model, scheduler=scheduler, view_rule=rule, rigid=rigid, delta=delta)
 
 
 APPLIES = {"gather42": paper_model_alg1, "golines": paper_model_alg2}

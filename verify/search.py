@@ -21,7 +21,7 @@ from verify.adversary import simulate, simulate_async
 from verify.execution import run_steps
 from verify.generators import configuration
 from verify.model import Model
-from verify.properties import violations
+from verify.properties import reading_model, violations
 from verify.trace import Trace
 
 __all__ = ["SearchOutcome", "random_search", "shapes_for"]
@@ -87,12 +87,12 @@ def random_search(
     seed: int,
     max_runs: int = 200,
     model: Model | None = None,
-    reading: tuple[str, str] | None = None,
+    reading: tuple[str, str, bool] | None = None,
 ) -> SearchOutcome:
     """``max_runs`` random executions, or fewer if ``budget`` seconds run out first.
 
     ``model`` replaces the generated model and configurations (a user's robogram);
-    ``reading`` keeps them but plays by another (scheduler, view rule) of docs/model.md.
+    ``reading`` keeps them but plays by another (scheduler, view rule, rigid) of docs/model.md.
 
     The runs are fixed by the seed, so a search that completes its runs is reproducible on
     any machine; the budget only guards against slow ones (the stats then say so).
@@ -104,8 +104,8 @@ def random_search(
     while runs < max_runs and time.perf_counter() - t0 < budget:
         if model is None:
             run_model, config = _initial(claim, alg_id, rng)
-            if reading is not None:  # another reading of the model: (scheduler, view rule)
-                run_model = dataclasses.replace(run_model, scheduler=reading[0], view_rule=reading[1])
+            if reading is not None:  # another reading of the model: (scheduler, view rule, rigid)
+                run_model = reading_model(run_model, reading)
         else:
             run_model, config = model, configuration(rng, model.n, frame=model.agreement == "none")
         run_seed = rng.randrange(2**32)

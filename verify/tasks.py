@@ -22,7 +22,7 @@ from typing import Any
 
 from algorithms.field import parse_number
 from algorithms.geometry.point import Point, parse_point
-from verify.check import _breaks, explore_model
+from verify.check import _breaks, _breaks_loop, explore_model
 from verify.claims import Claim
 from verify.explore import explore
 from verify.generators import SHAPES, configuration
@@ -103,7 +103,7 @@ def groups_for(claim: Claim, method: str, seed: int, reading: str = "stated") ->
     return [Group(claim.id, v, method, claim.algorithm or "", seed, reading) for v in claim.variants or (None,)]
 
 
-def _reading(group: Group) -> tuple[str, str] | None:
+def _reading(group: Group) -> tuple[str, str, bool] | None:
     if group.reading == "stated":
         return None
     return MODEL_VARIANTS.get(group.algorithm, {}).get(group.reading)
@@ -172,14 +172,16 @@ def _random_task(task: Task, deadline: float | None) -> TaskResult:
 def _explore_task(task: Task, deadline: float | None) -> TaskResult:
     g, b = task.group, task.budget
     assert task.start is not None
-    reading = _reading(g) or ("fsync", "others")
+    reading = _reading(g) or ("fsync", "others", False)
     as_events = reading[0] == "async"
     stops = tuple(parse_number(f) for f in b.stops)
     model = explore_model(g.algorithm, reading, stops)
     start = _decode_start(task.start)
     t_end = time.monotonic() + _left(deadline)
     breaks = _breaks(g.claim)
-    out = explore(g.algorithm, g.variant, model, start, b.depth, t_end, g.claim, breaks, b.rounds, stops)
+    out = explore(
+        g.algorithm, g.variant, model, start, b.depth, t_end, g.claim, breaks, b.rounds, stops, _breaks_loop(g.claim)
+    )
     findings = []
     if out.found is not None:
         found = rounds_as_events(out.found, reading[1]) if as_events else out.found

@@ -30,7 +30,7 @@ from verify.check import (
 )
 from verify.claims import Claim
 from verify.model import Model
-from verify.properties import MODEL_VARIANTS, PROPERTIES
+from verify.properties import MODEL_VARIANTS, PROPERTIES, reading_model
 from verify.replay import replay_trace
 from verify.trace import read_trace, rounds_as_events
 
@@ -57,7 +57,8 @@ def readings(claim: Claim) -> list[str]:
 
 def _derived(claim: Claim, variant: str | None, reading: str, folder: Path) -> CheckResult | None:
     """A counterexample of another reading that is also legal under this one."""
-    scheduler, rule = MODEL_VARIANTS[claim.algorithm or ""][reading]
+    target = MODEL_VARIANTS[claim.algorithm or ""][reading]
+    scheduler, rule, _ = target
     # files of the paper's own model first, and among them those made for this claim
     ordered = sorted(_replayed(str(folder)), key=lambda f: (f[5] != "stated", f[4] != claim.id))
     for path, result, trace_variant, alg, _, mv in ordered:
@@ -71,8 +72,7 @@ def _derived(claim: Claim, variant: str | None, reading: str, folder: Path) -> C
         else:
             if trace.events is not None and scheduler != "async":
                 continue  # an ASYNC execution is not a round-based one
-            model = dataclasses.replace(trace.model, scheduler=scheduler, view_rule=rule)
-            moved = dataclasses.replace(trace, model=model, states=None)
+            moved = dataclasses.replace(trace, model=reading_model(trace.model, target), states=None)
         replayed = replay_trace(moved)
         if replayed.valid and any(v.claim == claim.id for v in replayed.violations):
             meta = dict(trace.meta)
@@ -119,6 +119,13 @@ def check_under(
                 evidence=r.evidence + "; with four distinct points no robot stands on the observer's point, so "
                 "the views are those of the stated model",
             )
+    if claim.method == "smt:lemma-4/scalene" and reading == "rigid":
+        # A statement about the destinations computed in one round: how far moves go does not enter.
+        [r] = check_claim(claim, budget, seed, folder)
+        if r.verdict is Verdict.PROVED:
+            return dataclasses.replace(
+                r, model=reading, evidence=r.evidence + "; the statement is about computed destinations, not moves"
+            )
     if claim.method in ("smt:lemma-4/scalene", "exhaustive:collinear") and reading == "distance":
         # Every distance-based view is a legal (4,2) view, so a proof over all (4,2) views
         # covers this reading. (An enumeration at generic positions alone would not: which
@@ -130,9 +137,10 @@ def check_under(
                 model=reading,
                 evidence=r.evidence + "; distance-based views are (4,2) views, so this covers them",
             )
-    scheduler, rule = MODEL_VARIANTS[claim.algorithm or ""][reading]
+    target = MODEL_VARIANTS[claim.algorithm or ""][reading]
+    scheduler, rule, _ = target
     if claim.id in CONVEXITY_PROOFS:
-        model = Model(scheduler, 4, (2, 2), False, exact(1) / 10, "none", rule)
+        model = reading_model(Model(scheduler, 4, (2, 2), False, exact(1) / 10, "none", rule), target)
         proof = convexity_proof(claim, variant, model, cmd)
         if proof is not None:
             return dataclasses.replace(proof, model=reading)
@@ -141,13 +149,13 @@ def check_under(
         _replayed.cache_clear()
         return dataclasses.replace(found, model=reading)
     if claim.method == "exhaustive:collinear":
-        model = Model(scheduler, 4, (2, 2), False, exact(1) / 10, "none", rule)
+        model = reading_model(Model(scheduler, 4, (2, 2), False, exact(1) / 10, "none", rule), target)
         return dataclasses.replace(collinear_check(claim, variant, model, folder, True, cmd), model=reading)
     if claim.id in _EVENTUAL:
-        out = explore_both(claim, variant, budget, seed, folder, True, cmd, (scheduler, rule))
+        out = explore_both(claim, variant, budget, seed, folder, True, cmd, target)
         return dataclasses.replace(out, model=reading)
     if claim.id in PROPERTIES:
-        out = _search(claim, claim.algorithm or "", variant, budget, seed, folder, True, None, cmd, (scheduler, rule))
+        out = _search(claim, claim.algorithm or "", variant, budget, seed, folder, True, None, cmd, target)
         return dataclasses.replace(out, model=reading)
     return CheckResult(
         claim.id, variant, Verdict.UNKNOWN, "none", "no checker for this reading yet", cmd, model=reading
