@@ -91,3 +91,32 @@ def test_what_a_polynomial_cannot_follow_is_reported_not_guessed(fn, message):
 def test_algorithm_2_is_not_followed_symbolically_yet():
     with pytest.raises(NotSymbolic):
         convex_certificate(get_algorithm("golines"), None, 2)
+
+
+def _reflect(own, others):
+    a = others[0]
+    return (Point(2 * a.x - own.x, 2 * a.y - own.y),)
+
+
+def test_a_robogram_that_swallows_the_executor_s_exception_is_not_followed():
+    def sly(own, others, variant=None):
+        try:
+            sorted(set(others))  # hashes a coordinate: the executor cannot follow
+        except Exception:
+            return (own,)
+        return _reflect(own, others) if others else (own,)
+
+    with pytest.raises(NotSymbolic, match="hashed"):
+        convex_certificate(_spec(sly), None, 1)
+
+
+def test_a_robogram_that_inspects_its_number_type_is_caught_by_the_cross_check():
+    from algorithms.field import QSqrt3
+
+    def two_faced(own, others, variant=None):
+        if others and isinstance(own.x, QSqrt3):
+            return _reflect(own, others)
+        return (own,)
+
+    with pytest.raises(NotSymbolic, match="differently on exact numbers"):
+        convex_certificate(_spec(two_faced), None, 1)

@@ -317,7 +317,8 @@ def convexity_proof(
         f"symbolic execution of the robogram over polynomial coordinates, every branch outcome taken "
         f"(infeasible paths included): on each of its {paths} paths, for 0 to {model.n - 1} "
         "observed points, every destination is a fixed convex combination of the robot's own and observed "
-        "positions; similarities are affine, so the same holds in global coordinates"
+        "positions (each path cross-checked against the robogram run on exact inputs); similarities are "
+        "affine, so the same holds in global coordinates"
     )
     if claim.id in ("lemma-5/non-increasing", "generic/span"):
         evidence += (
@@ -420,6 +421,7 @@ def _explore(
             max_states=EXPLORE_ROUNDS - states,
             stops=stops,
             accept=_breaks_loop(claim.id),
+            prune=claim.id not in RELATIVE_TO_START,
         )
         starts += 1
         states += out.states
@@ -589,6 +591,11 @@ def _breaks(claim: str) -> Callable[[Trace], bool] | None:
     return breaks
 
 
+#: Claims measured against the initial configuration (its extremal lines and T): the
+#: exhaustive search may not identify similar configurations reached from it.
+RELATIVE_TO_START = {"no-cross-T", "lemma-9"}
+
+
 def _breaks_loop(claim: str) -> Callable[[Trace], bool]:
     """For an eventual claim: does a lasso break it (not every lasso breaks Lemma 6)?"""
 
@@ -662,11 +669,17 @@ def _synthesis(
     reading: tuple[str, str, bool],
 ) -> CheckResult:
     """z3 asked for a one-round violation over the robogram's symbolic paths."""
+    if reading[1] == "distance":  # views that depend on the distances, not only on coincidences
+        return CheckResult(
+            claim.id, variant, Verdict.UNKNOWN, "z3 synthesis", "not available for distance-based views", cmd
+        )
     model = reading_model(_default_model(), ("fsync", reading[1], reading[2]))
     out = synthesize(claim.id, claim.algorithm or "", variant, model, budget)
     s = out.stats
     if out.found is not None:
         return _confirm(claim, variant, out.found, folder, save, "z3 synthesis, replayed", s, cmd)
+    if out.status == "error":
+        return CheckResult(claim.id, variant, Verdict.UNKNOWN, "z3 synthesis", str(s.get("error")), cmd, None, s)
     if out.status == "timeout":
         detail = f"the synthesis did not finish within {budget:g} s"
     else:
@@ -709,6 +722,16 @@ def search_claim(
         )
         if method == "smt" and claim.id in SYNTHESIZERS:
             r = _synthesis(claim, v, budget, folder, save, cmd, sched_rule or ("fsync", "others", False))
+        elif method == "smt" and reading != "stated":
+            r = CheckResult(
+                claim.id,
+                v,
+                Verdict.UNKNOWN,
+                "z3, complete case split",
+                "the case split is a proof under the paper's stated model only; the verdict under this reading "
+                f"is `verify check {claim.id} --model {reading}`",
+                cmd,
+            )
         elif method == "smt":
             r = _check(claim, v, budget, seed, folder, save)
         elif method == "hypothesis":

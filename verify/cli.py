@@ -225,6 +225,17 @@ def cmd_all(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
     return _verdict_code(results, args.strict)
 
 
+def _seconds(text: str) -> float:
+    """A time budget: a number of seconds, positive and finite."""
+    try:
+        v = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number of seconds, got {text!r}") from None
+    if not 0 < v < float("inf"):
+        raise argparse.ArgumentTypeError(f"expected a positive number of seconds, got {text!r}")
+    return v
+
+
 def _stops(text: str | None) -> tuple[Any, ...]:
     if not text:
         return ()
@@ -350,6 +361,10 @@ def cmd_simulate(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> in
     if args.steps < 0:
         raise UsageError(f"--steps must be at least 0, got {args.steps}")
     model = _sim_model(args, alg.id)
+    if args.side < 1:
+        raise UsageError(f"--side must be at least 1, got {args.side}")
+    if model.n > (100 * args.side + 1) ** 2:  # distinct points of the 1/100 grid of [0, side]^2
+        raise UsageError(f"--n {model.n} robots do not fit on distinct points of the grid of [0, {args.side}]^2")
     mode = "float" if args.float else "exact"
     if args.start == "collinear":
         initial = collinear_start(args.seed, args.side) if model.n == 4 else None
@@ -471,7 +486,7 @@ def build_parser() -> argparse.ArgumentParser:
     def checking(p: argparse.ArgumentParser) -> None:
         p.add_argument(
             "--budget",
-            type=float,
+            type=_seconds,
             default=DEFAULT_BUDGET,
             metavar="SECONDS",
             help=f"time for each bounded search (default {DEFAULT_BUDGET:g})",
@@ -526,7 +541,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("claims", nargs="+", metavar="CLAIM")
     p.add_argument("--method", default="all", choices=[*METHODS, "all"])
     p.add_argument(
-        "--time-budget", type=float, default=60.0, metavar="S", help="seconds per claim and method (default 60)"
+        "--time-budget", type=_seconds, default=60.0, metavar="S", help="seconds per claim and method (default 60)"
     )
     p.add_argument("--seed", type=int, default=0)
     p.add_argument(

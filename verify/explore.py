@@ -155,6 +155,7 @@ def explore(
     max_states: int | None = None,
     stops: Sequence[QSqrt3] = (),
     accept: Callable[[Trace], bool] | None = None,
+    prune: bool = True,
 ) -> ExploreOutcome:
     """Depth-first search for a reachable cycle of configurations that avoids gathering.
 
@@ -163,7 +164,9 @@ def explore(
     and that execution is returned. ``stops``: fractions of the way where a non-rigid
     model's moves may also stop (each checked against delta). ``accept``, if given, is asked
     about each valid lasso: one it refuses (one that does not break the claim searched for)
-    does not end the search.
+    does not end the search. ``prune=False`` explores a configuration again each time it is
+    reached (for claims measured against the initial configuration, where two similar
+    configurations are not alike).
 
     Under a non-rigid model the rounds a configuration allows depend on its size (a stop
     short of the destination must travel at least delta), so a configuration's subtree
@@ -176,7 +179,9 @@ def explore(
     def done_key(config: Configuration, key: Key) -> object:
         return (key, diameter2(config)) if sized else key
 
-    done: set[object] = set()  # configurations whose subtree was fully explored
+    # configurations whose subtree was explored, with the number of rounds it was explored to:
+    # one reached again with more rounds left is explored again
+    done: dict[object, int] = {}
     path_keys: list[Key] = [canonical_key(initial, model.agreement)]
     path_configs: list[Configuration] = [initial]
     path_steps: list[Step] = []
@@ -218,7 +223,8 @@ def explore(
                     check = replay_trace(lasso).loop  # fairness and the delta rule, exactly
                     if check is not None and check.valid and (accept is None or accept(lasso)):
                         return lasso
-            if full in done or key in path_keys:
+            left = depth - len(path_steps) - 1
+            if done.get(full, -1) >= left or key in path_keys:
                 continue
             path_keys.append(key)
             path_configs.append(nxt)
@@ -230,7 +236,8 @@ def explore(
             path_steps.pop()
             if found is not None:
                 return found
-            done.add(full)
+            if prune:
+                done[full] = max(done.get(full, -1), left)
         return None
 
     found = dfs()

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import html
 import json
+import re
 from typing import Any
 
 from algorithms.field import format_number
@@ -81,11 +82,9 @@ def render_html(execution: Execution, start: int = 0) -> str:
     """The page, starting at state ``start``."""
     data = page_data(execution)
     data["start"] = start
-    return (
-        _TEMPLATE.replace("@TITLE@", html.escape(execution.title))
-        .replace("@DATA@", _json_for_script(data))
-        .replace("@SCRIPT@", _SCRIPT)
-    )
+    fill = {"@TITLE@": html.escape(execution.title), "@DATA@": _json_for_script(data), "@SCRIPT@": _SCRIPT}
+    # one pass: a placeholder inside the data (a title, say) is not expanded again
+    return re.sub("@TITLE@|@DATA@|@SCRIPT@", lambda m: fill[m.group(0)], _TEMPLATE)
 
 
 _TEMPLATE = """<!DOCTYPE html>

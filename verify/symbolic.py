@@ -21,11 +21,13 @@ method of the exact kernel) is reported as not symbolically executable, never gu
 from __future__ import annotations
 
 import itertools
-from collections.abc import Mapping
+import random
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from fractions import Fraction
 from typing import Any
 
+from algorithms.field import exact
 from algorithms.geometry.point import Point
 from algorithms.registry import AlgorithmSpec
 from verify.errors import ToolkitError
@@ -56,10 +58,17 @@ class _Decider:
         self.taken: list[bool] = []
         self.conditions: list[Condition] = []
         self.limit = limit
+        #: Why the run left what a polynomial can follow, if it did (even if the robogram
+        #: caught the exception and went on).
+        self.failure: str | None = None
+
+    def fail(self, why: str) -> NotSymbolic:
+        self.failure = self.failure or why
+        return NotSymbolic(why)
 
     def decide(self, poly: Poly, relation: str) -> bool:
         if len(self.taken) >= self.limit:
-            raise NotSymbolic(f"more than {self.limit} branches on one path")
+            raise self.fail(f"more than {self.limit} branches on one path")
         i = len(self.taken)
         outcome = self.prefix[i] if i < len(self.prefix) else False
         self.taken.append(outcome)
@@ -75,9 +84,17 @@ class Condition:
     relation: str
     holds: bool
 
+    def met(self, values: Sequence[Fraction]) -> bool:
+        v = self.poly.at(values)
+        return {"==": v == 0, "<": v < 0, "<=": v <= 0}[self.relation] == self.holds
+
     def __str__(self) -> str:
         rel = self.relation if self.holds else {"==": "!=", "<": ">=", "<=": ">"}[self.relation]
         return f"{self.poly} {rel} 0"
+
+
+def _fail(decider: _Decider | None, why: str) -> NotSymbolic:
+    return decider.fail(why) if decider is not None else NotSymbolic(why)
 
 
 class Poly:
@@ -100,7 +117,7 @@ class Poly:
         if isinstance(other, Poly):
             return other
         if isinstance(other, bool) or not isinstance(other, (int, Fraction)):
-            raise NotSymbolic(f"the robogram combined a coordinate with {type(other).__name__} {other!r:.40}")
+            raise _fail(self.decider, f"the robogram combined a coordinate with {type(other).__name__} {other!r:.40}")
         return Poly({(0,) * self.nvars: Fraction(other)}, self.nvars, self.decider)
 
     # -- arithmetic -----------------------------------------------------------------
@@ -136,12 +153,12 @@ class Poly:
         o = self._lift(other)
         c = o.constant()
         if c is None or c == 0:
-            raise NotSymbolic("the robogram divided by a coordinate-dependent value")
+            raise _fail(self.decider, "the robogram divided by a coordinate-dependent value")
         return Poly({m: v / c for m, v in self.terms.items()}, self.nvars, self.decider)
 
     def __pow__(self, k: int) -> Poly:
         if not isinstance(k, int) or k < 0:
-            raise NotSymbolic(f"power {k!r} of a coordinate")
+            raise _fail(self.decider, f"power {k!r} of a coordinate")
         out = self._lift(1)
         for _ in range(k):
             out = out * self
@@ -185,17 +202,25 @@ class Poly:
         return not self._branch("==")
 
     def __hash__(self) -> int:
-        raise NotSymbolic("the robogram hashed a coordinate (a set or dict of points)")
+        raise _fail(self.decider, "the robogram hashed a coordinate (a set or dict of points)")
 
     def __float__(self) -> float:
-        raise NotSymbolic("the robogram converted a coordinate to float")
+        raise _fail(self.decider, "the robogram converted a coordinate to float")
 
     def __getattr__(self, name: str) -> Any:
-        raise NotSymbolic(f"the robogram used {name!r}, which a polynomial coordinate does not have")
+        raise _fail(self.decider, f"the robogram used {name!r}, which a polynomial coordinate does not have")
 
     # -- reading --------------------------------------------------------------------
-    def degree(self) -> int:
-        return max((sum(m) for m in self.terms), default=0)
+    def at(self, values: Sequence[Fraction]) -> Fraction:
+        """The value at the given values of the variables."""
+        total = Fraction(0)
+        for mono, c in self.terms.items():
+            term = c
+            for v, e in zip(values, mono, strict=True):
+                if e:
+                    term *= v**e
+            total += term
+        return total
 
     def __str__(self) -> str:
         if not self.terms:
@@ -245,6 +270,8 @@ def robogram_paths(
             raise
         except Exception as exc:  # the robogram's own failure on a symbolic input
             raise NotSymbolic(f"the robogram raised {type(exc).__name__}: {exc}") from exc
+        if dec.failure is not None:
+            raise NotSymbolic(dec.failure)
         if not isinstance(result, tuple) or not all(
             isinstance(p, Point) and isinstance(p.x, Poly) and isinstance(p.y, Poly) for p in result
         ):
@@ -285,13 +312,38 @@ def affine_coefficients(p: Point, seen: int) -> list[Fraction] | None:
     return coeffs
 
 
-def convex_certificate(spec: AlgorithmSpec, variant: str | None, max_seen: int) -> tuple[bool, str, int]:
+def cross_check(spec: AlgorithmSpec, variant: str | None, paths: list[Path], seen: int, runs: int = 100) -> None:
+    """Run the robogram on exact inputs and compare with the path their values take: a
+    robogram that computes differently on exact numbers than on polynomials (one that
+    inspects the type of its coordinates, say) is not followed, so no proof rests on it.
+    Small integer coordinates make the degenerate branches frequent."""
+    rng = random.Random(f"cross-check/{seen}")
+    for _ in range(runs):
+        pts = list({(rng.randint(-3, 3), rng.randint(-3, 3)) for _ in range(seen + 1)})
+        if len(pts) < seen + 1:
+            continue
+        values = [Fraction(c) for p in pts for c in p]
+        taken = [p for p in paths if all(c.met(values) for c in p.conditions)]
+        exact_pts = [Point(exact(x), exact(y)) for x, y in pts]
+        real = spec.destinations(exact_pts[0], tuple(exact_pts[1:]), variant)
+        symbolic = [
+            tuple(Point(exact(d.x.at(values)), exact(d.y.at(values))) for d in p.destinations)  # type: ignore[attr-defined]
+            for p in taken
+        ]
+        if len(taken) != 1 or symbolic[0] != tuple(real):
+            raise NotSymbolic("the robogram computes differently on exact numbers than on polynomial coordinates")
+
+
+def convex_certificate(
+    spec: AlgorithmSpec, variant: str | None, max_seen: int, max_paths: int = 20000
+) -> tuple[bool, str, int]:
     """Whether every destination on every path, for 0..max_seen observed points, is a
     convex combination (constant non-negative weights summing to 1) of the robot's own
     position and the points it sees. Returns (holds, detail, number of paths)."""
     total = 0
     for seen in range(max_seen + 1):
-        paths = robogram_paths(spec, variant, seen)
+        paths = robogram_paths(spec, variant, seen, max_paths - total)
+        cross_check(spec, variant, paths, seen)
         total += len(paths)
         for path in paths:
             for dest in path.destinations:

@@ -57,7 +57,7 @@ class SynthesisOutcome:
     """A synthesized one-round trace (unconfirmed: the caller replays it), and the space covered."""
 
     found: Trace | None
-    status: str  # "found", "exhausted" (every choice unsat), "timeout", "unknown"
+    status: str  # "found", "exhausted" (every choice unsat), "timeout", "unknown", "error"
     stats: dict[str, Any] = field(default_factory=dict)
 
 
@@ -279,6 +279,13 @@ def _trace(
     return Trace(algorithm, variant, model, config, (Step(tuple(moves)),), claim=claim, meta=meta)
 
 
+def _child(algorithm: str, variant: str | None, model: Model, claim: str, queue: Any) -> None:
+    try:
+        _span_strict_search(algorithm, variant, model, claim, queue)
+    except Exception as e:  # reported, not waited for until the deadline
+        queue.put(SynthesisOutcome(None, "error", {"error": f"the synthesis failed: {type(e).__name__}: {e}"}))
+
+
 def synthesize(claim: str, algorithm: str, variant: str | None, model: Model, seconds: float) -> SynthesisOutcome:
     """Ask z3 for a one-round violation of ``claim`` (see SYNTHESIZERS), in a child
     process killed after ``seconds``."""
@@ -286,7 +293,7 @@ def synthesize(claim: str, algorithm: str, variant: str | None, model: Model, se
         raise KeyError(claim)
     ctx = mp.get_context("fork")
     queue = ctx.Queue()
-    proc = ctx.Process(target=_span_strict_search, args=(algorithm, variant, model, claim, queue), daemon=True)
+    proc = ctx.Process(target=_child, args=(algorithm, variant, model, claim, queue), daemon=True)
     t0 = time.perf_counter()
     proc.start()
     try:

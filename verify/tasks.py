@@ -22,7 +22,7 @@ from typing import Any
 
 from algorithms.field import parse_number
 from algorithms.geometry.point import Point, parse_point
-from verify.check import _breaks, _breaks_loop, explore_model
+from verify.check import RELATIVE_TO_START, _breaks, _breaks_loop, explore_model
 from verify.claims import Claim
 from verify.explore import explore
 from verify.generators import SHAPES, configuration
@@ -180,7 +180,18 @@ def _explore_task(task: Task, deadline: float | None) -> TaskResult:
     t_end = time.monotonic() + _left(deadline)
     breaks = _breaks(g.claim)
     out = explore(
-        g.algorithm, g.variant, model, start, b.depth, t_end, g.claim, breaks, b.rounds, stops, _breaks_loop(g.claim)
+        g.algorithm,
+        g.variant,
+        model,
+        start,
+        b.depth,
+        t_end,
+        g.claim,
+        breaks,
+        b.rounds,
+        stops,
+        _breaks_loop(g.claim),
+        g.claim not in RELATIVE_TO_START,
     )
     findings = []
     if out.found is not None:
