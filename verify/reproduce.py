@@ -10,9 +10,7 @@ from __future__ import annotations
 
 import csv
 import io
-import os
 import random
-import tempfile
 import time
 from collections.abc import Callable, Sequence
 from concurrent.futures import ProcessPoolExecutor
@@ -28,6 +26,7 @@ from algorithms.registry import get_algorithm
 from verify.model import Model
 from verify.semantics import Configuration, is_gathered
 from verify.simulation import Divergence, SimulationRun, float_divergence, hull_area, simulate_steps
+from verify.trace import write_atomic as trace_write_atomic
 
 __all__ = [
     "FULL",
@@ -310,18 +309,8 @@ def results(ex: Experiment = FULL, progress: Progress | None = None) -> Results:
 
 # -- files ---------------------------------------------------------------------------
 def write_atomic(path: Path, data: bytes) -> None:
-    """Write ``data`` to ``path`` through a temporary file in the same folder, then rename."""
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    try:
-        with os.fdopen(fd, "wb") as fh:
-            fh.write(data)
-            fh.flush()
-            os.fsync(fh.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
+    """Write ``data`` to ``path`` atomically (verify.trace.write_atomic)."""
+    trace_write_atomic(path, lambda fh: fh.write(data))
 
 
 def _csv(header: Sequence[str], rows: Sequence[Sequence[Any]]) -> bytes:

@@ -17,7 +17,6 @@ and print the exact numbers (:func:`algorithms.field.format_number`) in labels a
 from __future__ import annotations
 
 import os
-import tempfile
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
@@ -35,6 +34,7 @@ from verify.properties import extremal_apex, extremal_lines
 from verify.replay import replay_trace
 from verify.semantics import Configuration, apply_step, local_frame
 from verify.trace import Trace, read_trace
+from verify.trace import write_atomic as trace_write_atomic
 
 __all__ = [
     "FORMATS",
@@ -312,30 +312,13 @@ def load_execution(path: str | os.PathLike[str]) -> Execution:
     return build_execution(read_trace(path), os.fspath(path))
 
 
-def _umask() -> int:
-    mask = os.umask(0o022)
-    os.umask(mask)
-    return mask
-
-
 def write_atomic(path: str | os.PathLike[str], write: Callable[[BinaryIO], object]) -> None:
-    """Write a file atomically: ``write`` fills a temporary file in the same folder, then rename."""
+    """Write a picture atomically (verify.trace.write_atomic), into a folder that exists."""
     p = Path(path)
     folder = p.parent if str(p.parent) else Path(".")
     if not folder.is_dir():
         raise UsageError(f"no such folder: {folder}")
-    fd, tmp = tempfile.mkstemp(prefix=f".{p.name}.", suffix=".tmp", dir=folder)
-    try:
-        os.chmod(tmp, 0o666 & ~_umask())  # mkstemp makes the file private; a picture is not
-        with os.fdopen(fd, "wb") as fh:
-            write(fh)
-            fh.flush()
-            os.fsync(fh.fileno())
-        os.replace(tmp, p)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
+    trace_write_atomic(p, write)
 
 
 def output_format(path: str | os.PathLike[str]) -> str:

@@ -13,10 +13,10 @@ import dataclasses
 import json
 import os
 import tempfile
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, BinaryIO
 
 from algorithms.errors import GeometryError, NumberFormatError
 from algorithms.field import MAX_NUMBER_CHARS, QSqrt3, format_number, parse_number
@@ -553,17 +553,25 @@ def dumps(data: Any, indent: str = "") -> str:
     return one_line
 
 
-def write_json_atomic(path: str | os.PathLike[str], data: Any, overwrite: bool = False) -> None:
-    """Write JSON to ``path`` atomically: a temporary file in the same folder, then rename.
+def _umask() -> int:
+    mask = os.umask(0o022)
+    os.umask(mask)
+    return mask
 
-    Without ``overwrite``, an existing file is never replaced (FileExistsError).
-    """
+
+def write_atomic(
+    path: str | os.PathLike[str], write: Callable[[BinaryIO], object], overwrite: bool = True
+) -> None:
+    """Write a file atomically: ``write`` fills a temporary file in the same folder, which
+    is flushed to disk and then renamed onto ``path``; the file gets the usual permissions
+    (the umask's), not the temporary file's private ones. Without ``overwrite``, an
+    existing file is never replaced (FileExistsError)."""
     p = Path(path)
-    text = dumps(data) + "\n"
     fd, tmp = tempfile.mkstemp(prefix=f".{p.name}.", suffix=".tmp", dir=p.parent or ".")
     try:
-        with os.fdopen(fd, "w", encoding="utf-8") as fh:
-            fh.write(text)
+        os.chmod(tmp, 0o666 & ~_umask())
+        with os.fdopen(fd, "wb") as fh:
+            write(fh)
             fh.flush()
             os.fsync(fh.fileno())
         if overwrite:
@@ -575,3 +583,10 @@ def write_json_atomic(path: str | os.PathLike[str], data: Any, overwrite: bool =
         if os.path.exists(tmp):
             os.unlink(tmp)
         raise
+
+
+def write_json_atomic(path: str | os.PathLike[str], data: Any, overwrite: bool = False) -> None:
+    """Write JSON to ``path`` atomically (:func:`write_atomic`); without ``overwrite`` an
+    existing file is never replaced (FileExistsError)."""
+    text = (dumps(data) + "\n").encode("utf-8")
+    write_atomic(path, lambda fh: fh.write(text), overwrite)
