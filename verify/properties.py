@@ -36,6 +36,7 @@ from verify.trace import Trace
 
 __all__ = [
     "MODEL_VARIANTS",
+    "horizontal_width",
     "reading_model",
     "PROPERTIES",
     "MoveRecord",
@@ -99,7 +100,8 @@ def move_records(trace: Trace, run: Run) -> list[MoveRecord]:
 
 
 # -- helpers ---------------------------------------------------------------------------
-def _width(config: Sequence[Point]) -> QSqrt3:
+def horizontal_width(config: Sequence[Point]) -> QSqrt3:
+    """The largest difference of two robots' x coordinates."""
     xs = [p.x for p in config]
     return max(xs) - min(xs)
 
@@ -322,7 +324,7 @@ def _along_go_lines(trace: Trace, run: Run, records: list[MoveRecord], loop: Loo
 def _width_non_increasing(trace: Trace, run: Run, records: list[MoveRecord], loop: LoopCheck | None) -> list[Violation]:
     out = []
     for k in range(1, len(run.positions)):
-        before, after = _width(run.positions[k - 1]), _width(run.positions[k])
+        before, after = horizontal_width(run.positions[k - 1]), horizontal_width(run.positions[k])
         if after > before:
             out.append(Violation("lemma-8", k, f"horizontal width grows from {brief(before)} to {brief(after)}"))
     return out

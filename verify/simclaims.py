@@ -18,6 +18,7 @@ from pathlib import Path
 from algorithms.registry import get_algorithm
 from verify.check import CheckResult, Verdict
 from verify.claims import Claim
+from verify.properties import horizontal_width
 from verify.reproduce import FULL, collinear_start, model42, noncollinear_start
 from verify.semantics import is_gathered
 from verify.simulation import hull_area, simulate_steps
@@ -30,16 +31,11 @@ AVERAGES = ROOT / "reproduction" / "averages.csv"
 RUNS_42 = 20  # exact (4,2) runs per statement, seeds 0..RUNS_42-1
 
 
-def _width(config: tuple) -> object:  # type: ignore[type-arg]
-    xs = [p.x for p in config]
-    return max(xs) - min(xs)
-
-
 def _check_42(claim: Claim, cmd: str) -> CheckResult:
     gather = get_algorithm("gather42")
     model = model42(FULL.delta)
     collinear = claim.id == "sim-42-collinear"
-    measure = _width if collinear else hull_area
+    measure = horizontal_width if collinear else hull_area
     rounds = falls = flat = grows = 0
     gathered = 0
     for seed in range(RUNS_42):

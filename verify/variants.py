@@ -42,6 +42,21 @@ __all__ = ["check_under", "readings"]
 ROUND_CLAIMS = {"lemma-1/same-midpoint", "lemma-3", "lemma-4/as-stated", "lemma-4/scalene", "lemma-5/strict", "lemma-6"}
 
 
+#: (claim method, reading) where a proof under the stated model covers the reading, and why.
+CARRIED_OVER = {
+    # Four distinct points: no robot shares the observer's point.
+    ("smt:lemma-4/scalene", "own-point"): "with four distinct points no robot stands on the observer's point, so "
+    "the views are those of the stated model",
+    # A statement about the destinations computed in one round: how far moves go does not enter.
+    ("smt:lemma-4/scalene", "rigid"): "the statement is about computed destinations, not moves",
+    # Every distance-based view is a legal (4,2) view, so a proof over all (4,2) views covers
+    # this reading. (An enumeration at generic positions alone would not: which positions are
+    # nearest depends on the distances, not only on the order type.)
+    ("smt:lemma-4/scalene", "distance"): "distance-based views are (4,2) views, so this covers them",
+    ("exhaustive:collinear", "distance"): "distance-based views are (4,2) views, so this covers them",
+}
+
+
 def readings(claim: Claim) -> list[str]:
     """The model readings a claim is checked under ("stated" first)."""
     if claim.algorithm == "*":
@@ -109,34 +124,11 @@ def check_under(
         r = [x for x in check_claim(claim, budget, seed, folder) if x.variant == variant][0]
         note = " (a statement about point sets: the same under every reading)" if claim.id == "lemma-2" else ""
         return dataclasses.replace(r, evidence=r.evidence + note, model=reading)
-    if claim.method == "smt:lemma-4/scalene" and reading == "own-point":
-        # Four distinct points: no robot shares the observer's point, so the views are the stated ones.
+    why = CARRIED_OVER.get((claim.method, reading))
+    if why is not None:
         [r] = check_claim(claim, budget, seed, folder)
         if r.verdict is Verdict.PROVED:
-            return dataclasses.replace(
-                r,
-                model=reading,
-                evidence=r.evidence + "; with four distinct points no robot stands on the observer's point, so "
-                "the views are those of the stated model",
-            )
-    if claim.method == "smt:lemma-4/scalene" and reading == "rigid":
-        # A statement about the destinations computed in one round: how far moves go does not enter.
-        [r] = check_claim(claim, budget, seed, folder)
-        if r.verdict is Verdict.PROVED:
-            return dataclasses.replace(
-                r, model=reading, evidence=r.evidence + "; the statement is about computed destinations, not moves"
-            )
-    if claim.method in ("smt:lemma-4/scalene", "exhaustive:collinear") and reading == "distance":
-        # Every distance-based view is a legal (4,2) view, so a proof over all (4,2) views
-        # covers this reading. (An enumeration at generic positions alone would not: which
-        # positions are nearest depends on the distances, not only on the order type.)
-        [r] = check_claim(claim, budget, seed, folder)
-        if r.verdict is Verdict.PROVED:
-            return dataclasses.replace(
-                r,
-                model=reading,
-                evidence=r.evidence + "; distance-based views are (4,2) views, so this covers them",
-            )
+            return dataclasses.replace(r, model=reading, evidence=r.evidence + "; " + why)
     target = MODEL_VARIANTS[claim.algorithm or ""][reading]
     scheduler, rule, _ = target
     if claim.id in CONVEXITY_PROOFS:
