@@ -23,11 +23,11 @@ sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 from algorithms.field import QSqrt3, exact  # noqa: E402
 from algorithms.geometry import point  # noqa: E402
 from algorithms.registry import get_algorithm  # noqa: E402
-from verify.adversary import random_event  # noqa: E402
-from verify.asynchrony import apply_event, initial_state  # noqa: E402
-from verify.model import Model  # noqa: E402
-from verify.replay import replay_trace  # noqa: E402
-from verify.trace import Trace  # noqa: E402
+from verify.claims.replay import replay_trace  # noqa: E402
+from verify.model.adversary import random_event  # noqa: E402
+from verify.model.asynchrony import apply_event, initial_state  # noqa: E402
+from verify.model.model import Model  # noqa: E402
+from verify.model.trace import Trace  # noqa: E402
 
 
 def bits(x: QSqrt3) -> int:

@@ -24,10 +24,10 @@ from typing import Any
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from verify.claims import resolve  # noqa: E402
-from verify.parallel import DaskExecutor, LocalExecutor  # noqa: E402
-from verify.split_search import split_search  # noqa: E402
-from verify.tasks import Budget, Group, Task, TaskResult, groups_for, run_task, search_tasks  # noqa: E402
+from verify.claims.registry import resolve  # noqa: E402
+from verify.scale.parallel import DaskExecutor, LocalExecutor  # noqa: E402
+from verify.scale.split_search import split_search  # noqa: E402
+from verify.scale.tasks import Budget, Group, Task, TaskResult, groups_for, run_task, search_tasks  # noqa: E402
 
 
 class Inline:

@@ -1,6 +1,6 @@
 """Wall time of `verify reproduce` (the paper's Section 6) against its 10-minute target.
 
-Runs :func:`verify.reproduce.results` with the full configuration (two worker processes
+Runs :func:`verify.experiments.sweep.results` with the full configuration (two worker processes
 for the float sweep) and prints the time of each part and the ratio to the target.
 Nothing is written. Run: ``python benchmarks/bench_reproduce.py [--quick]``.
 """
@@ -14,7 +14,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from verify.reproduce import FULL, QUICK, results  # noqa: E402
+from verify.experiments.sweep import FULL, QUICK, results  # noqa: E402
 
 TARGET_SECONDS = 600.0
 

@@ -13,13 +13,15 @@ from hypothesis import strategies as st
 from algorithms.field import SQRT3, exact
 from algorithms.geometry import Point, Similarity, point
 from algorithms.registry import get_algorithm
-from verify.adversary import simulate_async
-from verify.asynchrony import End, Look, MoveTo, apply_event, initial_state
-from verify.cli import main
+from verify.claims.replay import replay_file, replay_trace
+from verify.cli.main import main
 from verify.errors import IllegalChoice
-from verify.model import Model
-from verify.replay import replay_file, replay_trace
-from verify.trace import Loop, Trace, decode_trace, encode_trace, write_json_atomic
+from verify.files import write_json_atomic
+from verify.model.adversary import simulate_async
+from verify.model.asynchrony import End, Look, MoveTo, apply_event, initial_state
+from verify.model.model import Model
+from verify.model.trace import Loop, Trace, encode_trace
+from verify.model.trace_reader import decode_trace
 
 GO = get_algorithm("golines")
 M = Model("async", 4, (1, 2), False, exact(1) / 10, "y-axis")

@@ -12,16 +12,18 @@ import pytest
 
 from algorithms.field import exact
 from algorithms.geometry import point
-from verify.check import Verdict, check_claim
-from verify.claims import CLAIMS, GENERIC_CLAIMS, resolve
-from verify.cli import main
-from verify.execution import Run
-from verify.exhaustive import _compositions
-from verify.properties import PROPERTIES
-from verify.replay import replay_file
-from verify.report import load_results, render
-from verify.smt import TRIANGLES, _sides, _solve
-from verify.trace import Trace, read_trace
+from verify.claims.properties import PROPERTIES
+from verify.claims.registry import CLAIMS, GENERIC_CLAIMS, resolve
+from verify.claims.replay import replay_file
+from verify.claims.verdict import Verdict
+from verify.cli.main import main
+from verify.model.execution import Run
+from verify.model.trace import Trace
+from verify.model.trace_reader import read_trace
+from verify.proofs.enumeration import _compositions
+from verify.proofs.smt import TRIANGLES, _sides, _solve
+from verify.verdicts.check import check_claim
+from verify.verdicts.report import load_results, render
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -131,8 +133,8 @@ def test_list_shows_every_claim():
 
 
 def _synthetic(positions, algorithm="gather42"):
-    from verify.model import Model
-    from verify.semantics import Move, Step
+    from verify.model.model import Model
+    from verify.model.semantics import Move, Step
 
     model = Model("fsync", 4, (2, 2), True, None)
     steps = tuple(Step(tuple(Move(i, ()) for i in range(4))) for _ in positions[1:])

@@ -12,7 +12,7 @@ from pathlib import Path
 
 import pytest
 
-from verify.cli import main
+from verify.cli.main import main
 
 ROOT = Path(__file__).resolve().parent.parent
 FIG10 = ROOT / "counterexamples" / "theorem-1-8e985c382cef.json"  # the Figure 10 lasso

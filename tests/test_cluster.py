@@ -13,10 +13,10 @@ from pathlib import Path
 
 import pytest
 
-from verify.claims import resolve
+from verify.claims.registry import resolve
 from verify.errors import UsageError
-from verify.parallel import DaskExecutor
-from verify.tasks import Budget, groups_for, search_tasks
+from verify.scale.parallel import DaskExecutor
+from verify.scale.tasks import Budget, groups_for, search_tasks
 
 distributed = pytest.importorskip("distributed")
 

@@ -10,7 +10,7 @@ from pathlib import Path
 import pytest
 
 from algorithms.registry import USER_ALGORITHMS
-from verify.cli import main
+from verify.cli.main import main
 
 ROOT = Path(__file__).resolve().parent.parent
 

@@ -14,12 +14,14 @@ from algorithms.field import SQRT3, exact
 from algorithms.geometry import Point, Similarity, point
 from algorithms.registry import get_algorithm
 from tests.strategies import configurations
-from verify.adversary import simulate
+from verify.claims.replay import replay_file, replay_trace
 from verify.errors import IllegalChoice
-from verify.model import Model
-from verify.replay import replay_file, replay_trace
-from verify.semantics import Move, Step, apply_step
-from verify.trace import Loop, Trace, decode_trace, encode_trace, write_json_atomic
+from verify.files import write_json_atomic
+from verify.model.adversary import simulate
+from verify.model.model import Model
+from verify.model.semantics import Move, Step, apply_step
+from verify.model.trace import Loop, Trace, encode_trace
+from verify.model.trace_reader import decode_trace
 
 ALG = get_algorithm("gather42")
 M42 = Model("fsync", 4, (2, 2), False, exact(1) / 10)
@@ -209,7 +211,7 @@ def test_ssync_loop_must_be_fair():
 
 def test_findings_are_never_written_unreadable(tmp_path):
     from verify.errors import TraceFormatError
-    from verify.findings import save_finding
+    from verify.search.findings import save_finding
 
     # a stop fraction of 1/3^9000 is exact but longer than a trace file may hold
     model = Model("fsync", 2, (1, 1), True, None)

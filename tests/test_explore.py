@@ -13,11 +13,11 @@ from hypothesis import strategies as st
 from algorithms.field import SQRT3, exact
 from algorithms.geometry import Point, Similarity, point
 from tests.strategies import configurations, points, similarities
-from verify.cli import main
-from verify.explore import canonical_key, explore
-from verify.model import Model
-from verify.replay import replay_trace
-from verify.semantics import Step, apply_step
+from verify.claims.replay import replay_trace
+from verify.cli.main import main
+from verify.model.model import Model
+from verify.model.semantics import Step, apply_step
+from verify.search.explore import canonical_key, explore
 
 RIGID = Model("fsync", 4, (2, 2), True, None)
 FIG10 = (point(2, 0), Point(exact(-1), SQRT3), Point(exact(-1), -SQRT3), point(0, 0))
@@ -120,7 +120,7 @@ def test_stop_fractions_are_offered_only_where_they_travel_at_least_delta():
     from fractions import Fraction
 
     from algorithms.registry import get_algorithm
-    from verify.explore import _move_options
+    from verify.search.explore import _move_options
 
     model = Model("fsync", 4, (2, 2), False, exact(Fraction(1, 10)))
     half = exact(Fraction(1, 2))

@@ -13,10 +13,10 @@ from typing import Any
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from verify.cli import main
+from verify.claims.replay import replay_trace
+from verify.cli.main import main
 from verify.errors import ToolkitError
-from verify.replay import replay_trace
-from verify.trace import decode_trace
+from verify.model.trace_reader import decode_trace
 
 ROOT = Path(__file__).resolve().parent.parent
 #: Small files of each kind: FSYNC rounds with a loop, ASYNC events, a frame, a stop.
@@ -214,7 +214,7 @@ def test_robots_times_events_is_bounded(tmp_path):
 
 
 def test_robots_times_moves_of_rounds_is_bounded(tmp_path, monkeypatch):
-    monkeypatch.setattr("verify.trace.MAX_WORK", 160)
+    monkeypatch.setattr("verify.model.trace_reader.MAX_WORK", 160)
     data = copy.deepcopy(SEEDS[0])  # 4 robots, 4 moves a round
     data["steps"] = data["steps"] * 11
     code, err = _replay_text(tmp_path, json.dumps(data))
@@ -222,7 +222,7 @@ def test_robots_times_moves_of_rounds_is_bounded(tmp_path, monkeypatch):
 
 
 def test_too_many_steps(tmp_path, monkeypatch):
-    monkeypatch.setattr("verify.trace.MAX_STEPS", 3)
+    monkeypatch.setattr("verify.model.trace_reader.MAX_STEPS", 3)
     data = copy.deepcopy(SEEDS[0])
     data["steps"] = data["steps"] * 4
     code, err = _replay_text(tmp_path, json.dumps(data))
@@ -230,12 +230,12 @@ def test_too_many_steps(tmp_path, monkeypatch):
 
 
 def test_file_size_is_bounded(tmp_path, monkeypatch):
-    monkeypatch.setattr("verify.trace.MAX_FILE_BYTES", 1000)
+    monkeypatch.setattr("verify.model.trace_reader.MAX_FILE_BYTES", 1000)
     code, err = _replay_text(tmp_path, json.dumps(SEEDS[0]) + " " * 1000)
     assert code == 2 and "larger than the limit of 1000 bytes" in err
 
 
 def test_numbers_that_grow_past_what_a_file_can_hold_stop_the_replay(tmp_path, monkeypatch):
-    monkeypatch.setattr("verify.execution.MAX_BITS", 8)  # the lemma-6 file's states need more
+    monkeypatch.setattr("verify.model.execution.MAX_BITS", 8)  # the lemma-6 file's states need more
     code, err = _replay_text(tmp_path, json.dumps(SEEDS[4]))
     assert code == 2 and "steps[0]: robot" in err and "numbers of more than 8 bits" in err

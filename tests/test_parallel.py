@@ -14,12 +14,12 @@ from pathlib import Path
 
 import pytest
 
-from verify.checkpoint import read_checkpoint
-from verify.claims import resolve
+from verify.claims.registry import resolve
 from verify.errors import CheckpointError
-from verify.parallel import LocalExecutor, TaskFailed
-from verify.split_search import split_search
-from verify.tasks import Budget, batch_seed, groups_for, run_task, search_tasks
+from verify.scale.checkpoint import read_checkpoint
+from verify.scale.parallel import LocalExecutor, TaskFailed
+from verify.scale.split_search import split_search
+from verify.scale.tasks import Budget, batch_seed, groups_for, run_task, search_tasks
 
 ROOT = Path(__file__).resolve().parent.parent
 SMALL = Budget(runs=40, batch=10, starts=12, rounds=300, depth=4)
@@ -279,7 +279,7 @@ def test_checkpoint_entries_are_validated(tmp_path):
     sig = run.signature()
     ids = {t.id for t in run.tasks}
     good = {"id": run.tasks[0].id, "findings": [], "stats": {"runs": 10, "complete": 1}}
-    from verify.checkpoint import write_checkpoint
+    from verify.scale.checkpoint import write_checkpoint
 
     cases = [
         ({**good, "id": "lemma-3/other"}, "not a task of this search"),

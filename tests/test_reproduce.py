@@ -10,21 +10,11 @@ import pytest
 
 from algorithms.geometry.measurement import diameter2
 from algorithms.registry import get_algorithm
-from verify.cli import main
-from verify.reproduce import (
-    AVERAGES_HEADER,
-    FSYNC42_HEADER,
-    QUICK,
-    SPOT_HEADER,
-    SWEEP_HEADER,
-    collinear_start,
-    model42,
-    noncollinear_start,
-    random_start,
-    results,
-)
-from verify.semantics import is_gathered
-from verify.simulation import hull_area, simulate_steps
+from verify.cli.main import main
+from verify.experiments.reproduce import AVERAGES_HEADER, FSYNC42_HEADER, SPOT_HEADER, SWEEP_HEADER
+from verify.experiments.simulation import hull_area, simulate_steps
+from verify.experiments.sweep import QUICK, collinear_start, model42, noncollinear_start, random_start, results
+from verify.model.semantics import is_gathered
 
 PNGS = (
     "fsync42_collinear_span.png",
@@ -124,7 +114,7 @@ def test_hull_area_is_what_rerunning_gives_and_never_grows(outdir, res):
 def test_sweep_rows_are_what_rerunning_the_float_runs_gives(outdir):
     rows = read_csv(outdir / "sweep.csv")
     alg = get_algorithm("golines")
-    from verify.reproduce import _converged, model_nk
+    from verify.experiments.sweep import _converged, model_nk
 
     for r in rows[:: max(1, len(rows) // 4)]:
         n, seed = int(r["n"]), int(r["seed"])

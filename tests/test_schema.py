@@ -17,10 +17,10 @@ from algorithms.field import exact, parse_number
 from algorithms.registry import get_algorithm
 from tests.strategies import configurations
 from tests.test_numbers_text import test_accepted_forms, test_rejected_forms
-from verify.adversary import simulate
-from verify.model import Model
-from verify.replay import replay_file
-from verify.trace import encode_trace
+from verify.claims.replay import replay_file
+from verify.model.adversary import simulate
+from verify.model.model import Model
+from verify.model.trace import encode_trace
 
 ROOT = Path(__file__).resolve().parent.parent
 SCHEMA = json.loads((ROOT / "docs" / "trace.schema.json").read_text())

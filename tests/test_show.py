@@ -16,8 +16,8 @@ import pytest
 from PIL import Image
 
 from algorithms.field import SQRT3, format_number
-from verify.cli import main
-from verify.show import load_execution
+from verify.cli.main import main
+from verify.pictures.scene import load_execution
 
 ROOT = Path(__file__).resolve().parent.parent
 CX = ROOT / "counterexamples"

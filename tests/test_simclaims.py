@@ -4,9 +4,10 @@ from __future__ import annotations
 
 import pytest
 
-from verify import simclaims
-from verify.check import Verdict, check_claim
-from verify.claims import resolve
+from verify.claims.registry import resolve
+from verify.claims.verdict import Verdict
+from verify.verdicts import simulation_claims
+from verify.verdicts.check import check_claim
 
 
 def _check(claim_id):
@@ -16,7 +17,7 @@ def _check(claim_id):
 
 @pytest.mark.parametrize("claim_id", ["sim-42-collinear", "sim-42-area"])
 def test_the_exact_4_2_runs_decide_every_round(claim_id, monkeypatch):
-    monkeypatch.setattr(simclaims, "RUNS_42", 3)
+    monkeypatch.setattr(simulation_claims, "RUNS_42", 3)
     [r] = _check(claim_id)
     assert r.verdict is Verdict.NOT_REFUTED
     assert r.stats["runs"] == 3 and r.stats["not_falling"] == 0
@@ -24,8 +25,8 @@ def test_the_exact_4_2_runs_decide_every_round(claim_id, monkeypatch):
 
 
 def test_a_measure_that_does_not_fall_is_reported(monkeypatch):
-    monkeypatch.setattr(simclaims, "RUNS_42", 2)
-    monkeypatch.setattr(simclaims, "hull_area", lambda config: 1)  # a constant "area"
+    monkeypatch.setattr(simulation_claims, "RUNS_42", 2)
+    monkeypatch.setattr(simulation_claims, "hull_area", lambda config: 1)  # a constant "area"
     [r] = _check("sim-42-area")
     assert r.verdict is Verdict.UNKNOWN and r.stats["falls"] == 0 and "not the paper's runs" in r.evidence
 
@@ -37,7 +38,6 @@ def test_the_sweep_statements_stay_unknown_and_show_the_numbers():
 
 
 def test_without_a_sweep_the_evidence_says_how_to_run_it(monkeypatch, tmp_path):
-    monkeypatch.setattr(simclaims, "AVERAGES", tmp_path / "averages.csv")
-    monkeypatch.setattr(simclaims, "ROOT", tmp_path)
+    monkeypatch.setattr(simulation_claims, "reproduction_dir", lambda: tmp_path)
     [r, _] = _check("sim-nk-vertical")
     assert r.verdict is Verdict.UNKNOWN and "verify reproduce" in r.evidence

@@ -15,12 +15,12 @@ from algorithms.geometry import point
 from algorithms.geometry.point import Point
 from algorithms.numbers import EXACT, FLOAT
 from algorithms.registry import get_algorithm
-from verify.cli import main
-from verify.model import Model
-from verify.replay import replay_trace
-from verify.reproduce import random_start
-from verify.simulation import STOP_GRID, float_divergence, hull_area, simulate_steps
-from verify.trace import decode_trace
+from verify.claims.replay import replay_trace
+from verify.cli.main import main
+from verify.experiments.simulation import STOP_GRID, float_divergence, hull_area, simulate_steps
+from verify.experiments.sweep import random_start
+from verify.model.model import Model
+from verify.model.trace_reader import decode_trace
 
 GOLINES = get_algorithm("golines")
 GATHER = get_algorithm("gather42")

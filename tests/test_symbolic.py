@@ -10,7 +10,7 @@ import pytest
 from algorithms.field import exact
 from algorithms.geometry import Point, point
 from algorithms.registry import AlgorithmSpec, get_algorithm
-from verify.symbolic import NotSymbolic, Poly, convex_certificate, robogram_paths
+from verify.proofs.symbolic import NotSymbolic, Poly, convex_certificate, robogram_paths
 
 
 def _evaluate(poly: Poly, values: list[Fraction]) -> Fraction:

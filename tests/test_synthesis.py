@@ -5,9 +5,10 @@ from __future__ import annotations
 import pytest
 
 from algorithms.field import QSqrt3, exact
-from verify.check import Verdict, search_claim
-from verify.claims import resolve
-from verify.synthesis import _exact_value, set_partitions
+from verify.claims.registry import resolve
+from verify.claims.verdict import Verdict
+from verify.proofs.synthesis import _exact_value, set_partitions
+from verify.verdicts.check import search_claim
 
 z3 = pytest.importorskip("z3")
 

@@ -7,8 +7,8 @@ import pytest
 from algorithms.field import exact
 from algorithms.geometry import point
 from verify.errors import IllegalChoice, ModelError
-from verify.model import Model
-from verify.views import check_view, legal_views
+from verify.model.model import Model
+from verify.model.views import check_view, legal_views
 
 M42 = Model("fsync", 4, (2, 2), False, exact(1) / 10)
 
@@ -109,7 +109,7 @@ def test_each_view_rule_reading_gives_a_different_set_of_views():
 
 def test_own_point_views_add_nothing_to_the_observation():
     from algorithms.registry import get_algorithm
-    from verify.semantics import Move, compute
+    from verify.model.semantics import Move, compute
 
     model = Model("fsync", 4, (2, 2), False, exact(1) / 10, "none", "own-point")
     config = (point(0, 0), point(0, 0), point(4, 0), point(0, 2))

@@ -1,12 +1,13 @@
 """Execution models, adversaries, traces and replay for the paper's algorithms."""
 
+from verify.claims.replay import ReplayResult, replay_file, replay_trace
 from verify.errors import IllegalChoice, ModelError, ToolkitError, TraceFormatError, UsageError
-from verify.loops import LoopCheck, check_loop
-from verify.model import Model
-from verify.replay import ReplayResult, replay_file, replay_trace
-from verify.semantics import Configuration, Move, Step, apply_step, is_gathered
-from verify.trace import Loop, Trace, decode_trace, encode_trace, read_trace
-from verify.views import check_view, legal_views
+from verify.model.loops import LoopCheck, check_loop
+from verify.model.model import Model
+from verify.model.semantics import Configuration, Move, Step, apply_step, is_gathered
+from verify.model.trace import Loop, Trace, encode_trace
+from verify.model.trace_reader import decode_trace, read_trace
+from verify.model.views import check_view, legal_views
 
 __all__ = [
     "Configuration",

@@ -11,10 +11,11 @@ from algorithms import gather42, golines
 from algorithms.field import SQRT3
 from algorithms.geometry import Point, centroid, dist2, is_collinear, is_equilateral
 from algorithms.registry import ALGORITHMS
-from verify import views
-from verify.check import Verdict, search_claim
-from verify.claims import resolve
+from verify.claims.registry import resolve
+from verify.claims.verdict import Verdict
 from verify.errors import IllegalChoice
+from verify.model import views
+from verify.verdicts.check import search_claim
 
 BUDGET = 60.0  # seconds per method (a guard: each bug below is found far sooner)
 
@@ -95,7 +96,9 @@ def test_a_view_rule_off_by_one_is_caught_by_the_independent_check(monkeypatch, 
         return {s + 1 for s in real(m, model)}
 
     # the adversary's enumeration is wrong; the model's own check of every view is not
-    monkeypatch.setattr("verify.explore.legal_views", lambda config, i, model: _wrong_views(config, i, model, one_more))
+    monkeypatch.setattr(
+        "verify.search.explore.legal_views", lambda config, i, model: _wrong_views(config, i, model, one_more)
+    )
     [target] = resolve("theorem-1")
     with pytest.raises(IllegalChoice, match="must be shown"):
         search_claim(target, "exhaustive", 5.0, seed=0, folder=tmp_path, save=False)

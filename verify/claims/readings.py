@@ -1,0 +1,77 @@
+"""The readings of the model the paper leaves open (docs/model.md), and which executions each
+algorithm's claims speak of.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from fractions import Fraction
+
+from algorithms.field import exact
+from verify.model.model import Model
+
+
+def paper_model_alg1(model: Model) -> bool:
+    """Executions Algorithm 1's claims speak of: 4 robots, (4,2) views, under any reading
+    of the view rule and scheduler (``model_variant`` names which one a trace uses).
+
+    Rigid traces count: reaching the target is always a legal non-rigid move.
+    """
+    return (model.n, model.k) == (4, (2, 2))
+
+
+def paper_model_alg2(model: Model) -> bool:
+    """Executions Algorithm 2's claims speak of: N >= 3, K in [1, N-2], y-axis agreement.
+
+    FSYNC and SSYNC executions count: each is also a legal ASYNC execution.
+    """
+    return model.n >= 3 and model.k[1] <= model.n - 2 and model.agreement == "y-axis"
+
+
+#: The readings of the model each algorithm's claims are checked under (docs/model.md):
+#: name -> (scheduler, view rule). "stated" is the paper's own model for the algorithm.
+MODEL_VARIANTS: dict[str, dict[str, tuple[str, str, bool]]] = {
+    "gather42": {
+        "stated": ("fsync", "others", False),
+        "own-point": ("fsync", "own-point", False),
+        "at-most": ("fsync", "at-most", False),
+        "distance": ("fsync", "distance", False),
+        "ssync": ("ssync", "others", False),
+        "async": ("async", "others", False),
+        "rigid": ("fsync", "others", True),
+    },
+    "golines": {
+        "stated": ("async", "others", False),
+        "k-counts-self": ("async", "k-counts-self", False),
+        "at-most": ("async", "at-most", False),
+        "fsync": ("fsync", "others", False),
+        "ssync": ("ssync", "others", False),
+        "rigid": ("async", "others", True),
+    },
+}
+
+
+def model_variant(algorithm: str, model: Model) -> str | None:
+    """The name of the reading a trace's model is, for the algorithm's claims. A rigid
+    execution is also one of the non-rigid model (every move reaches its destination), so
+    a rigid trace with no rigid reading of its own belongs to the non-rigid one."""
+    readings = MODEL_VARIANTS.get(algorithm, {})
+    for name, reading in readings.items():
+        if reading == (model.scheduler, model.view_rule, model.rigid):
+            return name
+    for name, reading in readings.items():
+        if model.rigid and reading == (model.scheduler, model.view_rule, False):
+            return name
+    return None
+
+
+def reading_model(model: Model, reading: tuple[str, str, bool]) -> Model:
+    """``model`` played by another reading: its scheduler, view rule and motion. delta is
+    kept (or 1/10): a rigid move does not need it, but claims speak of it (Lemma 6)."""
+    scheduler, rule, rigid = reading
+    delta = model.delta if model.delta is not None else exact(Fraction(1, 10))
+    return dataclasses.replace(model, scheduler=scheduler, view_rule=rule, rigid=rigid, delta=delta)
+
+
+APPLIES = {"gather42": paper_model_alg1, "golines": paper_model_alg2}
+

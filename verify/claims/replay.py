@@ -1,0 +1,120 @@
+"""Replay a trace exactly: check every choice, recompute every state, check claims."""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Any
+
+from algorithms.field import format_number
+from verify.claims.properties import Violation, violations
+from verify.errors import ToolkitError
+from verify.model.execution import Run, loop_check, run_steps
+from verify.model.loops import LoopCheck
+from verify.model.semantics import Configuration, is_gathered
+from verify.model.trace import Trace, encode_config
+from verify.model.trace_reader import read_trace
+
+__all__ = ["ReplayResult", "Run", "replay_file", "replay_trace", "run_steps"]
+
+
+@dataclass(frozen=True, slots=True)
+class ReplayResult:
+    """What replaying one file showed."""
+
+    file: str
+    valid: bool
+    error: str | None = None
+    steps: int = 0
+    states: tuple[Configuration, ...] = ()
+    gathered_at: int | None = None
+    loop: LoopCheck | None = None
+    expect_met: bool | None = None
+    #: What one of ``steps`` is: a round ("step") or an ASYNC "event".
+    unit: str = "step"
+    #: Claims of the paper this execution breaks (those whose model admits it).
+    violations: tuple[Violation, ...] = ()
+
+    def to_json(self) -> dict[str, Any]:
+        loop: dict[str, Any] | None = None
+        if self.loop is not None:
+            loop = {"valid": self.loop.valid, "to": self.loop.to}
+            if self.loop.valid:
+                s = self.loop.similarity
+                assert s is not None
+                loop["never_gathers"] = self.loop.never_gathers
+                loop["scale2"] = format_number(s.scale2())
+                loop["similarity"] = {
+                    "m": [format_number(s.ma), format_number(s.mb)],
+                    "mirror": s.mirror,
+                    "t": [format_number(s.tx), format_number(s.ty)],
+                }
+            else:
+                loop["reason"] = self.loop.reason
+        return {
+            "file": self.file,
+            "valid": self.valid,
+            "error": self.error,
+            "steps": self.steps,
+            "states": [encode_config(c) for c in self.states],
+            "gathered_at": self.gathered_at,
+            "loop": loop,
+            "expect_met": self.expect_met,
+            "violations": [v.to_json() for v in self.violations],
+        }
+
+
+def _first_mismatch(recorded: tuple[Configuration, ...], computed: tuple[Configuration, ...]) -> str | None:
+    if len(recorded) != len(computed):
+        return f"states: the file lists {len(recorded)} states, the replay makes {len(computed)}"
+    for k, (a, b) in enumerate(zip(recorded, computed, strict=True)):
+        for i, (p, q) in enumerate(zip(a, b, strict=True)):
+            if p != q:
+                return f"states[{k}][{i}]: the file says {p}, the replay computes {q}"
+    return None
+
+
+def _expectations(expect: Mapping[str, Any], gathered_at: int | None, loop: LoopCheck | None) -> bool:
+    actual = {
+        "gathered": gathered_at is not None,
+        "gathered_at": gathered_at,
+        "loop_valid": loop is not None and loop.valid,
+        "never_gathers": loop is not None and loop.valid and loop.never_gathers,
+    }
+    return all(actual[k] == v for k, v in expect.items())
+
+
+def replay_trace(trace: Trace, file: str = "<trace>") -> ReplayResult:
+    """Replay a decoded trace; an illegal choice or a wrong state makes it invalid."""
+    try:
+        run = run_steps(trace)
+    except ToolkitError as e:
+        return ReplayResult(file, False, str(e))
+    computed = run.positions
+    after = computed[1:]
+    count = len(after)
+    if trace.states is not None:
+        bad = _first_mismatch(trace.states, after)
+        if bad is not None:
+            return ReplayResult(file, False, bad, count)
+    gathered_at = next((k for k, c in enumerate(computed) if is_gathered(c)), None)
+    loop = loop_check(trace, run) if trace.loop is not None else None
+    # A loop is itself a claim of the file: an invalid one is an unmet expectation.
+    expect = dict(trace.expect or {})
+    if trace.loop is not None:
+        expect.setdefault("loop_valid", True)
+    met = _expectations(expect, gathered_at, loop) if expect else None
+    unit = "event" if trace.events is not None else "step"
+    found = tuple(violations(trace, run, loop))
+    return ReplayResult(file, True, None, count, after, gathered_at, loop, met, unit, found)
+
+
+def replay_file(path: str | os.PathLike[str]) -> ReplayResult:
+    """Read, validate and replay one file; never raises for a bad file."""
+    name = os.fspath(path)
+    try:
+        trace = read_trace(path)
+    except ToolkitError as e:
+        return ReplayResult(name, False, str(e))
+    return replay_trace(trace, name)

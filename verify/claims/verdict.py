@@ -1,0 +1,82 @@
+"""Verdicts: a named outcome per claim and reading, with its evidence and the command that re-checks it.
+
+``proved`` (an exact decision procedure covered the whole claim), ``refuted`` (a counterexample
+file that replays exactly and shows the violation), ``not-refuted`` (a bounded search found
+nothing; the evidence says what was searched) and ``unknown`` (a solver gave up, or the claim
+has no checker yet).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import enum
+from dataclasses import dataclass, field
+from typing import Any
+
+
+class Verdict(enum.Enum):
+    PROVED = "proved"
+    REFUTED = "refuted"
+    NOT_REFUTED = "not-refuted"
+    UNKNOWN = "unknown"
+
+
+@dataclass(frozen=True, slots=True)
+class CheckResult:
+    """The verdict on one claim under one variant of its algorithm."""
+
+    claim: str
+    variant: str | None
+    verdict: Verdict
+    method: str
+    evidence: str
+    command: str
+    counterexample: str | None = None
+    stats: dict[str, Any] = field(default_factory=dict)
+    #: The reading of the model the verdict is under (docs/model.md); "stated" = the paper's.
+    model: str = "stated"
+
+    def to_json(self) -> dict[str, Any]:
+        return {
+            "claim": self.claim,
+            "variant": self.variant,
+            "model": self.model,
+            "verdict": self.verdict.value,
+            "method": self.method,
+            "evidence": self.evidence,
+            "command": self.command,
+            "counterexample": self.counterexample,
+            "stats": self.stats,
+        }
+
+    @classmethod
+    def from_json(cls, d: dict[str, Any]) -> CheckResult:
+        return cls(
+            d["claim"],
+            d["variant"],
+            Verdict(d["verdict"]),
+            d["method"],
+            d["evidence"],
+            d["command"],
+            d.get("counterexample"),
+            d.get("stats", {}),
+            d.get("model", "stated"),
+        )
+
+
+def combined(results: list[CheckResult]) -> CheckResult:
+    """One verdict from several bounded methods: the first refutation, else all the evidence."""
+    for r in results:
+        if r.verdict is not Verdict.NOT_REFUTED:
+            return r
+    first = results[0]
+    return dataclasses.replace(
+        first,
+        method=" + ".join(r.method.replace(" (bounded)", "") for r in results) + " (bounded)",
+        # an already combined result keeps its own labels
+        evidence="; ".join(
+            r.evidence if " + " in r.method else f"{r.method.replace(' (bounded)', '')}: {r.evidence}" for r in results
+        ),
+        stats={k: v for r in results for k, v in (r.stats if " + " in r.method else {r.method: r.stats}).items()},
+    )
+

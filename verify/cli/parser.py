@@ -1,0 +1,213 @@
+"""The one argument parser of the ``verify`` command: every subcommand, its options and its help."""
+
+from __future__ import annotations
+
+import argparse
+from typing import Any
+
+from verify.cli.checking import cmd_all, cmd_check, cmd_list, cmd_report
+from verify.cli.exit_codes import EXIT_CODES
+from verify.cli.replay import cmd_replay
+from verify.cli.search import cmd_search
+from verify.cli.show import cmd_show
+from verify.cli.simulate import cmd_reproduce, cmd_simulate
+from verify.cli.split_options import add_split_arguments
+from verify.model.model import VIEW_RULES
+from verify.verdicts.bounded import DEFAULT_BUDGET
+from verify.verdicts.check import METHODS
+from verify.verdicts.exhaustive import EXPLORE_DEPTH
+
+
+def seconds(text: str) -> float:
+    """A time budget: a number of seconds, positive and finite."""
+    try:
+        v = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number of seconds, got {text!r}") from None
+    if not 0 < v < float("inf"):
+        raise argparse.ArgumentTypeError(f"expected a positive number of seconds, got {text!r}")
+    return v
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="verify",
+        description="Exact checks of the claims of 'Gathering Autonomous Mobile Robots Under "
+        "the Adversarial Defected View Model', and replay of execution traces.",
+        epilog=EXIT_CODES,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+
+    def command(name: str, **kwargs: Any) -> argparse.ArgumentParser:
+        return sub.add_parser(name, epilog=EXIT_CODES, formatter_class=argparse.RawDescriptionHelpFormatter, **kwargs)
+
+    p = command(
+        "replay",
+        help="validate and re-execute trace files exactly",
+        description="Validate each trace file and re-execute it exactly: every view, stop and "
+        "frame is checked against the model, recorded states are compared, and a loop is "
+        "validated up to similarity.",
+    )
+    p.add_argument("files", nargs="+", metavar="FILE")
+    p.add_argument("--json", action="store_true", help="one JSON object per file on stdout")
+    p.add_argument(
+        "--algorithm", metavar="MODULE:FUNCTION", help="load this robogram of yours, for traces that name it"
+    )
+    p.set_defaults(func=cmd_replay)
+    p = command(
+        "list",
+        help="list the claims of the paper that are checked",
+    )
+    p.add_argument("--json", action="store_true", help="one JSON object per claim")
+    p.set_defaults(func=cmd_list)
+
+    def checking(p: argparse.ArgumentParser) -> None:
+        p.add_argument(
+            "--budget",
+            type=seconds,
+            default=DEFAULT_BUDGET,
+            metavar="SECONDS",
+            help=f"time for each bounded search (default {DEFAULT_BUDGET:g})",
+        )
+        p.add_argument("--seed", type=int, default=0, help="seed of the random searches (default 0)")
+        p.add_argument("--json", action="store_true", help="one JSON object per claim and variant")
+        p.add_argument("--strict", action="store_true", help="exit 1 when a claim is refuted")
+        p.add_argument("--dir", help="folder of counterexample files (default: the repository's)")
+
+    p = command(
+        "check",
+        help="check claims: verdict, method and evidence for each",
+        description="Check each named claim (an id such as lemma-2 or lemma-5/strict, a lemma with "
+        "several readings such as lemma-5, or an alias such as lemma-2.1).",
+    )
+    p.add_argument("claims", nargs="+", metavar="CLAIM")
+    checking(p)
+    p.add_argument(
+        "--model",
+        metavar="READING",
+        help="check under this reading of the model instead of the paper's (docs/model.md): "
+        "own-point, at-most, distance, ssync (Algorithm 1); k-counts-self, at-most (Algorithm 2)",
+    )
+    user = p.add_argument_group(
+        "your own robogram",
+        "check the generic claims (generic/gathers, generic/span, generic/hull) for a "
+        "function of yours; see docs/your-algorithm.md",
+    )
+    user.add_argument("--algorithm", metavar="MODULE:FUNCTION", help="import and check this robogram")
+    user.add_argument("--scheduler", default="fsync", choices=["fsync", "ssync", "async"])
+    user.add_argument("--n", type=int, default=4, help="number of robots (default 4)")
+    user.add_argument(
+        "--k", type=int, nargs=2, default=[2, 2], metavar=("KMIN", "KMAX"), help="range of K per Look (default 2 2)"
+    )
+    user.add_argument("--agreement", default="none", choices=["none", "y-axis"])
+    p.set_defaults(func=cmd_check)
+    p = command(
+        "all",
+        help="the main job: replay the counterexamples, check every claim, write paper_checks.md",
+    )
+    checking(p)
+    p.set_defaults(func=cmd_all)
+    p = command(
+        "search",
+        help="search for counterexamples to claims with a chosen method",
+        description="A fresh search (committed findings are not consulted): random executions, "
+        "Hypothesis (choices drawn from data, failures shrunk), exhaustive exploration modulo "
+        "similarity (rigid moves, or also stops at --stops fractions), or z3 (the case split of the proofs, or "
+        "synthesis of a one-round violation). Findings are "
+        "replayed, then saved under counterexamples/ (a finding already saved is not saved again).",
+    )
+    p.add_argument("claims", nargs="+", metavar="CLAIM")
+    p.add_argument("--method", default="all", choices=[*METHODS, "all"])
+    p.add_argument(
+        "--time-budget", type=seconds, default=60.0, metavar="S", help="seconds per claim and method (default 60)"
+    )
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument(
+        "--max-depth",
+        type=int,
+        default=EXPLORE_DEPTH,
+        metavar="D",
+        help=f"rounds explored by the exhaustive search (default {EXPLORE_DEPTH})",
+    )
+    p.add_argument(
+        "--stops",
+        metavar="F,F",
+        help="exhaustive search: fractions of the way where a non-rigid move may also stop, e.g. 1/2,1/3 "
+        "(default: rigid moves only)",
+    )
+    p.add_argument("--json", action="store_true")
+    p.add_argument("--strict", action="store_true", help="exit 1 when a claim is refuted")
+    p.add_argument("--dir", help="folder for findings (default: the repository's counterexamples/)")
+    p.add_argument(
+        "--model",
+        default="stated",
+        metavar="READING",
+        help="search under this reading of the model (docs/model.md; default: the paper's)",
+    )
+    add_split_arguments(p)
+    p.set_defaults(func=cmd_search)
+    p = command(
+        "show",
+        help="draw an execution: PNG, SVG, GIF or a self-contained HTML page with a step slider",
+        description="Validate and re-execute a trace file exactly (as replay does), then draw it: "
+        "trajectories, positions, whom each robot saw, computed destinations, the repeated part of a "
+        "loop, and for Algorithm 2 the horizontal levels, Go-lines, extremal lines and T. The format "
+        "comes from the suffix of --out: .png and .svg show one state (--step, default 0), .gif one "
+        "frame per state, .html a page with a slider and exact coordinates on hover. docs/pictures.md",
+    )
+    p.add_argument("file", metavar="FILE")
+    p.add_argument("--out", required=True, metavar="PATH", help="the picture to write (.png, .svg, .gif or .html)")
+    p.add_argument("--step", type=int, metavar="I", help="the state drawn (0 = initial; PNG and SVG) or shown first")
+    p.add_argument(
+        "--algorithm", metavar="MODULE:FUNCTION", help="load this robogram of yours, for traces that name it"
+    )
+    p.set_defaults(func=cmd_show)
+    p = command(
+        "report",
+        help="rewrite paper_checks.md from the stored results (paper_checks.json), without checking",
+    )
+    p.set_defaults(func=cmd_report)
+    p = command(
+        "simulate",
+        help="one random execution of the paper's simulator, exact (a replayable trace) or float",
+        description="Rounds of the paper's simulator (Section 6): a random nonempty set of robots "
+        "(all under FSYNC) looks, each with K drawn from --k, and moves delta towards its destination "
+        "(rounded up to 1/1024 of its way), from random grid positions in [0, SIDE]^2. --scheduler async "
+        "runs ASYNC events of the random adversary instead (exact only). Exact runs are written as trace "
+        "files that `verify replay` re-executes; float runs are screening only and are not traces.",
+    )
+    p.add_argument("--algorithm", required=True, metavar="ID", help="gather42 or golines")
+    p.add_argument("--variant", metavar="V", help="a reading of the algorithm (e.g. prose for golines)")
+    p.add_argument("--n", type=int, metavar="N", help="robots (default 4 for gather42, 9 for golines)")
+    p.add_argument("--k", type=int, nargs=2, metavar=("A", "B"), help="K range (default 2 2; golines 1 N-2)")
+    p.add_argument("--scheduler", default="fsync", choices=["fsync", "ssync", "async"])
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--steps", type=int, default=200, metavar="T", help="rounds, or events under async (default 200)")
+    motion = p.add_mutually_exclusive_group()
+    motion.add_argument("--rigid", action="store_true", help="robots always reach their destination")
+    motion.add_argument("--delta", default="1/10", metavar="D", help="the non-rigid move length (default 1/10)")
+    numbers = p.add_mutually_exclusive_group()
+    numbers.add_argument("--exact", action="store_true", help="exact arithmetic (the default)")
+    numbers.add_argument("--float", action="store_true", help="float arithmetic: fast, screening only")
+    p.add_argument("--view-rule", default="others", choices=list(VIEW_RULES), help="reading of the view rule")
+    p.add_argument("--agreement", choices=["none", "y-axis"], help="frame agreement (default: the algorithm's)")
+    p.add_argument("--start", default="random", choices=["random", "collinear"], help="initial placement")
+    p.add_argument("--side", type=int, default=10, help="initial positions in [0, SIDE]^2 (default 10)")
+    p.add_argument("--out", metavar="FILE", help="write the trace (exact) or the float run here")
+    p.add_argument("--quiet", action="store_true", help="no progress report on stderr")
+    p.set_defaults(func=cmd_simulate)
+    p = command(
+        "reproduce",
+        help="reproduce the paper's simulation section: figures, CSV and summary.md",
+        description="Run the experiments of Section 6 of the paper ((4,2) FSYNC exactly; the (N,K) sweep "
+        "for N = 5, 7, ..., 49 over 17 seeds in float mode, with exact spot checks) and write PNG figures, "
+        "CSV files and summary.md, which sets the numbers beside the paper's statements.",
+    )
+    p.add_argument("--out", metavar="DIR", help="output folder (default: reproduction/ in the repository)")
+    p.add_argument("--quick", action="store_true", help="a small configuration (a few seconds), for tests")
+    p.add_argument("--processes", type=int, help="worker processes for the sweep (default 2; quick 1)")
+    p.add_argument("--quiet", action="store_true", help="no progress report on stderr")
+    p.set_defaults(func=cmd_reproduce)
+    return parser
+

@@ -1,0 +1,75 @@
+"""``verify replay``: validate and re-execute trace files exactly."""
+
+from __future__ import annotations
+
+import argparse
+import json
+from collections.abc import Sequence
+from pathlib import Path
+from typing import TextIO
+
+from algorithms.field import format_number
+from verify.claims.replay import ReplayResult, replay_file
+from verify.cli.exit_codes import EXIT_ERROR, EXIT_FOUND, EXIT_OK
+from verify.model.user_robograms import load_user_algorithm
+
+
+def describe(r: ReplayResult) -> str:
+    if not r.valid:
+        return f"{r.file}: INVALID: {r.error}"
+    parts = [f"{r.steps} {r.unit}{'s' if r.steps != 1 else ''}"]
+    if r.gathered_at is not None:
+        parts.append(f"gathered after {r.unit} {r.gathered_at}")
+    else:
+        parts.append("not gathered")
+    if r.loop is not None:
+        if r.loop.valid:
+            scale2 = r.loop.scale2
+            assert scale2 is not None
+            s = f"loop to {r.unit} {r.loop.to} valid (similarity with scale^2 {format_number(scale2)})"
+            if r.loop.never_gathers:
+                s += ": an infinite execution that never gathers"
+            parts.append(s)
+        else:
+            parts.append(f"loop INVALID: {r.loop.reason}")
+    if r.expect_met is not None:
+        parts.append("expectation met" if r.expect_met else "EXPECTATION NOT MET")
+    return f"{r.file}: valid; " + "; ".join(parts)
+
+
+def exit_code(results: Sequence[ReplayResult]) -> int:
+    if any(not r.valid for r in results):
+        return EXIT_ERROR
+    if any(r.expect_met is False for r in results):
+        return EXIT_FOUND
+    return EXIT_OK
+
+
+def cmd_replay(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
+    if args.algorithm:
+        load_user_algorithm(args.algorithm)
+    results = [replay_file(f) for f in args.files]
+    for r in results:
+        if args.json:
+            print(json.dumps(r.to_json()), file=stdout)
+        else:
+            print(describe(r), file=stdout if r.valid else stderr)
+    return exit_code(results)
+
+
+def replay_summary(folder: Path, stdout: TextIO) -> list[ReplayResult]:
+    files = sorted(folder.glob("*.json"))
+    results = [replay_file(f) for f in files]
+    print(f"Replaying {len(files)} counterexample file(s) in {folder}", file=stdout)
+    for r in results:
+        print("  " + describe(r).replace(str(folder) + "/", ""), file=stdout)
+    n_valid = sum(r.valid for r in results)
+    n_never = sum(bool(r.loop and r.loop.valid and r.loop.never_gathers) for r in results)
+    n_unmet = sum(r.expect_met is False for r in results)
+    print(
+        f"Summary: {n_valid}/{len(results)} valid, {n_never} non-gathering infinite "
+        f"execution(s), {n_unmet} expectation(s) not met",
+        file=stdout,
+    )
+    return results
+

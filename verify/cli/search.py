@@ -1,0 +1,93 @@
+"""``verify search``: a fresh search by one method or all, on this machine or split over workers."""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+from typing import Any, TextIO
+
+from algorithms.field import exact, parse_number
+from verify.claims.verdict import CheckResult, Verdict
+from verify.cli.checking import claims_named, result_line, verdict_code
+from verify.cli.split_options import split_results
+from verify.errors import UsageError
+from verify.project import counterexamples_dir
+from verify.verdicts.check import METHODS, applicable, search_claim
+from verify.verdicts.every_reading import readings
+
+
+def _stops(text: str | None) -> tuple[Any, ...]:
+    if not text:
+        return ()
+    out = []
+    for part in text.split(","):
+        f = parse_number(part.strip())
+        if not exact(0) < f < exact(1):  # type: ignore[operator]
+            raise UsageError(f"--stops takes fractions strictly between 0 and 1, got {part.strip()!r}")
+        out.append(f)
+    return tuple(sorted(set(out), reverse=True))
+
+
+#: Work counters of the search methods, summed in ``verify search``'s statistics line.
+WORK = {
+    "runs": "random executions",
+    "examples": "Hypothesis executions",
+    "rounds_applied": "rounds explored",
+    "canonical_states": "distinct configurations",
+    "queries": "z3 queries",
+}
+
+
+def _work(stats: dict[str, Any], into: dict[str, int]) -> None:
+    for k, v in stats.items():
+        if isinstance(v, dict):
+            _work(v, into)
+        elif k in WORK and isinstance(v, int) and not isinstance(v, bool):
+            into[k] = into.get(k, 0) + v
+
+
+def cmd_search(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
+    from verify.cli.progress import progress
+
+    claims = claims_named(args.claims)
+    methods = METHODS if args.method == "all" else (args.method,)
+    folder = Path(args.dir) if args.dir else counterexamples_dir()
+    args.stops_parsed = stops = _stops(args.stops)
+    for c in claims:
+        if any(applicable(c, m) for m in methods) and args.model not in readings(c):
+            raise UsageError(f"{c.id}: no reading {args.model!r}; readings: {', '.join(readings(c))}")
+    plan = [(c, m) for c in claims for m in methods if applicable(c, m)]
+    results: list[CheckResult] = []
+    # Random and exhaustive searches split into tasks, run on local workers or a Dask cluster.
+    split = split_results(claims, methods, args, folder, stderr)
+    with progress(stderr, stderr.isatty() and not args.json) as report:
+        for c in claims:
+            if not any(pc is c for pc, _ in plan):
+                print(
+                    f"{c.id:<24} {'-':<11} {'-':<12} no {args.method} search applies to this claim ({c.method})",
+                    file=stdout,
+                )
+        for done, (c, m) in enumerate(plan):
+            report(f"searching ({len(plan)} claim and method pairs)", done, len(plan))
+            if m in split:
+                found = split[m][c.id]
+            else:
+                found = search_claim(
+                    c, m, args.time_budget, args.seed, folder, args.max_depth, reading=args.model, stops=stops
+                )
+            for r in found:
+                results.append(r)
+                print(json.dumps(r.to_json()) if args.json else result_line(r), file=stdout)
+        report(f"searching ({len(plan)} claim and method pairs)", len(plan), len(plan))
+    counts = {v: sum(r.verdict is v for r in results) for v in Verdict}
+    if not args.json:
+        work: dict[str, int] = {}
+        for r in results:
+            _work(r.stats, work)
+        print("Searched: " + ", ".join(f"{v.value} {n}" for v, n in counts.items()), file=stdout)
+        if work:
+            spent = ", ".join(f"{n} {WORK[k]}" for k, n in work.items())
+            print(f"Work: {spent}", file=stdout)  # no times: the same search prints the same lines
+    return verdict_code(results, args.strict)
+

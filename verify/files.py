@@ -1,0 +1,85 @@
+"""Files written atomically (a temporary file renamed into place) and JSON laid out for reading.
+
+Every file the toolkit writes goes through :func:`write_atomic`: an interrupted run leaves
+either the old file or the new one, never half of one, and never replaces a user's file
+unless asked to.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import tempfile
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any, BinaryIO
+
+
+def _flat(v: Any) -> bool:
+    """A value printed on one line: a scalar, or a list/object of scalars and such lists."""
+    if isinstance(v, list):
+        return all(not isinstance(x, (list, dict)) or (isinstance(x, list) and _flat(x)) for x in v)
+    if isinstance(v, dict):
+        return all(not isinstance(x, dict) and _flat(x) for x in v.values())
+    return True
+
+
+def dumps(data: Any, indent: str = "") -> str:
+    """JSON text with short lists and moves on one line, the rest one item per line."""
+    # ASCII only: \u escapes keep any string (even a lone surrogate) writable as UTF-8.
+    one_line = json.dumps(data)
+    if (
+        _flat(data)
+        and (not isinstance(data, dict) or indent)
+        and len(one_line) <= 100
+        or not isinstance(data, (list, dict))
+    ):
+        return one_line
+    inner = indent + " "
+    if isinstance(data, list):
+        items = [inner + dumps(x, inner) for x in data]
+        return "[\n" + ",\n".join(items) + "\n" + indent + "]" if items else "[]"
+    if isinstance(data, dict):
+        items = [f"{inner}{json.dumps(k)}: {dumps(v, inner)}" for k, v in data.items()]
+        return "{\n" + ",\n".join(items) + "\n" + indent + "}" if items else "{}"
+    return one_line
+
+
+def _umask() -> int:
+    mask = os.umask(0o022)
+    os.umask(mask)
+    return mask
+
+
+def write_atomic(
+    path: str | os.PathLike[str], write: Callable[[BinaryIO], object], overwrite: bool = True
+) -> None:
+    """Write a file atomically: ``write`` fills a temporary file in the same folder, which
+    is flushed to disk and then renamed onto ``path``; the file gets the usual permissions
+    (the umask's), not the temporary file's private ones. Without ``overwrite``, an
+    existing file is never replaced (FileExistsError)."""
+    p = Path(path)
+    fd, tmp = tempfile.mkstemp(prefix=f".{p.name}.", suffix=".tmp", dir=p.parent or ".")
+    try:
+        os.chmod(tmp, 0o666 & ~_umask())
+        with os.fdopen(fd, "wb") as fh:
+            write(fh)
+            fh.flush()
+            os.fsync(fh.fileno())
+        if overwrite:
+            os.replace(tmp, p)
+        else:
+            os.link(tmp, p)  # fails if p exists; never clobbers a user's file
+            os.unlink(tmp)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+
+
+def write_json_atomic(path: str | os.PathLike[str], data: Any, overwrite: bool = False) -> None:
+    """Write JSON to ``path`` atomically (:func:`write_atomic`); without ``overwrite`` an
+    existing file is never replaced (FileExistsError)."""
+    text = (dumps(data) + "\n").encode("utf-8")
+    write_atomic(path, lambda fh: fh.write(text), overwrite)
+

@@ -1,0 +1,158 @@
+"""Bounded random search for executions that break a claim.
+
+Seeded random adversaries (views, stops, frames, choices, ASYNC interleavings) run from
+generated configurations; every run is checked exactly, step by step, against the
+claim's trace property. A violation is cut down to the shortest prefix that still shows
+it. The search never proves anything: when it finds nothing it reports what it tried.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import random
+import time
+from dataclasses import dataclass, field
+from fractions import Fraction
+
+from algorithms.field import exact
+from algorithms.geometry import Point, diameter2
+from algorithms.registry import get_algorithm
+from verify.claims.properties import violations
+from verify.claims.readings import reading_model
+from verify.model.adversary import simulate, simulate_async
+from verify.model.execution import run_steps
+from verify.model.generators import configuration
+from verify.model.model import Model
+from verify.model.trace import Trace
+
+__all__ = ["SearchOutcome", "random_search", "shapes_for"]
+
+DELTA = exact(Fraction(1, 10))
+ROUNDS = 10
+EVENTS = 120
+
+
+@dataclass(frozen=True, slots=True)
+class SearchOutcome:
+    """A trace that breaks the claim (or None), and what was searched."""
+
+    found: Trace | None
+    stats: dict[str, object] = field(default_factory=dict)
+
+
+def shapes_for(claim: str) -> tuple[str, ...] | None:
+    if claim.startswith("lemma-1"):
+        return ("collinear",)
+    if claim in ("lemma-3", "lemma-4/as-stated"):
+        return ("random", "lattice")
+    return None
+
+
+def _initial(claim: str, alg: str, rng: random.Random) -> tuple[Model, tuple[Point, ...]]:
+    if alg == "gather42":
+        model = Model("fsync", 4, (2, 2), rng.random() < 0.3, DELTA)
+        shapes = shapes_for(claim)
+        config = configuration(rng, 4, shapes) if shapes else configuration(rng, 4)
+        if claim == "lemma-6":  # shrink into a delta-ball around the first robot
+            d2 = diameter2(config)
+            if d2:
+                k = exact(Fraction(1, 20))
+                while k * k * d2 > DELTA * DELTA:
+                    k = k / 2
+                o = config[0]
+                config = tuple(Point(o.x + k * (p.x - o.x), o.y + k * (p.y - o.y)) for p in config)
+        return model, config
+    n = rng.randint(3, 6)
+    model = Model("async", n, (1, n - 2), False, DELTA, "y-axis")
+    return model, configuration(rng, n, frame=False)
+
+
+def _shortest(trace: Trace, claim: str) -> Trace:
+    """The shortest prefix of ``trace`` that still violates ``claim``."""
+    items = trace.events if trace.events is not None else trace.steps
+    for k in range(1, len(items) + 1):
+        if trace.events is not None:
+            cut = dataclasses.replace(trace, events=trace.events[:k], states=None)
+        else:
+            cut = dataclasses.replace(trace, steps=trace.steps[:k], states=None)
+        if violations(cut, run_steps(cut), None, [claim]):
+            return cut
+    return trace
+
+
+def random_search(
+    claim: str,
+    alg_id: str,
+    variant: str | None,
+    budget: float,
+    seed: int,
+    max_runs: int = 200,
+    model: Model | None = None,
+    reading: tuple[str, str, bool] | None = None,
+) -> SearchOutcome:
+    """``max_runs`` random executions, or fewer if ``budget`` seconds run out first.
+
+    ``model`` replaces the generated model and configurations (a user's robogram);
+    ``reading`` keeps them but plays by another (scheduler, view rule, rigid) of docs/model.md.
+
+    The runs are fixed by the seed, so a search that completes its runs is reproducible on
+    any machine; the budget only guards against slow ones (the stats then say so).
+    """
+    alg = get_algorithm(alg_id)
+    rng = random.Random(f"{claim}/{variant}/{seed}")
+    t0 = time.perf_counter()
+    runs = steps = gathered = 0
+    while runs < max_runs and time.perf_counter() - t0 < budget:
+        if model is None:
+            run_model, config = _initial(claim, alg_id, rng)
+            if reading is not None:  # another reading of the model: (scheduler, view rule, rigid)
+                run_model = reading_model(run_model, reading)
+        else:
+            run_model, config = model, configuration(rng, model.n, frame=model.agreement == "none")
+        run_seed = rng.randrange(2**32)
+        rounds = run_model.scheduler != "async"
+        if rounds:
+            model_used = run_model
+            if model_used.rigid and model is None:
+                model_used = dataclasses.replace(model_used, delta=None)
+            trace = simulate(alg, variant, model_used, config, ROUNDS, run_seed)
+            steps += len(trace.steps)
+        else:
+            trace = simulate_async(alg, variant, run_model, config, EVENTS, run_seed)
+            steps += len(trace.events or ())
+        runs += 1
+        run = run_steps(trace)
+        if any(all(p == c[0] for p in c) for c in run.positions):
+            gathered += 1
+        if violations(trace, run, None, [claim]):
+            cut = _shortest(trace, claim)
+            ever = any(all(p == c[0] for p in c) for c in run_steps(cut).positions)
+            found = dataclasses.replace(
+                cut,
+                claim=claim,
+                expect={"gathered": ever},
+                meta={
+                    "title": f"random search found a violation of {claim}",
+                    "found_by": f"verify.search.random_search, seed {seed}, run {runs}",
+                },
+            )
+            return SearchOutcome(found, {"runs": runs})
+    if model is not None:
+        rounds = model.scheduler != "async"
+    elif reading is not None:
+        rounds = reading[0] != "async"
+    else:
+        rounds = alg_id == "gather42"
+    unit = "rounds" if rounds else "events"
+    return SearchOutcome(
+        None,
+        {
+            "runs": runs,
+            unit: steps,
+            "gathered_runs": gathered,
+            "budget_exhausted": runs < max_runs,
+            "seed": seed,
+            "per_run": (f"{ROUNDS} rounds" if rounds else f"{EVENTS} events")
+            + ("" if model is not None or alg_id == "gather42" else ", N in 3..6"),
+        },
+    )

@@ -1,0 +1,212 @@
+"""Hypothesis strategies for exact configurations and whole executions.
+
+Public, so that users' own property tests can draw the same degenerate cases the search
+uses: lattice points of Q(sqrt3), equilateral, isosceles and 120-degree triangles with
+centroids, collinear sets, co-located robots, and plain rational points. An execution
+strategy draws every adversary choice (views, stops, frames, choices, and under ASYNC
+which robot acts next) from the data, so Hypothesis shrinks a failing execution to few
+robots, few steps and small coordinates.
+
+>>> from hypothesis import given
+>>> from verify.strategies import configurations
+>>> @given(configurations(n=4))
+... def test_four_robots(config):
+...     assert len(config) == 4
+"""
+
+from __future__ import annotations
+
+from fractions import Fraction
+from typing import Any
+
+from hypothesis import strategies as st
+
+from algorithms.field import SQRT3, QSqrt3, exact
+from algorithms.geometry import Point, Similarity
+from algorithms.registry import get_algorithm
+from verify.model.asynchrony import End, Look, MoveTo, apply_event, initial_state, may_end
+from verify.model.model import Model
+from verify.model.semantics import ONE, Move, Step, apply_step, compute, observe
+from verify.model.trace import Trace
+from verify.model.views import legal_views
+
+__all__ = [
+    "async_executions",
+    "configurations",
+    "executions",
+    "exact_numbers",
+    "lattice_points",
+    "points",
+    "similarities",
+]
+
+_small = st.fractions(min_value=-12, max_value=12, max_denominator=4)
+
+
+def exact_numbers(rational_only: bool = False) -> st.SearchStrategy[QSqrt3]:
+    """Elements a + b*sqrt3 of Q(sqrt3) with small rational parts (b = 0 if asked)."""
+    if rational_only:
+        return _small.map(exact)
+    return st.builds(lambda a, b: exact(a) + exact(b) * SQRT3, _small, st.one_of(st.just(Fraction(0)), _small))
+
+
+def lattice_points(span: int = 5) -> st.SearchStrategy[Point]:
+    """Points of the triangular lattice i*(1, 0) + j*(1/2, sqrt3/2)."""
+    return st.builds(
+        lambda i, j: Point(exact(i) + exact(j) / 2, SQRT3 * j / 2),
+        st.integers(-span, span),
+        st.integers(-span, span),
+    )
+
+
+def points() -> st.SearchStrategy[Point]:
+    """Lattice points, rational points and points with sqrt3 coordinates."""
+    return st.one_of(
+        lattice_points(),
+        st.builds(Point, exact_numbers(True), exact_numbers(True)),
+        st.builds(Point, exact_numbers(), exact_numbers()),
+    )
+
+
+def similarities(y_axis: bool = False) -> st.SearchStrategy[Similarity]:
+    """Exact similarities: 30-degree or Pythagorean rotations, mirrors, scalings, translations.
+    With ``y_axis``, only those keeping the y direction (positive scale, x mirror)."""
+    scale = st.fractions(min_value=Fraction(1, 8), max_value=8, max_denominator=8).map(exact)
+    if y_axis:
+        return st.builds(
+            lambda s, mirror, t: Similarity(-s if mirror else s, exact(0), mirror, t.x, t.y),
+            scale,
+            st.booleans(),
+            points(),
+        )
+
+    def build(k: int, pyth: tuple[int, int, int] | None, s: QSqrt3, mirror: bool, t: Point) -> Similarity:
+        if pyth is None:
+            r = Similarity.rotation(k)
+            ma, mb = r.ma, r.mb
+        else:
+            a, b, c = pyth
+            ma, mb = exact(Fraction(a, c)), exact(Fraction(b, c))
+        return Similarity(ma * s, mb * s, mirror, t.x, t.y)
+
+    return st.builds(
+        build,
+        st.integers(0, 11),
+        st.none() | st.sampled_from([(3, 4, 5), (5, 12, 13), (-8, 15, 17)]),
+        scale,
+        st.booleans(),
+        points(),
+    )
+
+
+_SHAPES = ("free", "lattice", "collinear", "equilateral+centre", "isosceles", "120-degree", "co-located")
+
+
+@st.composite
+def configurations(draw: Any, n: int = 4, y_axis: bool = False, shapes: tuple[str, ...] = _SHAPES) -> tuple[Point, ...]:
+    """n labelled robots in a degenerate-biased shape, placed by a random exact similarity."""
+    shape = draw(st.sampled_from(shapes))
+    if shape == "lattice":
+        base = draw(st.lists(lattice_points(), min_size=n, max_size=n))
+    elif shape == "collinear":
+        base = [Point(x, exact(0)) for x in draw(st.lists(exact_numbers(True), min_size=n, max_size=n))]
+    elif shape == "equilateral+centre":
+        base = [
+            Point(exact(0), exact(0)),
+            Point(exact(2), exact(0)),
+            Point(exact(1), SQRT3),
+            Point(exact(1), SQRT3 / 3),
+        ]
+    elif shape == "isosceles":
+        h = draw(exact_numbers(True).filter(bool))
+        base = [Point(exact(0), h), Point(exact(-1), exact(0)), Point(exact(1), exact(0))]
+    elif shape == "120-degree":
+        base = [Point(exact(0), exact(1)), Point(-SQRT3, exact(0)), Point(SQRT3, exact(0))]
+    elif shape == "co-located":
+        p = draw(points())
+        base = [p, p]
+    else:
+        base = draw(st.lists(points(), min_size=n, max_size=n))
+    while len(base) < n:
+        base.append(draw(st.one_of(points(), st.sampled_from(base))))
+    s = draw(similarities(y_axis))
+    return tuple(draw(st.permutations([s.apply(p) for p in base[:n]])))
+
+
+def _stop(draw: Any, own: Point, dest: Point, model: Model) -> QSqrt3:
+    if model.rigid:
+        return ONE
+    lam = draw(st.sampled_from([ONE, exact(Fraction(1, 2)), exact(Fraction(1, 4)), exact(Fraction(3, 4))]))
+    dx, dy = dest.x - own.x, dest.y - own.y
+    delta = model.delta
+    assert delta is not None
+    return lam if lam * lam * (dx * dx + dy * dy) >= delta * delta else ONE
+
+
+@st.composite
+def executions(
+    draw: Any,
+    algorithm: str,
+    model: Model,
+    variant: str | None = None,
+    max_rounds: int = 8,
+    initial: st.SearchStrategy[tuple[Point, ...]] | None = None,
+) -> Trace:
+    """A round-based (FSYNC or SSYNC) execution with every adversary choice drawn."""
+    alg = get_algorithm(algorithm)
+    config = draw(initial if initial is not None else configurations(model.n, model.agreement == "y-axis"))
+    start = config
+    steps = []
+    for _ in range(draw(st.integers(1, max_rounds))):
+        n = len(config)
+        active = (
+            list(range(n))
+            if model.scheduler == "fsync"
+            else draw(st.lists(st.integers(0, n - 1), min_size=1, max_size=n, unique=True).map(sorted))
+        )
+        moves = []
+        for i in active:
+            view = draw(st.sampled_from(list(legal_views(config, i, model))))
+            _, own, others = observe(config, i, view, None, model)
+            options = alg.destinations(own, others, variant)
+            choice = draw(st.integers(0, len(options) - 1)) if len(options) > 1 else None
+            dest = compute(config, Move(i, view, ONE, None, choice), alg, variant, model)
+            moves.append(Move(i, view, _stop(draw, config[i], dest, model), None, choice))
+        step = Step(tuple(moves))
+        steps.append(step)
+        config = apply_step(config, step, alg, variant, model).config
+    return Trace(algorithm, variant, model, start, tuple(steps))
+
+
+@st.composite
+def async_executions(
+    draw: Any,
+    algorithm: str,
+    model: Model,
+    variant: str | None = None,
+    max_events: int = 60,
+    initial: st.SearchStrategy[tuple[Point, ...]] | None = None,
+) -> Trace:
+    """An ASYNC execution: which robot acts, and each Look, advance and End, drawn."""
+    alg = get_algorithm(algorithm)
+    config = draw(initial if initial is not None else configurations(model.n, model.agreement == "y-axis"))
+    state = initial_state(config)
+    events = []
+    for _ in range(draw(st.integers(max(1, max_events // 2), max_events))):
+        i = draw(st.integers(0, model.n - 1))
+        cycle = state.cycles[i]
+        if cycle is None:
+            view = draw(st.sampled_from(list(legal_views(state.positions, i, model))))
+            _, own, others = observe(state.positions, i, view, None, model)
+            options = alg.destinations(own, others, variant)
+            event: Look | MoveTo | End = Look(
+                i, view, None, draw(st.integers(0, len(options) - 1)) if len(options) > 1 else None
+            )
+        elif cycle.lam == 1 or (may_end(cycle, model) and draw(st.booleans())):
+            event = End(i)
+        else:
+            ahead = [exact(Fraction(k, 4)) for k in (1, 2, 3, 4) if exact(Fraction(k, 4)) > cycle.lam]
+            event = MoveTo(i, draw(st.sampled_from(ahead)))
+        state = apply_event(state, event, alg, variant, model)
+        events.append(event)
+    return Trace(algorithm, variant, model, config, (), events=tuple(events))

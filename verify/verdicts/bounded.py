@@ -1,0 +1,157 @@
+"""Verdicts from the bounded searches: random executions, Hypothesis, z3 synthesis."""
+
+from __future__ import annotations
+
+import dataclasses
+from pathlib import Path
+
+from verify.claims.breaks import EVENTUAL
+from verify.claims.readings import reading_model
+from verify.claims.registry import Claim
+from verify.claims.replay import replay_trace
+from verify.claims.verdict import CheckResult, Verdict
+from verify.model.model import Model
+from verify.proofs.synthesis import SYNTHESIZERS, synthesize
+from verify.search.hypothesis_search import hypothesis_model, hypothesis_search
+from verify.search.random_search import random_search
+from verify.verdicts.evidence import confirm
+from verify.verdicts.proved import default_model
+
+DEFAULT_BUDGET = 5.0  # seconds at most per bounded search (200 seeded runs)
+
+
+GUARD = 30.0  # seconds at most for a work-bounded search in verify check / verify all
+
+
+SYNTHESIS_GUARD = 120.0
+
+
+def random_verdict(
+    claim: Claim,
+    alg: str,
+    variant: str | None,
+    budget: float,
+    seed: int,
+    folder: Path,
+    save: bool,
+    model: Model | None,
+    cmd: str,
+    reading: tuple[str, str, bool] | None = None,
+) -> CheckResult:
+    found = random_search(claim.id, alg, variant, budget, seed, model=model, reading=reading)
+    if found.found is not None:
+        return confirm(
+            claim,
+            variant,
+            found.found,
+            folder,
+            save,
+            "random search, counterexample replayed",
+            found.stats,
+            cmd,
+            alg if model is not None else None,
+        )
+    s = found.stats
+    unit = "rounds" if "rounds" in s else "events"
+    return CheckResult(
+        claim.id,
+        variant,
+        Verdict.NOT_REFUTED,
+        "random search (bounded)",
+        f"no violation in {s['runs']} random executions ({s[unit]} {unit}, {s['per_run']} each, seed {seed}"
+        + ("; the time budget ran out first" if s["budget_exhausted"] else "")
+        + f"); {s['gathered_runs']} of them gathered"
+        + (
+            ". A random run refutes an eventual property only through a loop, which it does not look for"
+            if claim.id in EVENTUAL
+            else ""
+        ),
+        cmd,
+        None,
+        s,
+    )
+
+
+def hypothesis_verdict(
+    claim: Claim,
+    variant: str | None,
+    budget: float,
+    seed: int,
+    folder: Path,
+    save: bool,
+    cmd: str,
+    reading: tuple[str, str, bool] | None = None,
+) -> CheckResult:
+    model = None
+    if reading is not None:
+        base = hypothesis_model(claim.algorithm or "")
+        model = reading_model(base, reading)
+    out = hypothesis_search(claim.id, claim.algorithm or "", variant, budget, seed, model=model)
+    if out.found is not None:
+        trace = dataclasses.replace(
+            out.found,
+            claim=claim.id,
+            meta={
+                "title": f"Hypothesis found (and shrank) an execution that breaks {claim.id}",
+                "found_by": f"verify.search.hypothesis_search, seed {seed}",
+            },
+        )
+        ever = replay_trace(trace).gathered_at is not None
+        trace = dataclasses.replace(trace, expect={"gathered": ever})
+        return confirm(claim, variant, trace, folder, save, "Hypothesis search, shrunk, replayed", out.stats, cmd)
+    s = out.stats
+    return CheckResult(
+        claim.id,
+        variant,
+        Verdict.NOT_REFUTED,
+        "Hypothesis search (bounded)",
+        f"no violation in {s['examples']} generated executions (seed {seed}"
+        + ("; the time budget ran out first" if s["budget_exhausted"] else "")
+        + ")",
+        cmd,
+        None,
+        {k: v for k, v in s.items() if k != "seconds"},
+    )
+
+
+def synthesis_verdict(
+    claim: Claim,
+    variant: str | None,
+    budget: float,
+    folder: Path,
+    save: bool,
+    cmd: str,
+    reading: tuple[str, str, bool],
+) -> CheckResult:
+    """z3 asked for a one-round violation over the robogram's symbolic paths."""
+    if reading[1] == "distance":  # views that depend on the distances, not only on coincidences
+        return CheckResult(
+            claim.id, variant, Verdict.UNKNOWN, "z3 synthesis", "not available for distance-based views", cmd
+        )
+    model = reading_model(default_model(), ("fsync", reading[1], reading[2]))
+    out = synthesize(claim.id, claim.algorithm or "", variant, model, budget)
+    s = out.stats
+    if out.found is not None:
+        return confirm(claim, variant, out.found, folder, save, "z3 synthesis, replayed", s, cmd)
+    if out.status == "error":
+        return CheckResult(claim.id, variant, Verdict.UNKNOWN, "z3 synthesis", str(s.get("error")), cmd, None, s)
+    if out.status == "timeout":
+        detail = f"the synthesis did not finish within {budget:g} s"
+    else:
+        detail = (
+            f"{s['queries']} queries over {s['families']} patterns of shared points, every view of the two robots "
+            f"and every path of the robogram for each: {s['unsat']} unsat, {s['unknown']} unknown"
+            + (f", {s['skipped_irrational']} models outside Q(sqrt3) skipped" if s["skipped_irrational"] else "")
+        )
+    return CheckResult(
+        claim.id,
+        variant,
+        Verdict.NOT_REFUTED,
+        "z3 synthesis (bounded)",
+        f"no one-round violation with rigid moves and global axes ({SYNTHESIZERS[claim.id]}): {detail}"
+        + ("" if reading[0] == "fsync" else "; FSYNC rounds only, a part of the SSYNC adversary"),
+        cmd,
+        None,
+        s,
+    )
+

@@ -1,0 +1,167 @@
+"""Checking a claim: the method it names, an honest verdict, and the evidence for it.
+
+``check_claim`` is what ``verify check`` and ``verify all`` run (committed findings first,
+then the proofs and bounded searches the claim admits); ``search_claim`` is one fresh search
+by one method (``verify search``).
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from pathlib import Path
+
+from algorithms.field import QSqrt3, format_number
+from verify.claims.breaks import EVENTUAL
+from verify.claims.properties import PROPERTIES
+from verify.claims.readings import MODEL_VARIANTS
+from verify.claims.registry import Claim
+from verify.claims.verdict import CheckResult, Verdict, combined
+from verify.errors import UsageError
+from verify.model.model import Model
+from verify.project import counterexamples_dir
+from verify.proofs.synthesis import SYNTHESIZERS
+from verify.verdicts.bounded import (
+    DEFAULT_BUDGET,
+    GUARD,
+    SYNTHESIS_GUARD,
+    hypothesis_verdict,
+    random_verdict,
+    synthesis_verdict,
+)
+from verify.verdicts.evidence import committed
+from verify.verdicts.exhaustive import EXPLORE_DEPTH, explore_both, explore_verdict
+from verify.verdicts.proved import CONVEXITY_PROOFS, collinear_check, convexity_proof, default_model, smt_check
+from verify.verdicts.simulation_claims import check_simulation_claim
+
+
+def check_claim(
+    claim: Claim,
+    budget: float = DEFAULT_BUDGET,
+    seed: int = 0,
+    folder: Path | None = None,
+    save: bool = True,
+    algorithm: str | None = None,
+    model: Model | None = None,
+) -> list[CheckResult]:
+    """Check ``claim`` under each variant it names (once if it names none).
+
+    ``folder``: where findings are read and saved (default: the project's counterexamples/).
+
+    ``algorithm`` and ``model``: a user's robogram, checked against a generic claim by
+    random search under that model.
+    """
+    folder = folder if folder is not None else counterexamples_dir()
+    if claim.algorithm == "*":
+        if algorithm is None or model is None:
+            raise UsageError(f"{claim.id} is checked for your own robogram: pass --algorithm module:function")
+        cmd = f"verify check {claim.id} --algorithm {algorithm} {_model_flags(model)} --seed {seed}"
+        proof = convexity_proof(claim, None, model, cmd, algorithm) if claim.id in CONVEXITY_PROOFS else None
+        if proof is not None:
+            return [proof]
+        return [random_verdict(claim, algorithm, None, budget, seed, folder, save, model, cmd)]
+    return [_check_variant(claim, v, budget, seed, folder, save) for v in (claim.variants or (None,))]
+
+
+def _model_flags(m: Model) -> str:
+    return f"--scheduler {m.scheduler} --n {m.n} --k {m.k[0]} {m.k[1]} --agreement {m.agreement}"
+
+
+def _check_variant(
+    claim: Claim, variant: str | None, budget: float, seed: int, folder: Path, save: bool
+) -> CheckResult:
+    cmd = f"verify check {claim.id}"
+    if claim.method.startswith("smt:"):
+        return smt_check(claim, variant, budget, cmd)
+    if claim.method == "exhaustive:collinear":
+        return collinear_check(claim, variant, default_model(), folder, save, cmd)
+    if claim.method == "simulation":
+        return check_simulation_claim(claim, variant, cmd)
+    if claim.id in CONVEXITY_PROOFS:
+        proof = convexity_proof(claim, variant, default_model(), cmd)
+        if proof is not None:
+            return proof
+    known = committed(claim, variant, folder)
+    if known is not None:
+        return known
+    cmd += f" --seed {seed}"
+    if claim.algorithm == "gather42" and claim.id in EVENTUAL:
+        first = explore_both(claim, variant, budget, seed, folder, save, cmd)
+    else:
+        first = random_verdict(claim, claim.algorithm or "", variant, budget, seed, folder, save, None, cmd)
+    if first.verdict is not Verdict.NOT_REFUTED or budget <= 0.5:  # a tiny budget: a quick look only
+        return first
+    results = [first]
+    # the other bounded methods, each with its own work bound (the time is only a guard)
+    results.append(hypothesis_verdict(claim, variant, max(budget, GUARD), seed, folder, save, cmd))
+    if claim.id in SYNTHESIZERS and results[-1].verdict is Verdict.NOT_REFUTED:
+        stated = ("fsync", "others", False)
+        results.append(synthesis_verdict(claim, variant, max(budget, SYNTHESIS_GUARD), folder, save, cmd, stated))
+    return combined(results)
+
+
+#: The methods of ``verify search`` and the claims each applies to.
+METHODS = ("random", "hypothesis", "exhaustive", "smt")
+
+
+def applicable(claim: Claim, method: str) -> bool:
+    if method == "smt":
+        return claim.method.startswith("smt:") or claim.id in SYNTHESIZERS
+    if method == "exhaustive":
+        return claim.algorithm in ("gather42", "golines") and claim.id in PROPERTIES
+    return claim.method == "search" and claim.algorithm not in (None, "*")  # random, hypothesis
+
+
+def search_claim(
+    claim: Claim,
+    method: str,
+    budget: float,
+    seed: int,
+    folder: Path | None = None,
+    max_depth: int = EXPLORE_DEPTH,
+    save: bool = True,
+    reading: str = "stated",
+    stops: tuple[QSqrt3, ...] = (),
+) -> list[CheckResult]:
+    """A fresh search by one method (committed findings are not consulted), under the
+    paper's model or another ``reading`` of it (docs/model.md)."""
+    folder = folder if folder is not None else counterexamples_dir()
+    out = []
+    sched_rule = MODEL_VARIANTS.get(claim.algorithm or "", {}).get(reading) if reading != "stated" else None
+    for v in claim.variants or (None,):
+        cmd = f"verify search {claim.id} --method {method} --seed {seed}" + (
+            f" --model {reading}" if reading != "stated" else ""
+        )
+        if method == "smt" and claim.id in SYNTHESIZERS:
+            r = synthesis_verdict(claim, v, budget, folder, save, cmd, sched_rule or ("fsync", "others", False))
+        elif method == "smt" and reading != "stated":
+            r = CheckResult(
+                claim.id,
+                v,
+                Verdict.UNKNOWN,
+                "z3, complete case split",
+                "the case split is a proof under the paper's stated model only; the verdict under this reading "
+                f"is `verify check {claim.id} --model {reading}`",
+                cmd,
+            )
+        elif method == "smt":
+            r = _check_variant(claim, v, budget, seed, folder, save)
+        elif method == "hypothesis":
+            r = hypothesis_verdict(claim, v, budget, seed, folder, save, cmd, sched_rule)
+        elif method == "exhaustive":
+            r = explore_verdict(
+                claim,
+                v,
+                budget,
+                seed,
+                folder,
+                save,
+                cmd + f" --max-depth {max_depth}" + (f" --stops {','.join(map(format_number, stops))}" * bool(stops)),
+                max_depth,
+                sched_rule or ("fsync", "others", False),
+                stops,
+            )
+        else:
+            r = random_verdict(claim, claim.algorithm or "", v, budget, seed, folder, save, None, cmd, sched_rule)
+        out.append(dataclasses.replace(r, model=reading))
+    return out
+

@@ -1,0 +1,149 @@
+"""Each claim's verdict under each reading of the model (docs/model.md).
+
+For a reading other than the paper's own model, a claim is refuted by a counterexample
+file of that reading, or by a counterexample of another reading that is also a legal
+execution under this one (replayed under it, then saved with its model); otherwise it is
+searched again under this reading. Statements about point sets do not depend on the model.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from pathlib import Path
+
+from algorithms.field import exact
+from verify.claims.breaks import EVENTUAL
+from verify.claims.properties import PROPERTIES
+from verify.claims.readings import MODEL_VARIANTS, reading_model
+from verify.claims.registry import Claim
+from verify.claims.replay import replay_trace
+from verify.claims.verdict import CheckResult, Verdict
+from verify.model.model import Model
+from verify.model.trace import rounds_as_events
+from verify.model.trace_reader import read_trace
+from verify.project import counterexamples_dir
+from verify.verdicts.bounded import DEFAULT_BUDGET, random_verdict
+from verify.verdicts.check import check_claim
+from verify.verdicts.evidence import committed, confirm, replayed_counterexamples
+from verify.verdicts.exhaustive import explore_both
+from verify.verdicts.proved import CONVEXITY_PROOFS, collinear_check, convexity_proof
+
+__all__ = ["check_under", "readings"]
+
+
+#: Claims about one round (or a number of rounds): they have no meaning under ASYNC,
+#: where robots do not act in rounds.
+ROUND_CLAIMS = {"lemma-1/same-midpoint", "lemma-3", "lemma-4/as-stated", "lemma-4/scalene", "lemma-5/strict", "lemma-6"}
+
+
+#: (claim method, reading) where a proof under the stated model covers the reading, and why.
+CARRIED_OVER = {
+    # Four distinct points: no robot shares the observer's point.
+    ("smt:lemma-4/scalene", "own-point"): "with four distinct points no robot stands on the observer's point, so "
+    "the views are those of the stated model",
+    # A statement about the destinations computed in one round: how far moves go does not enter.
+    ("smt:lemma-4/scalene", "rigid"): "the statement is about computed destinations, not moves",
+    # Every distance-based view is a legal (4,2) view, so a proof over all (4,2) views covers
+    # this reading. (An enumeration at generic positions alone would not: which positions are
+    # nearest depends on the distances, not only on the order type.)
+    ("smt:lemma-4/scalene", "distance"): "distance-based views are (4,2) views, so this covers them",
+    ("exhaustive:collinear", "distance"): "distance-based views are (4,2) views, so this covers them",
+}
+
+
+def readings(claim: Claim) -> list[str]:
+    """The model readings a claim is checked under ("stated" first)."""
+    if claim.algorithm == "*":
+        return ["stated"]
+    names = list(MODEL_VARIANTS[claim.algorithm or "gather42"])
+    if claim.algorithm == "gather42" and claim.id in ROUND_CLAIMS:
+        names = [n for n in names if MODEL_VARIANTS["gather42"][n][0] != "async"]
+    if claim.method == "simulation":
+        # one experiment, run as the paper describes it (docs/simulation.md)
+        names = ["stated"]
+    return names
+
+
+def _derived(claim: Claim, variant: str | None, reading: str, folder: Path) -> CheckResult | None:
+    """A counterexample of another reading that is also legal under this one."""
+    target = MODEL_VARIANTS[claim.algorithm or ""][reading]
+    scheduler, rule, _ = target
+    # files of the paper's own model first, and among them those made for this claim
+    ordered = sorted(replayed_counterexamples(str(folder)), key=lambda f: (f[5] != "stated", f[4] != claim.id))
+    for path, result, trace_variant, alg, _, mv in ordered:
+        if alg != claim.algorithm or mv == reading or (trace_variant or "pseudocode") != (variant or "pseudocode"):
+            continue
+        if not any(v.claim == claim.id for v in result.violations):
+            continue
+        trace = read_trace(path)
+        if scheduler == "async" and trace.events is None:
+            moved = rounds_as_events(trace, rule)
+        else:
+            if trace.events is not None and scheduler != "async":
+                continue  # an ASYNC execution is not a round-based one
+            moved = dataclasses.replace(trace, model=reading_model(trace.model, target), states=None)
+        replayed = replay_trace(moved)
+        if replayed.valid and any(v.claim == claim.id for v in replayed.violations):
+            meta = dict(trace.meta)
+            meta["derived_from"] = Path(path).name
+            meta["note"] = f"the same execution, legal under the {reading!r} reading of the model"
+            out = confirm(
+                claim,
+                variant,
+                dataclasses.replace(moved, meta=meta),
+                folder,
+                True,
+                f"counterexample of the {mv} model, also legal here, replayed",
+                {},
+                "",
+            )
+            return dataclasses.replace(out, model=reading)
+    return None
+
+
+def check_under(
+    claim: Claim,
+    variant: str | None,
+    reading: str,
+    budget: float = DEFAULT_BUDGET,
+    seed: int = 0,
+    folder: Path | None = None,
+) -> CheckResult:
+    """The verdict on ``claim`` (under algorithm variant ``variant``) for one reading."""
+    folder = folder if folder is not None else counterexamples_dir()
+    if reading == "stated":
+        [r] = [x for x in check_claim(claim, budget, seed, folder) if x.variant == variant]
+        return r
+    cmd = f"verify check {claim.id} --model {reading}"
+    if claim.method == "smt:lemma-2" or claim.method == "simulation":
+        r = [x for x in check_claim(claim, budget, seed, folder) if x.variant == variant][0]
+        note = " (a statement about point sets: the same under every reading)" if claim.id == "lemma-2" else ""
+        return dataclasses.replace(r, evidence=r.evidence + note, model=reading)
+    why = CARRIED_OVER.get((claim.method, reading))
+    if why is not None:
+        [r] = check_claim(claim, budget, seed, folder)
+        if r.verdict is Verdict.PROVED:
+            return dataclasses.replace(r, model=reading, evidence=r.evidence + "; " + why)
+    target = MODEL_VARIANTS[claim.algorithm or ""][reading]
+    scheduler, rule, _ = target
+    if claim.id in CONVEXITY_PROOFS:
+        model = reading_model(Model(scheduler, 4, (2, 2), False, exact(1) / 10, "none", rule), target)
+        proof = convexity_proof(claim, variant, model, cmd)
+        if proof is not None:
+            return dataclasses.replace(proof, model=reading)
+    found = committed(claim, variant, folder, reading) or _derived(claim, variant, reading, folder)
+    if found is not None:
+        replayed_counterexamples.cache_clear()
+        return dataclasses.replace(found, model=reading)
+    if claim.method == "exhaustive:collinear":
+        model = reading_model(Model(scheduler, 4, (2, 2), False, exact(1) / 10, "none", rule), target)
+        return dataclasses.replace(collinear_check(claim, variant, model, folder, True, cmd), model=reading)
+    if claim.id in EVENTUAL:
+        out = explore_both(claim, variant, budget, seed, folder, True, cmd, target)
+        return dataclasses.replace(out, model=reading)
+    if claim.id in PROPERTIES:
+        out = random_verdict(claim, claim.algorithm or "", variant, budget, seed, folder, True, None, cmd, target)
+        return dataclasses.replace(out, model=reading)
+    return CheckResult(
+        claim.id, variant, Verdict.UNKNOWN, "none", "no checker for this reading yet", cmd, model=reading
+    )

@@ -1,0 +1,173 @@
+"""Verdicts from the bounded exhaustive search of round-based executions (verify/search/explore.py)."""
+
+from __future__ import annotations
+
+import dataclasses
+import random
+import time
+from fractions import Fraction
+from pathlib import Path
+
+from algorithms.field import QSqrt3, exact, format_number
+from verify.claims.breaks import EVENTUAL, RELATIVE_TO_START, lasso_breaks, step_breaks
+from verify.claims.registry import Claim
+from verify.claims.replay import replay_trace
+from verify.claims.verdict import CheckResult, Verdict, combined
+from verify.model.generators import SHAPES, configuration
+from verify.model.model import Model
+from verify.model.trace import rounds_as_events
+from verify.search.explore import explore
+from verify.search.random_search import shapes_for
+from verify.verdicts.bounded import GUARD
+from verify.verdicts.evidence import confirm
+
+#: Exhaustive exploration: initial configurations per claim, and the depth bound.
+EXPLORE_STARTS = 40
+
+
+EXPLORE_DEPTH = 4
+
+
+EXPLORE_ROUNDS = 8000  # rounds applied at most per claim (the time budget is only a guard)
+
+
+#: Where a non-rigid move may stop short of its destination, besides reaching it.
+EXPLORE_STOPS: tuple[QSqrt3, ...] = (exact(Fraction(1, 2)),)
+
+
+EXPLORE_STOPS_DEPTH = 2  # the stops multiply the choices of a round: a shallower search
+
+
+def explore_both(
+    claim: Claim,
+    variant: str | None,
+    budget: float,
+    seed: int,
+    folder: Path,
+    save: bool,
+    cmd: str,
+    reading: tuple[str, str, bool] = ("fsync", "others", False),
+) -> CheckResult:
+    """The exhaustive search of ``verify check``: rigid moves to EXPLORE_DEPTH rounds, then
+    moves that may also stop at EXPLORE_STOPS to EXPLORE_STOPS_DEPTH rounds."""
+    guard = max(budget, GUARD)  # the rounds bound, not the clock, ends these searches
+    rigid = explore_verdict(claim, variant, guard, seed, folder, save, cmd, EXPLORE_DEPTH, reading, ())
+    if rigid.verdict is not Verdict.NOT_REFUTED or reading[2]:  # a rigid reading has no stops
+        return rigid
+    stops = explore_verdict(claim, variant, guard, seed, folder, save, cmd, EXPLORE_STOPS_DEPTH, reading, EXPLORE_STOPS)
+    if stops.verdict is not Verdict.NOT_REFUTED:
+        return stops
+    fractions = ", ".join(map(format_number, EXPLORE_STOPS))
+    return combined(
+        [
+            dataclasses.replace(rigid, method="exhaustive search, rigid moves (bounded)"),
+            dataclasses.replace(stops, method=f"exhaustive search, stops at {fractions} (bounded)"),
+        ]
+    )
+
+
+def explore_model(algorithm: str, reading: tuple[str, str, bool], stops: tuple[QSqrt3, ...]) -> Model:
+    """The model the exhaustive search plays: the algorithm's own (4 robots), with rigid
+    moves when no stop fractions are given; under ASYNC, SSYNC rounds (each is an ASYNC
+    execution), rewritten as events when a finding is saved."""
+    scheduler = "ssync" if reading[0] == "async" else reading[0]
+    rigid = not stops or reading[2]
+    delta = exact(Fraction(1, 10))  # rigid moves do not need it; claims speak of it (Lemma 6)
+    if algorithm == "golines":
+        return Model(scheduler, 4, (1, 2), rigid, delta, "y-axis", reading[1])
+    return Model(scheduler, 4, (2, 2), rigid, delta, "none", reading[1])
+
+
+def explore_verdict(
+    claim: Claim,
+    variant: str | None,
+    budget: float,
+    seed: int,
+    folder: Path,
+    save: bool,
+    cmd: str,
+    depth: int = EXPLORE_DEPTH,
+    reading: tuple[str, str, bool] = ("fsync", "others", False),
+    stops: tuple[QSqrt3, ...] = EXPLORE_STOPS,
+) -> CheckResult:
+    """Every legal adversary choice of each round (views, destinations, stops at the given
+    fractions, global axes), depth first up to ``depth`` rounds from EXPLORE_STARTS
+    generated configurations: for an eventual claim a lasso that never gathers, for any
+    other claim a round that breaks it. ``reading``: the (scheduler, view rule) played."""
+    rng = random.Random(f"{claim.id}/{seed}")
+    algorithm = claim.algorithm or ""
+    as_events = reading[0] == "async"
+    model = explore_model(algorithm, reading, stops)
+    shapes = shapes_for(claim.id) or SHAPES
+    t_end = time.monotonic() + budget
+    states = distinct = starts = 0
+    complete = True
+    for _ in range(EXPLORE_STARTS):
+        if time.monotonic() > t_end or states >= EXPLORE_ROUNDS:
+            complete = False
+            break
+        start = configuration(rng, 4, shapes)
+        out = explore(
+            algorithm,
+            variant,
+            model,
+            start,
+            depth,
+            t_end,
+            claim.id,
+            step_breaks(claim.id),
+            max_states=EXPLORE_ROUNDS - states,
+            stops=stops,
+            accept=lasso_breaks(claim.id),
+            prune=claim.id not in RELATIVE_TO_START,
+        )
+        starts += 1
+        states += out.states
+        distinct += out.distinct
+        complete = complete and out.complete
+        if out.found is not None:
+            found_trace = rounds_as_events(out.found, reading[1]) if as_events else out.found
+            if found_trace.loop is not None:
+                expect: dict[str, bool] = {"never_gathers": True}
+            else:
+                expect = {"gathered": replay_trace(found_trace).gathered_at is not None}
+            trace = dataclasses.replace(
+                found_trace,
+                expect=expect,
+                meta={
+                    "title": f"exhaustive search found an execution that breaks {claim.id}",
+                    "found_by": f"verify.search.explore, seed {seed}, depth {depth}",
+                },
+            )
+            return confirm(
+                claim,
+                variant,
+                trace,
+                folder,
+                save,
+                "exhaustive search, counterexample replayed",
+                {"starts": starts, "rounds_applied": states},
+                cmd,
+            )
+    stats = {"starts": starts, "rounds_applied": states, "canonical_states": distinct, "depth": depth}
+    moves = "rigid moves" if model.rigid else "moves that reach their destination or stop at " + ", ".join(
+        format_number(f) for f in stops
+    ) + " of the way (when that travels at least delta = 1/10)"
+    return CheckResult(
+        claim.id,
+        variant,
+        Verdict.NOT_REFUTED,
+        "exhaustive search (bounded)",
+        ("no explored round breaks the claim " if claim.id not in EVENTUAL else "no lasso that breaks the claim ")
+        + f"within {depth} rounds of {starts} generated configurations: "
+        f"every view assignment and destination, {moves}, global axes; configurations identified modulo "
+        f"{'y-preserving similarities' if model.agreement == 'y-axis' else 'similarity'} and relabelling "
+        f"({states} rounds applied, {distinct} distinct configurations"
+        + ("" if complete else "; cut short by the bound on rounds or time")
+        + ")"
+        + (" (SSYNC rounds, which are ASYNC executions)" if as_events else ""),
+        cmd,
+        None,
+        stats,
+    )
+

@@ -1,0 +1,118 @@
+"""Verdicts from the decision procedures: z3 case splits, exhaustive enumeration, symbolic execution."""
+
+from __future__ import annotations
+
+import dataclasses
+from pathlib import Path
+
+from algorithms.field import exact
+from algorithms.registry import get_algorithm
+from verify.claims.registry import Claim
+from verify.claims.verdict import CheckResult, Verdict
+from verify.model.model import Model
+from verify.proofs.enumeration import collinear_same_destination
+from verify.proofs.smt import lemma2, lemma4_scalene
+from verify.proofs.symbolic import NotSymbolic, convex_certificate
+from verify.verdicts.evidence import confirm
+
+
+def default_model() -> Model:
+    return Model("fsync", 4, (2, 2), False, exact(1) / 10)
+
+
+def collinear_check(claim: Claim, variant: str | None, model: Model, folder: Path, save: bool, cmd: str) -> CheckResult:
+    """Lemma 1's one-round statement by exhaustive enumeration under ``model``."""
+    ex = collinear_same_destination(model, variant)
+    stats = {"cases": ex.cases}
+    if ex.holds:
+        return CheckResult(
+            claim.id,
+            variant,
+            Verdict.PROVED,
+            "exhaustive enumeration",
+            ex.detail + " (the collinear branch depends only on the order of the points)",
+            cmd,
+            None,
+            stats,
+        )
+    assert ex.counterexample is not None
+    trace = dataclasses.replace(ex.counterexample, claim=claim.id, expect={"gathered": False})
+    return confirm(claim, variant, trace, folder, save, "exhaustive enumeration, replayed", stats, cmd)
+
+
+#: Claims that follow from "every destination is a convex combination of what the robot
+#: sees", with the schedulers under which the consequence holds.
+CONVEXITY_PROOFS = {
+    "hull": ("fsync", "ssync", "async"),
+    "generic/hull": ("fsync", "ssync", "async"),
+    # A round's new positions lie in the hull of the positions it started from, so no
+    # distance between them exceeds the old span. Under ASYNC a robot may act on a stale
+    # snapshot, whose hull is not the current one: not covered.
+    "lemma-5/non-increasing": ("fsync", "ssync"),
+    "generic/span": ("fsync", "ssync"),
+}
+
+
+def convexity_proof(
+    claim: Claim, variant: str | None, model: Model, cmd: str, algorithm: str | None = None
+) -> CheckResult | None:
+    """A proof by symbolic execution of the robogram (verify/symbolic.py), or None when
+    it does not apply (the scheduler, or a robogram the executor cannot follow)."""
+    if model.scheduler not in CONVEXITY_PROOFS[claim.id]:
+        return None
+    spec = get_algorithm(algorithm or claim.algorithm or "")
+    try:
+        holds, _, paths = convex_certificate(spec, variant, model.n - 1)
+    except NotSymbolic:
+        return None
+    if not holds:
+        return None  # the search finds and replays a concrete violation
+    evidence = (
+        f"symbolic execution of the robogram over polynomial coordinates, every branch outcome taken "
+        f"(infeasible paths included): on each of its {paths} paths, for 0 to {model.n - 1} "
+        "observed points, every destination is a fixed convex combination of the robot's own and observed "
+        "positions (each path cross-checked against the robogram run on exact inputs); similarities are "
+        "affine, so the same holds in global coordinates"
+    )
+    if claim.id in ("lemma-5/non-increasing", "generic/span"):
+        evidence += (
+            "; a stop lies on the segment to the destination, so every robot that moves stays in the hull of "
+            f"the round's starting positions ({model.scheduler.upper()} rounds: views show current positions), "
+            "and no two points of a convex hull are farther apart than the span"
+        )
+    return CheckResult(
+        claim.id, variant, Verdict.PROVED, "symbolic execution, convexity", evidence, cmd, None, {"paths": paths}
+    )
+
+
+def smt_check(claim: Claim, variant: str | None, budget: float, cmd: str) -> CheckResult:
+    """Lemma 2 or Lemma 4 (scalene) by z3 on a complete case split (verify/proofs/smt.py)."""
+    prover = lemma2 if claim.method == "smt:lemma-2" else lemma4_scalene
+    out = prover(max(budget, 60.0))
+    stats = {"queries": out.queries}
+    if out.status == "proved":
+        split = "choice of the longest side of each of the 4 triangles"
+        if claim.method != "smt:lemma-2":
+            split += " and of the triangle each robot is shown"
+        return CheckResult(
+            claim.id,
+            variant,
+            Verdict.PROVED,
+            "z3, complete case split",
+            f"every {split} that would break the claim is unsat over the six squared distances taken as "
+            f"free positive reals (a relaxation of every configuration of 4 points with no two equal sides "
+            f"in a triangle, degenerate triangles included): {out.queries} queries, each unsat",
+            cmd,
+            None,
+            stats,
+        )
+    return CheckResult(
+        claim.id,
+        variant,
+        Verdict.UNKNOWN,
+        "z3, complete case split",
+        f"z3: {out.detail}",
+        cmd,
+        None,
+        stats,
+    )
