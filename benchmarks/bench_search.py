@@ -16,9 +16,9 @@ sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
 from verify.model.generators import configuration  # noqa: E402
 from verify.model.model import Model  # noqa: E402
-from verify.search.explore import explore  # noqa: E402
-from verify.search.hypothesis_search import hypothesis_search  # noqa: E402
-from verify.search.random_search import random_search  # noqa: E402
+from verify.searches.explore import explore  # noqa: E402
+from verify.searches.hypothesis_search import hypothesis_search  # noqa: E402
+from verify.searches.random_search import random_search  # noqa: E402
 
 
 def main() -> None:

@@ -211,7 +211,7 @@ def test_ssync_loop_must_be_fair():
 
 def test_findings_are_never_written_unreadable(tmp_path):
     from verify.errors import TraceFormatError
-    from verify.search.findings import save_finding
+    from verify.searches.findings import save_finding
 
     # a stop fraction of 1/3^9000 is exact but longer than a trace file may hold
     model = Model("fsync", 2, (1, 1), True, None)

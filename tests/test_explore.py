@@ -17,7 +17,7 @@ from verify.claims.replay import replay_trace
 from verify.cli.main import main
 from verify.model.model import Model
 from verify.model.semantics import Step, apply_step
-from verify.search.explore import canonical_key, explore
+from verify.searches.explore import canonical_key, explore
 
 RIGID = Model("fsync", 4, (2, 2), True, None)
 FIG10 = (point(2, 0), Point(exact(-1), SQRT3), Point(exact(-1), -SQRT3), point(0, 0))
@@ -120,7 +120,7 @@ def test_stop_fractions_are_offered_only_where_they_travel_at_least_delta():
     from fractions import Fraction
 
     from algorithms.registry import get_algorithm
-    from verify.search.explore import _move_options
+    from verify.searches.explore import _move_options
 
     model = Model("fsync", 4, (2, 2), False, exact(Fraction(1, 10)))
     half = exact(Fraction(1, 2))

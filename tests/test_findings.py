@@ -11,7 +11,7 @@ from algorithms.field import QSqrt3, exact
 from algorithms.geometry import Point
 from verify.claims.replay import replay_trace
 from verify.model.trace_reader import read_trace
-from verify.search.findings import finding_name, save_finding
+from verify.searches.findings import finding_name, save_finding
 
 ROOT = Path(__file__).resolve().parent.parent
 FILES = sorted((ROOT / "counterexamples").glob("*.json"))

@@ -12,7 +12,7 @@ ROOT = Path(__file__).resolve().parent.parent
 FORBIDDEN_IN_ALGORITHMS = {"verify", "hypothesis", "z3", "sympy", "numpy", "random", "tests"}
 
 #: The wings of verify/, lowest first: a module may import its own wing and those before it.
-WINGS = ("model", "claims", "search", "proofs", "pictures", "experiments", "verdicts", "scale", "cli")
+WINGS = ("model", "claims", "searches", "proofs", "pictures", "experiments", "verdicts", "scale", "cli")
 #: Modules at the top of verify/ that every wing may use; they import no wing.
 SHARED = {"errors", "files", "project"}
 #: The public façade, which re-exports from the wings.
@@ -150,14 +150,14 @@ def test_a_planted_upward_import_is_found(tmp_path):
             "__init__.py": "",
             "errors.py": "",
             "model/__init__.py": "",
-            "model/semantics.py": "def f():\n    from verify.search.explore import explore\n",
-            "search/__init__.py": "",
-            "search/explore.py": "from verify.model.semantics import f\nexplore = f\n",
+            "model/semantics.py": "def f():\n    from verify.searches.explore import explore\n",
+            "searches/__init__.py": "",
+            "searches/explore.py": "from verify.model.semantics import f\nexplore = f\n",
         },
     )
     problems = layer_problems(package)
-    assert "verify.model.semantics (model) imports verify.search.explore (search), which is not below it" in problems
-    assert "import circle: verify.model.semantics -> verify.search.explore" in problems
+    assert "verify.model.semantics (model) imports verify.searches.explore (searches), which is not below it" in problems
+    assert "import circle: verify.model.semantics -> verify.searches.explore" in problems
 
 
 def test_a_shared_module_that_imports_a_wing_is_found(tmp_path):

@@ -97,7 +97,7 @@ def test_a_view_rule_off_by_one_is_caught_by_the_independent_check(monkeypatch, 
 
     # the adversary's enumeration is wrong; the model's own check of every view is not
     monkeypatch.setattr(
-        "verify.search.explore.legal_views", lambda config, i, model: _wrong_views(config, i, model, one_more)
+        "verify.searches.explore.legal_views", lambda config, i, model: _wrong_views(config, i, model, one_more)
     )
     [target] = resolve("theorem-1")
     with pytest.raises(IllegalChoice, match="must be shown"):

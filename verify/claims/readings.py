@@ -8,6 +8,8 @@ import dataclasses
 from fractions import Fraction
 
 from algorithms.field import exact
+from verify.claims.registry import Claim
+from verify.errors import UsageError
 from verify.model.model import Model
 
 
@@ -75,3 +77,32 @@ def reading_model(model: Model, reading: tuple[str, str, bool]) -> Model:
 
 APPLIES = {"gather42": paper_model_alg1, "golines": paper_model_alg2}
 
+
+#: Claims about one round (or a number of rounds): they have no meaning under ASYNC,
+#: where robots do not act in rounds.
+ROUND_CLAIMS = {"lemma-1/same-midpoint", "lemma-3", "lemma-4/as-stated", "lemma-4/scalene", "lemma-5/strict", "lemma-6"}
+
+
+def readings(claim: Claim) -> list[str]:
+    """The readings of the model a claim is checked under, the paper's own ("stated") first.
+
+    >>> from verify.claims.registry import claims_named
+    >>> [lemma3] = claims_named("lemma-3")
+    >>> readings(lemma3)
+    ['stated', 'own-point', 'at-most', 'distance', 'ssync', 'rigid']
+    """
+    if claim.algorithm == "*":
+        return ["stated"]
+    names = list(MODEL_VARIANTS[claim.algorithm or "gather42"])
+    if claim.algorithm == "gather42" and claim.id in ROUND_CLAIMS:
+        names = [n for n in names if MODEL_VARIANTS["gather42"][n][0] != "async"]
+    if claim.method == "simulation":
+        # one experiment, run as the paper describes it (docs/simulation.md)
+        names = ["stated"]
+    return names
+
+
+def require_reading(claim: Claim, reading: str) -> None:
+    """UsageError unless ``claim`` is checked under ``reading``."""
+    if reading not in readings(claim):
+        raise UsageError(f"{claim.id}: no reading {reading!r}; readings: {', '.join(readings(claim))}")

@@ -10,6 +10,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from verify.errors import UsageError
+
 __all__ = ["ALIASES", "CLAIMS", "GENERIC_CLAIMS", "Claim", "resolve"]
 
 ALG1_MODEL = "FSYNC, N = 4, adversarial (4,2) view, non-rigid (delta > 0), no agreement"
@@ -330,3 +332,16 @@ def resolve(name: str) -> list[Claim]:
     if not found:
         raise KeyError(name)
     return found
+
+
+def claims_named(name: str | Claim) -> list[Claim]:
+    """The claims a name stands for: an id (``lemma-5/strict``), a lemma with several readings
+    (``lemma-5``) or an alias (``lemma-2.1``); UsageError for an unknown name."""
+    if isinstance(name, Claim):
+        return [name]
+    try:
+        return resolve(name)
+    except KeyError:
+        raise UsageError(
+            f"unknown claim {name!r}; `verify list` shows the claims (ids, or e.g. lemma-5, lemma-2.1)"
+        ) from None

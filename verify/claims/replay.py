@@ -3,8 +3,8 @@
 from __future__ import annotations
 
 import os
-from collections.abc import Mapping
-from dataclasses import dataclass
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field
 from typing import Any
 
 from algorithms.field import format_number
@@ -15,8 +15,9 @@ from verify.model.loops import LoopCheck
 from verify.model.semantics import Configuration, is_gathered
 from verify.model.trace import Trace, encode_config
 from verify.model.trace_reader import read_trace
+from verify.model.user_robograms import register_robogram
 
-__all__ = ["ReplayResult", "Run", "replay_file", "replay_trace", "run_steps"]
+__all__ = ["ReplayResult", "Run", "replay", "replay_file", "replay_trace", "run_steps"]
 
 
 @dataclass(frozen=True, slots=True)
@@ -35,6 +36,8 @@ class ReplayResult:
     unit: str = "step"
     #: Claims of the paper this execution breaks (those whose model admits it).
     violations: tuple[Violation, ...] = ()
+    #: The trace replayed (None when the file could not be read as one).
+    trace: Trace | None = field(default=None, compare=False, repr=False)
 
     def to_json(self) -> dict[str, Any]:
         loop: dict[str, Any] | None = None
@@ -90,14 +93,14 @@ def replay_trace(trace: Trace, file: str = "<trace>") -> ReplayResult:
     try:
         run = run_steps(trace)
     except ToolkitError as e:
-        return ReplayResult(file, False, str(e))
+        return ReplayResult(file, False, str(e), trace=trace)
     computed = run.positions
     after = computed[1:]
     count = len(after)
     if trace.states is not None:
         bad = _first_mismatch(trace.states, after)
         if bad is not None:
-            return ReplayResult(file, False, bad, count)
+            return ReplayResult(file, False, bad, count, trace=trace)
     gathered_at = next((k for k, c in enumerate(computed) if is_gathered(c)), None)
     loop = loop_check(trace, run) if trace.loop is not None else None
     # A loop is itself a claim of the file: an invalid one is an unmet expectation.
@@ -107,7 +110,7 @@ def replay_trace(trace: Trace, file: str = "<trace>") -> ReplayResult:
     met = _expectations(expect, gathered_at, loop) if expect else None
     unit = "event" if trace.events is not None else "step"
     found = tuple(violations(trace, run, loop))
-    return ReplayResult(file, True, None, count, after, gathered_at, loop, met, unit, found)
+    return ReplayResult(file, True, None, count, after, gathered_at, loop, met, unit, found, trace)
 
 
 def replay_file(path: str | os.PathLike[str]) -> ReplayResult:
@@ -118,3 +121,30 @@ def replay_file(path: str | os.PathLike[str]) -> ReplayResult:
     except ToolkitError as e:
         return ReplayResult(name, False, str(e))
     return replay_trace(trace, name)
+
+
+def replay(
+    source: Trace | str | os.PathLike[str], algorithm: Callable[..., object] | str | None = None
+) -> ReplayResult:
+    """Replay a trace (a :class:`~verify.model.trace.Trace` or a file) exactly.
+
+    Every view, stop and frame is checked against the model, every state recomputed and
+    compared with the recorded ones, a loop validated up to similarity, and every claim
+    whose model admits the execution checked on it. A bad file gives an invalid result
+    (``valid`` false, ``error`` says why), never an exception. ``algorithm``: your
+    robogram (a function or ``"module:function"``), for traces that name it.
+
+    >>> result = replay("counterexamples/theorem-1-8e985c382cef.json")
+    >>> result.valid, result.gathered_at, result.loop.never_gathers
+    (True, None, True)
+    >>> [v.claim for v in result.violations]
+    ['theorem-1']
+    >>> bad = replay("no-such-file.json")
+    >>> bad.valid, bad.error
+    (False, 'cannot read file: No such file or directory')
+    """
+    if algorithm is not None:
+        register_robogram(algorithm)
+    if isinstance(source, Trace):
+        return replay_trace(source)
+    return replay_file(source)

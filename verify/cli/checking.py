@@ -8,29 +8,26 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import TextIO
 
-from algorithms.field import exact
-from verify.claims.registry import CLAIMS, GENERIC_CLAIMS, Claim, resolve
+from verify.claims.readings import readings, require_reading
+from verify.claims.registry import CLAIMS, Claim
+from verify.claims.registry import claims_named as claims_for
 from verify.claims.verdict import CheckResult, Verdict
 from verify.cli.exit_codes import EXIT_ERROR, EXIT_FOUND, EXIT_OK
 from verify.cli.replay import replay_summary
-from verify.errors import ModelError, UsageError
+from verify.errors import UsageError
 from verify.model.model import Model
 from verify.model.user_robograms import load_user_algorithm
 from verify.project import counterexamples_dir, project_root
 from verify.verdicts.check import check_claim
-from verify.verdicts.every_reading import check_under, readings
+from verify.verdicts.every_reading import check_under, only_generic, user_model
 from verify.verdicts.report import load_results, write_report
 
 
 def claims_named(names: Sequence[str]) -> list[Claim]:
+    """The claims named on the command line, each once, in order."""
     out: list[Claim] = []
     for name in names:
-        try:
-            out.extend(c for c in resolve(name) if c not in out)
-        except KeyError:
-            raise UsageError(
-                f"unknown claim {name!r}; `verify list` shows the claims (ids, or e.g. lemma-5, lemma-2.1)"
-            ) from None
+        out.extend(c for c in claims_for(name) if c not in out)
     return out
 
 
@@ -40,22 +37,13 @@ def result_line(r: CheckResult) -> str:
     return f"{r.claim:<24} {variant:<11} {r.verdict.value:<12} {model}{r.method}: {r.evidence}"
 
 
-def _user_model(args: argparse.Namespace) -> Model:
-    try:
-        return Model(args.scheduler, args.n, tuple(args.k), False, exact(1) / 10, args.agreement)
-    except ModelError as e:
-        raise UsageError(str(e)) from None
-
-
 def run_checks(claims: Sequence[Claim], args: argparse.Namespace, stdout: TextIO) -> list[CheckResult]:
     results: list[CheckResult] = []
     algorithm = getattr(args, "algorithm", None)
     if algorithm:
-        if any(c.algorithm != "*" for c in claims):
-            names = ", ".join(c.id for c in GENERIC_CLAIMS)
-            raise UsageError(f"with --algorithm only the generic claims apply: {names}")
+        only_generic(claims, "with --algorithm")
         load_user_algorithm(algorithm)
-        model: Model | None = _user_model(args)
+        model: Model | None = user_model(args.scheduler, args.n, tuple(args.k), args.agreement)
         folder = Path(args.dir) if args.dir else Path("findings")
     else:
         model = None
@@ -66,8 +54,8 @@ def run_checks(claims: Sequence[Claim], args: argparse.Namespace, stdout: TextIO
         found = check_claim(c, args.budget, args.seed, folder, algorithm=algorithm, model=model)
         if wanted or every_reading:
             chosen = [n for n in readings(c) if n != "stated"] if every_reading else [str(wanted)]
-            if wanted and wanted not in readings(c):
-                raise UsageError(f"{c.id}: no reading {wanted!r}; readings: {', '.join(readings(c))}")
+            if wanted:
+                require_reading(c, str(wanted))
             extra = [check_under(c, r.variant, n, args.budget, args.seed, folder) for r in found for n in chosen]
             found = (found if every_reading else []) + extra
         for r in found:

@@ -7,6 +7,7 @@ from typing import Any
 
 from verify.cli.checking import cmd_all, cmd_check, cmd_list, cmd_report
 from verify.cli.exit_codes import EXIT_CODES
+from verify.cli.export import cmd_export
 from verify.cli.replay import cmd_replay
 from verify.cli.search import cmd_search
 from verify.cli.show import cmd_show
@@ -163,6 +164,20 @@ def build_parser() -> argparse.ArgumentParser:
         "--algorithm", metavar="MODULE:FUNCTION", help="load this robogram of yours, for traces that name it"
     )
     p.set_defaults(func=cmd_show)
+    p = command(
+        "export",
+        help="write the trajectories of a trace as CSV (exact and float coordinates)",
+        description="Validate and re-execute trace files exactly, then write one row per robot per "
+        "state (0 = initial, then one per round, or per event of an ASYNC trace): the file, step, robot, the "
+        "exact x and y in the trace format's number syntax, and their float values, for plotting elsewhere.",
+    )
+    p.add_argument("files", nargs="+", metavar="FILE")
+    p.add_argument("--csv", required=True, metavar="OUT", help="the CSV file to write")
+    p.add_argument("--force", action="store_true", help="replace OUT if it exists")
+    p.add_argument(
+        "--algorithm", metavar="MODULE:FUNCTION", help="load this robogram of yours, for traces that name it"
+    )
+    p.set_defaults(func=cmd_export)
     p = command(
         "report",
         help="rewrite paper_checks.md from the stored results (paper_checks.json), without checking",

@@ -7,27 +7,12 @@ import json
 from pathlib import Path
 from typing import Any, TextIO
 
-from algorithms.field import exact, parse_number
+from verify.claims.readings import require_reading
 from verify.claims.verdict import CheckResult, Verdict
 from verify.cli.checking import claims_named, result_line, verdict_code
 from verify.cli.split_options import split_results
-from verify.errors import UsageError
 from verify.project import counterexamples_dir
-from verify.verdicts.check import METHODS, applicable, search_claim
-from verify.verdicts.every_reading import readings
-
-
-def _stops(text: str | None) -> tuple[Any, ...]:
-    if not text:
-        return ()
-    out = []
-    for part in text.split(","):
-        f = parse_number(part.strip())
-        if not exact(0) < f < exact(1):  # type: ignore[operator]
-            raise UsageError(f"--stops takes fractions strictly between 0 and 1, got {part.strip()!r}")
-        out.append(f)
-    return tuple(sorted(set(out), reverse=True))
-
+from verify.verdicts.check import METHODS, applicable, search_claim, stop_fractions
 
 #: Work counters of the search methods, summed in ``verify search``'s statistics line.
 WORK = {
@@ -53,10 +38,10 @@ def cmd_search(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
     claims = claims_named(args.claims)
     methods = METHODS if args.method == "all" else (args.method,)
     folder = Path(args.dir) if args.dir else counterexamples_dir()
-    args.stops_parsed = stops = _stops(args.stops)
+    args.stops_parsed = stops = stop_fractions(args.stops.split(",")) if args.stops else ()
     for c in claims:
-        if any(applicable(c, m) for m in methods) and args.model not in readings(c):
-            raise UsageError(f"{c.id}: no reading {args.model!r}; readings: {', '.join(readings(c))}")
+        if any(applicable(c, m) for m in methods):
+            require_reading(c, args.model)
     plan = [(c, m) for c in claims for m in methods if applicable(c, m)]
     results: list[CheckResult] = []
     # Random and exhaustive searches split into tasks, run on local workers or a Dask cluster.

@@ -9,6 +9,7 @@ rejects everything else.
 from __future__ import annotations
 
 import dataclasses
+import os
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
@@ -17,6 +18,7 @@ from algorithms.field import MAX_NUMBER_CHARS, QSqrt3, format_number
 from algorithms.geometry.point import Point
 from algorithms.geometry.similarity import Similarity
 from verify.errors import TraceFormatError
+from verify.files import write_json_atomic
 from verify.model.asynchrony import End, Event, Look, MoveTo
 from verify.model.model import Model
 from verify.model.semantics import Configuration, Move, Step
@@ -161,3 +163,17 @@ def encode_trace(t: Trace) -> dict[str, Any]:
         out["meta"] = dict(t.meta)
     return out
 
+
+def save_trace(trace: Trace, path: str | os.PathLike[str], overwrite: bool = False) -> None:
+    """Write ``trace`` to ``path`` as a trace file, atomically; an existing file is kept
+    (FileExistsError) unless ``overwrite``.
+
+    >>> import tempfile, pathlib
+    >>> from verify.model.trace_reader import load_trace
+    >>> trace = load_trace("counterexamples/theorem-1-8e985c382cef.json")
+    >>> with tempfile.TemporaryDirectory() as folder:
+    ...     save_trace(trace, pathlib.Path(folder) / "copy.json")
+    ...     load_trace(pathlib.Path(folder) / "copy.json") == trace
+    True
+    """
+    write_json_atomic(path, encode_trace(trace), overwrite)

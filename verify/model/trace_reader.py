@@ -372,3 +372,18 @@ def read_trace(path: str | os.PathLike[str]) -> Trace:
     """Load and decode a trace file."""
     return decode_trace(load_json(path))
 
+
+def load_trace(path: str | os.PathLike[str]) -> Trace:
+    """Read a trace file: the execution as values, every number exact.
+
+    A file that is not a valid trace raises :class:`~verify.errors.TraceFormatError`,
+    naming the offending field; nothing in the file is evaluated.
+
+    >>> trace = load_trace("counterexamples/theorem-1-8e985c382cef.json")
+    >>> trace.algorithm, trace.model.scheduler, trace.model.n, trace.loop.to
+    ('gather42', 'fsync', 4, 0)
+    >>> trace.initial[1]
+    Point(x=QSqrt3('-1'), y=QSqrt3('sqrt(3)'))
+    """
+    return read_trace(path)
+

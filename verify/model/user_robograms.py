@@ -1,4 +1,4 @@
-"""A user's own robogram, loaded only when asked for on the command line.
+"""A user's own robogram, loaded only when asked for: on the command line, or from Python.
 
 ``--algorithm module:function`` imports ``module`` (from the current folder or the
 installed packages) and takes ``function``, which has the built-ins' signature:
@@ -13,7 +13,7 @@ from __future__ import annotations
 import importlib
 import re
 import sys
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
 
 from algorithms.field import QSqrt3
@@ -21,7 +21,7 @@ from algorithms.geometry.point import Point
 from algorithms.registry import AlgorithmSpec, register_user_algorithm
 from verify.errors import UsageError
 
-__all__ = ["load_user_algorithm"]
+__all__ = ["load_user_algorithm", "register_robogram"]
 
 _SPEC = re.compile(r"[A-Za-z_][A-Za-z0-9_]*(\.[A-Za-z_][A-Za-z0-9_]*)*:[A-Za-z_][A-Za-z0-9_]*")
 
@@ -72,3 +72,49 @@ def load_user_algorithm(spec: str) -> AlgorithmSpec:
     )
     register_user_algorithm(algorithm)
     return algorithm
+
+
+_NAME = re.compile(r"[A-Za-z_][A-Za-z0-9_.]*(:[A-Za-z_][A-Za-z0-9_.]*)?")
+
+
+def register_robogram(robogram: Callable[..., object] | str, name: str | None = None) -> str:
+    """Make a robogram of yours known to every check, search, replay and picture; returns its id.
+
+    ``robogram`` is a function ``(own, others, variant=None) -> tuple[Point, ...]`` (the
+    observation in the robot's frame, the allowed destinations in the same frame), or a
+    ``"module:function"`` string as ``--algorithm`` takes. A function is known as ``name``,
+    by default ``module:function``; registering the same id again replaces it (a notebook
+    cell run twice). Traces name the id, so a trace of your robogram replays once it is
+    registered again.
+
+    >>> from algorithms.geometry import centroid
+    >>> def to_centroid(own, others, variant=None):
+    ...     return (centroid(own, *others),)
+    >>> register_robogram(to_centroid, "mine:to_centroid")
+    'mine:to_centroid'
+    """
+    if isinstance(robogram, str):
+        if name is not None:
+            raise UsageError("a module:function robogram is known by that name; leave out name")
+        return load_user_algorithm(robogram).id
+    if not callable(robogram):
+        raise UsageError(f"a robogram is a function or a 'module:function' string, got {type(robogram).__name__}")
+    if name is None:
+        module = getattr(robogram, "__module__", None) or ""
+        name = f"{module}:{getattr(robogram, '__name__', '')}"
+    if not _NAME.fullmatch(name):
+        raise UsageError(f"a robogram's name is a dotted name or module:function, got {name!r}; pass name=")
+    algorithm = AlgorithmSpec(
+        id=name,
+        title=f"user robogram {name}",
+        where=getattr(robogram, "__module__", None) or name,
+        variants={"default": "the function as given"},
+        default_variant="default",
+        robogram=_checked(name, robogram),
+        assumes={},
+    )
+    try:
+        register_user_algorithm(algorithm)
+    except KeyError as e:
+        raise UsageError(str(e.args[0])) from None
+    return name

@@ -11,9 +11,11 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import BinaryIO
 
+from verify.claims.replay import ReplayResult
 from verify.errors import UsageError
 from verify.files import write_atomic as trace_write_atomic
-from verify.pictures.scene import MAX_FRAMES, Execution
+from verify.model.trace import Trace
+from verify.pictures.scene import MAX_FRAMES, Execution, build_execution, load_execution
 
 #: Output formats, chosen by the suffix of the output path.
 FORMATS = ("png", "svg", "gif", "html")
@@ -69,3 +71,31 @@ def write_picture(execution: Execution, path: str | os.PathLike[str], step: int 
             write_atomic(path, lambda fh: drawing.write_still(execution, step or 0, fh, fmt))
     return fmt
 
+
+def show(
+    source: Trace | ReplayResult | str | os.PathLike[str],
+    out: str | os.PathLike[str] | None = None,
+    step: int | None = None,
+) -> Execution:
+    """An execution ready to draw; written to ``out`` (``.png``, ``.svg``, ``.gif`` or
+    ``.html``) when given, as ``verify show`` writes it.
+
+    ``source``: a trace, a replay result or a trace file. The trace is validated and
+    re-executed exactly first. In Jupyter the returned execution displays itself as the
+    HTML viewer (a step slider, exact coordinates on hover).
+
+    >>> execution = show("counterexamples/theorem-1-8e985c382cef.json")
+    >>> len(execution.frames), execution.unit, execution.loop.never_gathers
+    (2, 'step', True)
+    """
+    if isinstance(source, ReplayResult):
+        if source.trace is None or not source.valid:
+            raise UsageError(f"{source.file}: not a valid trace: {source.error}")
+        execution = build_execution(source.trace, source.file)
+    elif isinstance(source, Trace):
+        execution = build_execution(source)
+    else:
+        execution = load_execution(source)
+    if out is not None:
+        write_picture(execution, out, step)
+    return execution

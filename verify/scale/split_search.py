@@ -28,7 +28,7 @@ from verify.model.trace_reader import decode_trace
 from verify.scale.checkpoint import checkpoint_path, read_checkpoint, validate_result, write_checkpoint
 from verify.scale.parallel import Executor
 from verify.scale.tasks import Budget, Group, Task, TaskResult, search_tasks
-from verify.search.findings import save_finding
+from verify.searches.findings import save_finding
 from verify.verdicts.evidence import confirm
 
 __all__ = ["Interrupted", "SearchRun", "split_search"]

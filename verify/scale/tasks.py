@@ -28,8 +28,8 @@ from verify.claims.registry import Claim
 from verify.claims.replay import replay_trace
 from verify.model.generators import SHAPES, configuration
 from verify.model.trace import encode_config, encode_trace, rounds_as_events
-from verify.search.explore import explore
-from verify.search.random_search import random_search, shapes_for
+from verify.searches.explore import explore
+from verify.searches.random_search import random_search, shapes_for
 from verify.verdicts.exhaustive import explore_model
 
 __all__ = [

@@ -12,8 +12,8 @@ from verify.claims.replay import replay_trace
 from verify.claims.verdict import CheckResult, Verdict
 from verify.model.model import Model
 from verify.proofs.synthesis import SYNTHESIZERS, synthesize
-from verify.search.hypothesis_search import hypothesis_model, hypothesis_search
-from verify.search.random_search import random_search
+from verify.searches.hypothesis_search import hypothesis_model, hypothesis_search
+from verify.searches.random_search import random_search
 from verify.verdicts.evidence import confirm
 from verify.verdicts.proved import default_model
 
@@ -93,7 +93,7 @@ def hypothesis_verdict(
             claim=claim.id,
             meta={
                 "title": f"Hypothesis found (and shrank) an execution that breaks {claim.id}",
-                "found_by": f"verify.search.hypothesis_search, seed {seed}",
+                "found_by": f"verify.searches.hypothesis_search, seed {seed}",
             },
         )
         ever = replay_trace(trace).gathered_at is not None

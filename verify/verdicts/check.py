@@ -8,13 +8,16 @@ by one method (``verify search``).
 from __future__ import annotations
 
 import dataclasses
+from collections.abc import Sequence
+from fractions import Fraction
 from pathlib import Path
 
-from algorithms.field import QSqrt3, format_number
+from algorithms.errors import NumberFormatError
+from algorithms.field import QSqrt3, exact, format_number, parse_number
 from verify.claims.breaks import EVENTUAL
 from verify.claims.properties import PROPERTIES
-from verify.claims.readings import MODEL_VARIANTS
-from verify.claims.registry import Claim
+from verify.claims.readings import MODEL_VARIANTS, require_reading
+from verify.claims.registry import Claim, claims_named
 from verify.claims.verdict import CheckResult, Verdict, combined
 from verify.errors import UsageError
 from verify.model.model import Model
@@ -165,3 +168,52 @@ def search_claim(
         out.append(dataclasses.replace(r, model=reading))
     return out
 
+
+def search(
+    claim: str | Claim,
+    method: str = "random",
+    budget: float = 10.0,
+    seed: int = 0,
+    reading: str = "stated",
+    max_depth: int = EXPLORE_DEPTH,
+    stops: Sequence[str | int | Fraction | QSqrt3] = (),
+    folder: Path | None = None,
+    save: bool = True,
+) -> list[CheckResult]:
+    """A fresh search for executions that break a claim, as ``verify search`` runs it.
+
+    ``method``: ``random``, ``hypothesis``, ``exhaustive`` (every adversary choice of each
+    round, modulo similarity, to ``max_depth`` rounds; with ``stops``, fractions such as
+    ``"1/2"`` where a non-rigid move may also stop) or ``smt``. Committed findings are not consulted; a
+    finding is replayed exactly, then saved under ``folder`` (default: the project's
+    ``counterexamples/``) unless ``save`` is false. ``budget``: seconds at most.
+
+    >>> [r] = search("lemma-3", method="exhaustive", max_depth=1, save=False)
+    >>> r.verdict.value, r.method
+    ('refuted', 'exhaustive search, counterexample replayed')
+    """
+    if method not in METHODS:
+        raise UsageError(f"unknown method {method!r}; methods: {', '.join(METHODS)}")
+    fractions = stop_fractions(stops)
+    out = []
+    for c in claims_named(claim):
+        require_reading(c, reading)
+        if not applicable(c, method):
+            raise UsageError(f"no {method} search applies to {c.id} ({c.method})")
+        out.extend(search_claim(c, method, budget, seed, folder, max_depth, save, reading, fractions))
+    return out
+
+
+def stop_fractions(stops: Sequence[str | int | Fraction | QSqrt3]) -> tuple[QSqrt3, ...]:
+    """Stop fractions strictly between 0 and 1, each once, largest first (numbers as text are
+    parsed by the strict grammar of trace files)."""
+    out = set()
+    for s in stops:
+        try:
+            f = parse_number(s.strip()) if isinstance(s, str) else exact(s)
+        except (NumberFormatError, TypeError) as e:
+            raise UsageError(f"a stop fraction is a number such as 1/2, got {s!r} ({e})") from None
+        if not exact(0) < f < exact(1):
+            raise UsageError(f"stop fractions lie strictly between 0 and 1, got {s!r}")
+        out.add(f)
+    return tuple(sorted(out, reverse=True))

@@ -9,18 +9,21 @@ searched again under this reading. Statements about point sets do not depend on 
 from __future__ import annotations
 
 import dataclasses
+from collections.abc import Callable, Sequence
 from pathlib import Path
 
 from algorithms.field import exact
 from verify.claims.breaks import EVENTUAL
 from verify.claims.properties import PROPERTIES
-from verify.claims.readings import MODEL_VARIANTS, reading_model
-from verify.claims.registry import Claim
+from verify.claims.readings import MODEL_VARIANTS, reading_model, require_reading
+from verify.claims.registry import GENERIC_CLAIMS, Claim, claims_named
 from verify.claims.replay import replay_trace
 from verify.claims.verdict import CheckResult, Verdict
+from verify.errors import ModelError, UsageError
 from verify.model.model import Model
 from verify.model.trace import rounds_as_events
 from verify.model.trace_reader import read_trace
+from verify.model.user_robograms import register_robogram
 from verify.project import counterexamples_dir
 from verify.verdicts.bounded import DEFAULT_BUDGET, random_verdict
 from verify.verdicts.check import check_claim
@@ -28,12 +31,7 @@ from verify.verdicts.evidence import committed, confirm, replayed_counterexample
 from verify.verdicts.exhaustive import explore_both
 from verify.verdicts.proved import CONVEXITY_PROOFS, collinear_check, convexity_proof
 
-__all__ = ["check_under", "readings"]
-
-
-#: Claims about one round (or a number of rounds): they have no meaning under ASYNC,
-#: where robots do not act in rounds.
-ROUND_CLAIMS = {"lemma-1/same-midpoint", "lemma-3", "lemma-4/as-stated", "lemma-4/scalene", "lemma-5/strict", "lemma-6"}
+__all__ = ["check", "check_under"]
 
 
 #: (claim method, reading) where a proof under the stated model covers the reading, and why.
@@ -49,19 +47,6 @@ CARRIED_OVER = {
     ("smt:lemma-4/scalene", "distance"): "distance-based views are (4,2) views, so this covers them",
     ("exhaustive:collinear", "distance"): "distance-based views are (4,2) views, so this covers them",
 }
-
-
-def readings(claim: Claim) -> list[str]:
-    """The model readings a claim is checked under ("stated" first)."""
-    if claim.algorithm == "*":
-        return ["stated"]
-    names = list(MODEL_VARIANTS[claim.algorithm or "gather42"])
-    if claim.algorithm == "gather42" and claim.id in ROUND_CLAIMS:
-        names = [n for n in names if MODEL_VARIANTS["gather42"][n][0] != "async"]
-    if claim.method == "simulation":
-        # one experiment, run as the paper describes it (docs/simulation.md)
-        names = ["stated"]
-    return names
 
 
 def _derived(claim: Claim, variant: str | None, reading: str, folder: Path) -> CheckResult | None:
@@ -147,3 +132,61 @@ def check_under(
     return CheckResult(
         claim.id, variant, Verdict.UNKNOWN, "none", "no checker for this reading yet", cmd, model=reading
     )
+
+
+def only_generic(claims: Sequence[Claim], context: str) -> None:
+    """UsageError unless every claim is a generic one (the claims a user's robogram is checked against)."""
+    if any(c.algorithm != "*" for c in claims):
+        names = ", ".join(c.id for c in GENERIC_CLAIMS)
+        raise UsageError(f"{context} only the generic claims apply: {names}")
+
+
+def user_model(scheduler: str = "fsync", n: int = 4, k: tuple[int, int] = (2, 2), agreement: str = "none") -> Model:
+    """The model a user's robogram is checked under: non-rigid moves with delta = 1/10."""
+    try:
+        return Model(scheduler, n, k, False, exact(1) / 10, agreement)
+    except ModelError as e:
+        raise UsageError(str(e)) from None
+
+
+def check(
+    claim: str | Claim,
+    reading: str = "stated",
+    budget: float = DEFAULT_BUDGET,
+    seed: int = 0,
+    folder: Path | None = None,
+    algorithm: Callable[..., object] | str | None = None,
+    model: Model | None = None,
+) -> list[CheckResult]:
+    """The verdict on a claim, as ``verify check`` gives it: one result per variant of its
+    algorithm (and per claim, for a name that stands for several).
+
+    Committed findings under ``folder`` (default: the project's ``counterexamples/``) are
+    replayed first; then the claim's proof or bounded searches run, and a new finding is
+    replayed, saved there and cited. ``reading``: a reading of the model other than the
+    paper's (``readings(claim)`` lists them; docs/model.md). ``algorithm`` and ``model``:
+    your robogram and its model, for the generic claims (``generic/gathers``,
+    ``generic/span``, ``generic/hull``); their findings go to ``findings/`` unless ``folder``.
+
+    >>> [r] = check("lemma-2")
+    >>> r.verdict, r.method
+    (<Verdict.PROVED: 'proved'>, 'z3, complete case split')
+    >>> [r] = check("lemma-3")
+    >>> r.verdict.value, r.command
+    ('refuted', 'verify replay counterexamples/lemma-3-19f39a5f1000.json')
+    """
+    targets = claims_named(claim)
+    if algorithm is not None:
+        algorithm_id = register_robogram(algorithm)
+        only_generic(targets, "for a robogram of yours")
+        chosen = model or user_model()
+        where = folder if folder is not None else Path("findings")
+        return [r for c in targets for r in check_claim(c, budget, seed, where, algorithm=algorithm_id, model=chosen)]
+    out = []
+    for c in targets:
+        require_reading(c, reading)
+        if reading == "stated":
+            out.extend(check_claim(c, budget, seed, folder))
+        else:
+            out.extend(check_under(c, v, reading, budget, seed, folder) for v in (c.variants or (None,)))
+    return out

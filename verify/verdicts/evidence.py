@@ -12,7 +12,7 @@ from verify.claims.replay import ReplayResult, replay_file, replay_trace
 from verify.claims.verdict import CheckResult, Verdict
 from verify.model.trace import Trace
 from verify.project import relative
-from verify.search.findings import save_finding
+from verify.searches.findings import save_finding
 
 #: A committed finding, replayed: (path, result, variant, algorithm, claim, model reading).
 Replayed = tuple[str, ReplayResult, str | None, str, str | None, str | None]

@@ -1,4 +1,4 @@
-"""Verdicts from the bounded exhaustive search of round-based executions (verify/search/explore.py)."""
+"""Verdicts from the bounded exhaustive search of round-based executions (verify/searches/explore.py)."""
 
 from __future__ import annotations
 
@@ -16,8 +16,8 @@ from verify.claims.verdict import CheckResult, Verdict, combined
 from verify.model.generators import SHAPES, configuration
 from verify.model.model import Model
 from verify.model.trace import rounds_as_events
-from verify.search.explore import explore
-from verify.search.random_search import shapes_for
+from verify.searches.explore import explore
+from verify.searches.random_search import shapes_for
 from verify.verdicts.bounded import GUARD
 from verify.verdicts.evidence import confirm
 
@@ -136,7 +136,7 @@ def explore_verdict(
                 expect=expect,
                 meta={
                     "title": f"exhaustive search found an execution that breaks {claim.id}",
-                    "found_by": f"verify.search.explore, seed {seed}, depth {depth}",
+                    "found_by": f"verify.searches.explore, seed {seed}, depth {depth}",
                 },
             )
             return confirm(

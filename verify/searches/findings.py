@@ -15,7 +15,7 @@ from verify.errors import TraceFormatError
 from verify.files import write_json_atomic
 from verify.model.semantics import Configuration
 from verify.model.trace import Trace, encode_trace
-from verify.search.explore import canonical_key
+from verify.searches.explore import canonical_key
 
 __all__ = ["canonical_form", "finding_name", "save_finding"]
 

@@ -133,7 +133,7 @@ def random_search(
                 expect={"gathered": ever},
                 meta={
                     "title": f"random search found a violation of {claim}",
-                    "found_by": f"verify.search.random_search, seed {seed}, run {runs}",
+                    "found_by": f"verify.searches.random_search, seed {seed}, run {runs}",
                 },
             )
             return SearchOutcome(found, {"runs": runs})

@@ -4,12 +4,20 @@
 robots' worth of rounds or events, smaller indices, simpler coordinates) before it is
 returned; the result is then replayed exactly like any other finding. The example
 database is off: committed counterexample files are the record.
+
+The same search does the same work everywhere: a fixed number of examples from a seeded
+generator, no deadline, and none of the constants Hypothesis would otherwise collect from
+the source of every local module loaded (which would make what it generates depend on what
+else is imported and on how the toolkit is installed).
 """
 
 from __future__ import annotations
 
+import importlib
 import random
 import time
+from collections.abc import Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from fractions import Fraction
 
@@ -21,7 +29,7 @@ from verify.claims.properties import violations
 from verify.model.execution import run_steps
 from verify.model.model import Model
 from verify.model.trace import Trace
-from verify.search.strategies import async_executions, configurations, executions
+from verify.searches.strategies import async_executions, configurations, executions
 
 __all__ = ["HypothesisOutcome", "hypothesis_model", "hypothesis_search"]
 
@@ -32,6 +40,28 @@ DELTA = exact(Fraction(1, 10))
 class HypothesisOutcome:
     found: Trace | None
     stats: dict[str, object] = field(default_factory=dict)
+
+
+@contextmanager
+def _without_local_constants() -> Iterator[None]:
+    """Switch off Hypothesis's constants taken from loaded local modules (6.13x and later:
+    ``providers._get_local_constants``), and its cache of them, for one search."""
+    providers = importlib.import_module("hypothesis.internal.conjecture.providers")
+    original = getattr(providers, "_get_local_constants", None)
+    cache = getattr(providers, "CONSTANTS_CACHE", None)
+    if original is None or not hasattr(providers, "Constants"):
+        yield  # an older Hypothesis: it collects none
+        return
+    empty = providers.Constants()
+    setattr(providers, "_get_local_constants", lambda: empty)  # noqa: B010 (a private hook)
+    if cache is not None:
+        cache.cache.clear()
+    try:
+        yield
+    finally:
+        setattr(providers, "_get_local_constants", original)  # noqa: B010
+        if cache is not None:
+            cache.cache.clear()
 
 
 def hypothesis_model(algorithm: str, n: int = 4) -> Model:
@@ -85,7 +115,8 @@ def hypothesis_search(
     )
     t0 = time.perf_counter()
     try:
-        found = find(strategy, breaks, settings=config, random=random.Random(seed))
+        with _without_local_constants():
+            found = find(strategy, breaks, settings=config, random=random.Random(seed))
     except (NoSuchExample, Unsatisfiable):
         found = None
     stats: dict[str, object] = {
