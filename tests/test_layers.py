@@ -156,7 +156,8 @@ def test_a_planted_upward_import_is_found(tmp_path):
         },
     )
     problems = layer_problems(package)
-    assert "verify.model.semantics (model) imports verify.searches.explore (searches), which is not below it" in problems
+    upward = "verify.model.semantics (model) imports verify.searches.explore (searches), which is not below it"
+    assert upward in problems
     assert "import circle: verify.model.semantics -> verify.searches.explore" in problems
 
 
