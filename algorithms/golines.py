@@ -18,7 +18,7 @@ Geometry used throughout, for a robot at (x0, y0) whose topmost observed line is
 Variants (see ``docs/algorithm2.md`` for the text behind each):
 
 - ``pseudocode`` (default): the pseudocode of Algorithm 2, branch order and contents;
-- ``prose``: the Case B(2.1) and B(2.2.a/b/c) descriptions of Section 5.
+- ``prose``: the Case B(2.1) and B(2.2.a/b/c) descriptions of Section 6.2.
 
 >>> from algorithms.geometry import point
 >>> destinations(point(0, 0), (point(0, 3),))       # straight up the vertical axis
@@ -37,7 +37,7 @@ __all__ = ["VARIANTS", "destinations", "float_destinations"]
 
 VARIANTS: dict[str, str] = {
     "pseudocode": "Algorithm 2's pseudocode: branch order and contents as printed",
-    "prose": "Section 5's case descriptions B(2.1) and B(2.2.a)-(c)",
+    "prose": "Section 6.2's case descriptions B(2.1) and B(2.2.a)-(c)",
 }
 
 

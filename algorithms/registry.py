@@ -66,7 +66,7 @@ ALGORITHMS: Mapping[str, AlgorithmSpec] = {
     "golines": AlgorithmSpec(
         id="golines",
         title="Algorithm 2, Go-Lines: N robots, ASYNC, (N,K) defected view, y-axis agreement",
-        where="Section 5 and Algorithm 2",
+        where="Section 6 and Algorithm 2",
         variants=golines.VARIANTS,
         default_variant="pseudocode",
         robogram=golines.destinations,

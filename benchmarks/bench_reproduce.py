@@ -1,4 +1,4 @@
-"""Wall time of `verify reproduce` (the paper's Section 6) against its 10-minute target.
+"""Wall time of `verify reproduce` (the paper's Section 7) against its 10-minute target.
 
 Runs :func:`verify.experiments.sweep.results` with the full configuration (two worker processes
 for the float sweep) and prints the time of each part and the ratio to the target.

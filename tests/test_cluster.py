@@ -95,7 +95,7 @@ def _verify(*args: str) -> subprocess.CompletedProcess:
 def test_a_dask_cluster_finds_what_local_workers_find(cluster, tmp_path):
     local, remote = tmp_path / "local", tmp_path / "dask"
     a = _verify(*SEARCH, "--dir", str(local), "--workers", "1", "--method", "exhaustive")
-    b = _verify(*SEARCH, "--dir", str(remote), "--scheduler", cluster, "--method", "exhaustive")
+    b = _verify(*SEARCH, "--dir", str(remote), "--cluster", cluster, "--method", "exhaustive")
     assert a.returncode == 0, a.stderr
     assert b.returncode == 0, b.stderr
     assert "2 worker(s)" in b.stderr
@@ -107,7 +107,7 @@ def test_a_dask_cluster_finds_what_local_workers_find(cluster, tmp_path):
 def test_a_dask_search_of_random_runs(cluster, tmp_path):
     local, remote = tmp_path / "local", tmp_path / "dask"
     a = _verify(*SEARCH, "--dir", str(local), "--workers", "2", "--method", "random")
-    b = _verify(*SEARCH, "--dir", str(remote), "--scheduler", cluster, "--method", "random")
+    b = _verify(*SEARCH, "--dir", str(remote), "--cluster", cluster, "--method", "random")
     assert a.returncode == b.returncode == 0, a.stderr + b.stderr
     assert a.stdout.replace(str(local), "DIR") == b.stdout.replace(str(remote), "DIR")
 
@@ -124,7 +124,7 @@ def test_sigint_and_resume_on_the_cluster(cluster, tmp_path):
     search = [*SEARCH, "--method", "exhaustive", "--starts", "40", "--max-depth", "5"]
     a = _verify(*search, "--dir", str(local), "--workers", "2")
     p = subprocess.Popen(
-        [sys.executable, "-m", "verify", *search, "--dir", str(remote), "--scheduler", cluster],
+        [sys.executable, "-m", "verify", *search, "--dir", str(remote), "--cluster", cluster],
         cwd=ROOT,
         stdout=subprocess.PIPE,
         stderr=subprocess.PIPE,
@@ -136,7 +136,7 @@ def test_sigint_and_resume_on_the_cluster(cluster, tmp_path):
     p.send_signal(signal.SIGINT)
     _, err = p.communicate(timeout=30)
     assert p.returncode == 130 and "interrupted by SIGINT" in err, err
-    b = _verify(*search, "--dir", str(remote), "--scheduler", cluster, "--resume")
+    b = _verify(*search, "--dir", str(remote), "--cluster", cluster, "--resume")
     assert b.returncode == 0, b.stderr
     assert b.stdout.replace(str(remote), "DIR") == a.stdout.replace(str(local), "DIR")
     assert sorted(x.name for x in remote.glob("*.json")) == sorted(x.name for x in local.glob("*.json"))
@@ -153,7 +153,7 @@ def test_a_dask_worker_killed_mid_search_loses_no_finding(cluster, tmp_path):
     with distributed.Client(cluster, timeout=30) as client:
         pids = sorted(client.run(os.getpid).values())
         p = subprocess.Popen(
-            [sys.executable, "-m", "verify", *search, "--dir", str(remote), "--scheduler", cluster],
+            [sys.executable, "-m", "verify", *search, "--dir", str(remote), "--cluster", cluster],
             cwd=ROOT,
             stdout=subprocess.PIPE,
             stderr=subprocess.PIPE,

@@ -77,7 +77,7 @@ def test_exhaustive_search_reports_what_it_explored():
 def test_search_command(tmp_path):
     out, err = io.StringIO(), io.StringIO()
     code = main(
-        ["search", "lemma-3", "--method", "exhaustive", "--time-budget", "5", "--dir", str(tmp_path), "--json"],
+        ["search", "lemma-3", "--method", "exhaustive", "--budget", "5", "--dir", str(tmp_path), "--json"],
         out,
         err,
     )
@@ -99,7 +99,7 @@ def test_search_under_another_reading_of_the_model(tmp_path):
             "at-most",
             "--method",
             "exhaustive",
-            "--time-budget",
+            "--budget",
             "10",
             "--dir",
             str(tmp_path),

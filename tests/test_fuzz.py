@@ -214,7 +214,7 @@ def test_robots_times_events_is_bounded(tmp_path):
 
 
 def test_robots_times_moves_of_rounds_is_bounded(tmp_path, monkeypatch):
-    monkeypatch.setattr("verify.model.trace_reader.MAX_WORK", 160)
+    monkeypatch.setattr("verify.model.limits.MAX_WORK", 160)
     data = copy.deepcopy(SEEDS[0])  # 4 robots, 4 moves a round
     data["steps"] = data["steps"] * 11
     code, err = _replay_text(tmp_path, json.dumps(data))
@@ -222,7 +222,7 @@ def test_robots_times_moves_of_rounds_is_bounded(tmp_path, monkeypatch):
 
 
 def test_too_many_steps(tmp_path, monkeypatch):
-    monkeypatch.setattr("verify.model.trace_reader.MAX_STEPS", 3)
+    monkeypatch.setattr("verify.model.limits.MAX_STEPS", 3)
     data = copy.deepcopy(SEEDS[0])
     data["steps"] = data["steps"] * 4
     code, err = _replay_text(tmp_path, json.dumps(data))
@@ -230,7 +230,7 @@ def test_too_many_steps(tmp_path, monkeypatch):
 
 
 def test_file_size_is_bounded(tmp_path, monkeypatch):
-    monkeypatch.setattr("verify.model.trace_reader.MAX_FILE_BYTES", 1000)
+    monkeypatch.setattr("verify.model.limits.MAX_FILE_BYTES", 1000)
     code, err = _replay_text(tmp_path, json.dumps(SEEDS[0]) + " " * 1000)
     assert code == 2 and "larger than the limit of 1000 bytes" in err
 

@@ -30,9 +30,6 @@ In Jupyter, an execution, a trace and a replay result display themselves as the
 interactive viewer of ``verify show``.
 """
 
-from importlib.metadata import PackageNotFoundError
-from importlib.metadata import version as _version
-
 from algorithms.registry import Robogram
 from verify.claims.properties import Violation
 from verify.claims.readings import readings
@@ -52,11 +49,7 @@ from verify.pictures.scene import Execution
 from verify.pictures.show import show
 from verify.verdicts.check import search
 from verify.verdicts.every_reading import check
-
-try:
-    __version__ = _version("defected-view-verify")
-except PackageNotFoundError:  # run from a checkout that is not installed
-    __version__ = "0+unknown"
+from verify.version import __version__
 
 __all__ = [
     "CLAIMS",

@@ -4,7 +4,15 @@ from __future__ import annotations
 
 from algorithms.errors import ToolkitError
 
-__all__ = ["CheckpointError", "IllegalChoice", "ModelError", "ToolkitError", "TraceFormatError", "UsageError"]
+__all__ = [
+    "CheckpointError",
+    "IllegalChoice",
+    "Interrupted",
+    "ModelError",
+    "ToolkitError",
+    "TraceFormatError",
+    "UsageError",
+]
 
 
 class TraceFormatError(ToolkitError, ValueError):
@@ -32,3 +40,7 @@ class UsageError(ToolkitError):
 
 class CheckpointError(ToolkitError, ValueError):
     """A search checkpoint file that is unreadable, malformed, or of another search."""
+
+
+class Interrupted(ToolkitError):
+    """A run stopped by SIGINT or SIGTERM; what it had finished is kept (exit code 130)."""

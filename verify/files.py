@@ -83,3 +83,8 @@ def write_json_atomic(path: str | os.PathLike[str], data: Any, overwrite: bool =
     text = (dumps(data) + "\n").encode("utf-8")
     write_atomic(path, lambda fh: fh.write(text), overwrite)
 
+
+def trace_files(folder: str | os.PathLike[str]) -> list[Path]:
+    """The trace files of a folder: its ``*.json`` files, sorted, without hidden ones (the
+    toolkit's own bookkeeping files start with a dot)."""
+    return sorted(p for p in Path(folder).glob("*.json") if not p.name.startswith("."))

@@ -10,7 +10,15 @@ from __future__ import annotations
 
 from pathlib import Path
 
-__all__ = ["counterexamples_dir", "project_root", "relative", "reproduction_dir"]
+__all__ = [
+    "bundled",
+    "counterexamples_dir",
+    "findings_to_read",
+    "project_root",
+    "relative",
+    "reproduction_dir",
+    "seed_counterexamples",
+]
 
 #: A folder holding one of these is a project folder.
 MARKERS = ("paper_checks.json", "counterexamples")
@@ -31,8 +39,38 @@ def counterexamples_dir() -> Path:
 
 
 def reproduction_dir() -> Path:
-    """Where ``verify reproduce`` keeps the paper's Section 6 reproduced."""
+    """Where ``verify reproduce`` keeps the paper's Section 7 reproduced."""
     return project_root() / "reproduction"
+
+
+def bundled(name: str) -> Path | None:
+    """What comes with an installed toolkit (``verify/bundled/NAME``: the committed findings,
+    the paper's reproduced sweep), or None when there is no such copy (a checkout)."""
+    path = Path(__file__).parent / "bundled" / name
+    return path if path.exists() else None
+
+
+def findings_to_read(folder: Path) -> Path:
+    """Where to read committed findings for ``folder``: the folder itself, or, while the
+    project's own ``counterexamples/`` does not exist yet, the findings that come with the
+    toolkit (new findings are still saved in ``folder``)."""
+    if not folder.exists() and folder.resolve() == counterexamples_dir().resolve():
+        return bundled("counterexamples") or folder
+    return folder
+
+
+def seed_counterexamples() -> int:
+    """Start the project's ``counterexamples/`` from the findings that come with the toolkit,
+    when it has none; returns the number of files copied (0 when there was nothing to do)."""
+    target = counterexamples_dir()
+    source = bundled("counterexamples")
+    if target.exists() or source is None:
+        return 0
+    target.mkdir()
+    files = sorted(p for p in source.glob("*.json") if not p.name.startswith("."))
+    for f in files:
+        (target / f.name).write_bytes(f.read_bytes())
+    return len(files)
 
 
 def relative(path: str | Path) -> str:

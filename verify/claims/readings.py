@@ -5,6 +5,7 @@ algorithm's claims speak of.
 from __future__ import annotations
 
 import dataclasses
+import difflib
 from fractions import Fraction
 
 from algorithms.field import exact
@@ -104,5 +105,8 @@ def readings(claim: Claim) -> list[str]:
 
 def require_reading(claim: Claim, reading: str) -> None:
     """UsageError unless ``claim`` is checked under ``reading``."""
-    if reading not in readings(claim):
-        raise UsageError(f"{claim.id}: no reading {reading!r}; readings: {', '.join(readings(claim))}")
+    names = readings(claim)
+    if reading not in names:
+        near = difflib.get_close_matches(reading.lower(), names, n=1, cutoff=0.6)
+        hint = f"; did you mean {near[0]!r}?" if near else ""
+        raise UsageError(f"{claim.id}: no reading {reading!r}{hint} (readings: {', '.join(names)})")

@@ -8,6 +8,7 @@ checked under, the model, and the method.
 
 from __future__ import annotations
 
+import difflib
 from dataclasses import dataclass
 
 from verify.errors import UsageError
@@ -162,7 +163,7 @@ CLAIMS: tuple[Claim, ...] = (
     ),
     Claim(
         "lemma-7/progress",
-        "Section 5.3, Lemma 7 (2.1)",
+        "Section 6.3, Lemma 7 (2.1)",
         "Go-Lines ensures the guaranteed vertical progress of active robots along the upward direction",
         "every completed cycle of a robot that saw a position above its own line raises it (y strictly grows)",
         "golines",
@@ -172,7 +173,7 @@ CLAIMS: tuple[Claim, ...] = (
     ),
     Claim(
         "lemma-7/bounded",
-        "Section 5.3, Lemma 7 (2.1)",
+        "Section 6.3, Lemma 7 (2.1)",
         "it moves at least delta along the 60 degree line, so in each move y-coordinate of r_i's location "
         "increases by at least delta*sqrt(3)/2 units",
         "every completed cycle of a robot that saw a position above its own line raises it by at least "
@@ -185,7 +186,7 @@ CLAIMS: tuple[Claim, ...] = (
     ),
     Claim(
         "lemma-7/go-lines",
-        "Section 5.3, proof of Lemma 7 (2.1)",
+        "Section 6.3, proof of Lemma 7 (2.1)",
         "Every active robot located below L1() always moves either along its vertical axis or along the "
         "computed Go-Lines.",
         "every completed cycle of a robot that saw a position above its own line moves it vertically up or "
@@ -197,7 +198,7 @@ CLAIMS: tuple[Claim, ...] = (
     ),
     Claim(
         "lemma-8",
-        "Section 5.3, Lemma 8 (2.2)",
+        "Section 6.3, Lemma 8 (2.2)",
         "Horizontal width HW() of robot positions decreases monotonically, HW(t+1) <= HW(t).",
         "the horizontal width (max x - min x) never increases, after any event",
         "golines",
@@ -207,7 +208,7 @@ CLAIMS: tuple[Claim, ...] = (
     ),
     Claim(
         "lemma-9",
-        "Section 5.3, Lemma 9 (2.3)",
+        "Section 6.3, Lemma 9 (2.3)",
         "If the distance between extremal points on L1(t0) is d, then all the robots definitely gather at the "
         "intersection T of both extremal lines, located at Y_new = Y_max(0) + sqrt(3)/2 d.",
         "every fair execution gathers, and at T, the meeting point of the initial extremal lines",
@@ -218,7 +219,7 @@ CLAIMS: tuple[Claim, ...] = (
     ),
     Claim(
         "no-cross-T",
-        "Section 5.3, proofs of Lemmas 8 and 9",
+        "Section 6.3, proofs of Lemmas 8 and 9",
         "The Algorithm is designed in such a way that non-extremal robots never move outside the extremal line. "
         "... The Algorithm guarantees that no robot moves across T.",
         "every robot stays in the closed region below both extremal lines of the initial configuration",
@@ -229,7 +230,7 @@ CLAIMS: tuple[Claim, ...] = (
     ),
     Claim(
         "theorem-2",
-        "Section 5.3, Theorem 2",
+        "Section 6.3, Theorem 2",
         "In the adversarial (N, K) defected view model (N >= 3), Algorithm 2 solves gathering for asynchronous "
         "robots without multiplicity detection, provided they have agreement on the vertical axis.",
         "every fair execution gathers in finite time (refuted by a valid lasso that never gathers)",
@@ -240,7 +241,7 @@ CLAIMS: tuple[Claim, ...] = (
     ),
     Claim(
         "sim-42-collinear",
-        "Section 6.1",
+        "Section 7.1",
         "The horizontal span decreases monotonically and almost linearly across synchronous rounds",
         "on the paper's random (4,2) collinear runs, the horizontal span decreases every round, about linearly",
         "gather42",
@@ -250,7 +251,7 @@ CLAIMS: tuple[Claim, ...] = (
     ),
     Claim(
         "sim-42-area",
-        "Section 6.1",
+        "Section 7.1",
         "The area of the convex hull decreases monotonically across synchronous rounds",
         "on the paper's random (4,2) non-collinear runs, the hull area decreases every round",
         "gather42",
@@ -260,7 +261,7 @@ CLAIMS: tuple[Claim, ...] = (
     ),
     Claim(
         "sim-nk-horizontal",
-        "Section 6.2",
+        "Section 7.2",
         "Horizontal convergence remains tightly bounded (approximately 500-650 steps) and exhibits only mild "
         "growth with increasing N.",
         "average steps until the horizontal width is below 0.1, N = 5, 7, ..., 49, 5 seeds: between about 500 "
@@ -272,7 +273,7 @@ CLAIMS: tuple[Claim, ...] = (
     ),
     Claim(
         "sim-nk-vertical",
-        "Section 6.2",
+        "Section 7.2",
         "Vertical convergence shows a more pronounced dependence on swarm size, reaching several thousand steps "
         "for larger values of N.",
         "average steps until the vertical span is below 0.1, 17 seeds: several thousand for large N",
@@ -319,7 +320,7 @@ GENERIC_CLAIMS: tuple[Claim, ...] = (
     ),
 )
 
-#: The paper numbers the lemmas of Section 5 both 7-9 and 2.1-2.3.
+#: The paper numbers the lemmas of Section 6.3 both 7-9 and 2.1-2.3.
 ALIASES = {"lemma-2.1": "lemma-7", "lemma-2.2": "lemma-8", "lemma-2.3": "lemma-9"}
 
 
@@ -335,13 +336,19 @@ def resolve(name: str) -> list[Claim]:
 
 
 def claims_named(name: str | Claim) -> list[Claim]:
-    """The claims a name stands for: an id (``lemma-5/strict``), a lemma with several readings
-    (``lemma-5``) or an alias (``lemma-2.1``); UsageError for an unknown name."""
+    """The claims a name stands for, in any case: an id (``lemma-5/strict``), a lemma with
+    several readings (``lemma-5``) or an alias (``lemma-2.1``); UsageError for an unknown
+    name, with the nearest names."""
     if isinstance(name, Claim):
         return [name]
     try:
-        return resolve(name)
+        return resolve(name.lower())
     except KeyError:
-        raise UsageError(
-            f"unknown claim {name!r}; `verify list` shows the claims (ids, or e.g. lemma-5, lemma-2.1)"
-        ) from None
+        pass
+    every = CLAIMS + GENERIC_CLAIMS
+    names = sorted({c.id.lower() for c in every} | {c.id.split("/")[0].lower() for c in every} | set(ALIASES))
+    near = difflib.get_close_matches(name.lower(), names, n=3, cutoff=0.6)
+    hint = f"; did you mean {' or '.join(repr(n) for n in near)}?" if near else ""
+    raise UsageError(
+        f"unknown claim {name!r}{hint} (`verify list` shows the claims: ids, or e.g. lemma-5, lemma-2.1)"
+    )

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import sys
 from collections.abc import Sequence
 from pathlib import Path
 from typing import TextIO
@@ -13,11 +14,13 @@ from verify.claims.registry import CLAIMS, Claim
 from verify.claims.registry import claims_named as claims_for
 from verify.claims.verdict import CheckResult, Verdict
 from verify.cli.exit_codes import EXIT_ERROR, EXIT_FOUND, EXIT_OK
+from verify.cli.progress import colour_on, progress, wanted
 from verify.cli.replay import replay_summary
-from verify.errors import UsageError
+from verify.cli.resumable import Partial, Stop, locked, stoppable, writable
+from verify.errors import Interrupted, UsageError
 from verify.model.model import Model
 from verify.model.user_robograms import load_user_algorithm
-from verify.project import counterexamples_dir, project_root
+from verify.project import counterexamples_dir, project_root, seed_counterexamples
 from verify.verdicts.check import check_claim
 from verify.verdicts.every_reading import check_under, only_generic, user_model
 from verify.verdicts.report import load_results, write_report
@@ -31,13 +34,29 @@ def claims_named(names: Sequence[str]) -> list[Claim]:
     return out
 
 
-def result_line(r: CheckResult) -> str:
+#: ANSI colours of the verdicts on a terminal.
+COLOURS = {Verdict.PROVED: "32", Verdict.REFUTED: "31", Verdict.NOT_REFUTED: "33", Verdict.UNKNOWN: "35"}
+
+
+def result_line(r: CheckResult, colour: bool = False) -> str:
     variant = r.variant or "-"
     model = "" if r.model == "stated" else f"[{r.model}] "
-    return f"{r.claim:<24} {variant:<11} {r.verdict.value:<12} {model}{r.method}: {r.evidence}"
+    verdict = f"{r.verdict.value:<12}"
+    if colour:
+        verdict = f"\033[{COLOURS[r.verdict]}m{r.verdict.value}\033[0m" + " " * (12 - len(r.verdict.value))
+    return f"{r.claim:<24} {variant:<11} {verdict} {model}{r.method}: {r.evidence}"
 
 
-def run_checks(claims: Sequence[Claim], args: argparse.Namespace, stdout: TextIO) -> list[CheckResult]:
+def run_checks(
+    claims: Sequence[Claim],
+    args: argparse.Namespace,
+    stdout: TextIO,
+    stderr: TextIO | None = None,
+    partial: Partial | None = None,
+    stop: Stop | None = None,
+) -> list[CheckResult]:
+    """Check each claim (under each reading asked for), printing each result as it comes;
+    ``partial`` keeps the finished claims (and gives those of an interrupted run)."""
     results: list[CheckResult] = []
     algorithm = getattr(args, "algorithm", None)
     if algorithm:
@@ -49,21 +68,44 @@ def run_checks(claims: Sequence[Claim], args: argparse.Namespace, stdout: TextIO
         model = None
         folder = Path(args.dir) if args.dir else counterexamples_dir()
     every_reading = getattr(args, "every_reading", False)
-    wanted = getattr(args, "model", None)
-    for c in claims:
-        found = check_claim(c, args.budget, args.seed, folder, algorithm=algorithm, model=model)
-        if wanted or every_reading:
-            chosen = [n for n in readings(c) if n != "stated"] if every_reading else [str(wanted)]
-            if wanted:
-                require_reading(c, str(wanted))
-            extra = [check_under(c, r.variant, n, args.budget, args.seed, folder) for r in found for n in chosen]
-            found = (found if every_reading else []) + extra
-        for r in found:
-            results.append(r)
-            if args.json:
-                print(json.dumps(r.to_json()), file=stdout)
+    reading = getattr(args, "model", None)
+    if reading:
+        for c in claims:
+            require_reading(c, str(reading))
+    plan = [
+        (c, [n for n in readings(c) if n != "stated"] if every_reading else [str(reading)] if reading else [])
+        for c in claims
+    ]
+    units = sum(len(others) + (not reading) for _, others in plan)
+    colour = not args.json and colour_on(stdout)
+    err = stderr or sys.stderr
+    with progress(err, wanted(args, err), single=True) as report:
+        done = 0
+        for c, others in plan:
+            kept = partial.done.get(c.id) if partial is not None else None
+            if kept is not None:
+                found = kept
+                done += len(others) + (not reading)
             else:
-                print(result_line(r), file=stdout)
+                if stop is not None:
+                    stop.check()
+                report(f"checking {c.id}", done, units)
+                found = check_claim(c, args.budget, args.seed, folder, algorithm=algorithm, model=model)
+                done += not reading
+                extra = []
+                for n in others:
+                    if stop is not None:
+                        stop.check()
+                    report(f"checking {c.id} under {n}", done, units)
+                    extra += [check_under(c, r.variant, n, args.budget, args.seed, folder) for r in found]
+                    done += 1
+                found = ([] if reading else found) + extra
+                if partial is not None:
+                    partial.add(c.id, found)
+            for r in found:
+                results.append(r)
+                print(json.dumps(r.to_json()) if args.json else result_line(r, colour), file=stdout, flush=True)
+        report("checked", units, units)
     return results
 
 
@@ -97,21 +139,44 @@ def cmd_list(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
 
 
 def cmd_check(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
-    results = run_checks(claims_named(args.claims), args, stdout)
+    results = run_checks(claims_named(args.claims), args, stdout, stderr)
     return verdict_code(results, args.strict)
 
 
 def cmd_all(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
+    if not args.dir and not counterexamples_dir().exists():
+        writable(project_root())
+        seeded = seed_counterexamples()
+        if seeded:
+            print(f"Started {counterexamples_dir()} with the {seeded} findings that come with the toolkit", file=stdout)
     folder = Path(args.dir) if args.dir else counterexamples_dir()
     if not folder.is_dir():
         raise UsageError(f"no such folder: {folder}")
-    replays = replay_summary(folder, stdout)
-    print(f"Checking {len(CLAIMS)} claims (budget {args.budget:g} s per search, seed {args.seed})", file=stdout)
-    args.every_reading = True
-    results = run_checks(CLAIMS, args, stdout)
-    if not args.dir:
-        write_report(results, project_root())
-        print(f"Wrote {project_root() / 'paper_checks.md'}", file=stdout)
+    # the report goes to the project folder, or --report; with only --dir, nowhere
+    target = Path(args.report) if args.report else None if args.dir else project_root()
+    writable(folder)  # new findings are saved here
+    keep = target if target is not None else folder
+    writable(keep)
+    with locked(keep), stoppable() as stop:
+        partial = Partial(keep, {"budget": args.budget, "seed": args.seed, "dir": str(folder.resolve())})
+        if args.resume:
+            partial.load()
+        else:
+            partial.save()  # from the start, so that even a run stopped at once can be resumed
+        replays = replay_summary(folder, stdout)
+        print(f"Checking {len(CLAIMS)} claims (budget {args.budget:g} s per search, seed {args.seed})", file=stdout)
+        args.every_reading = True
+        try:
+            results = run_checks(CLAIMS, args, stdout, stderr, partial, stop)
+        except KeyboardInterrupt:
+            raise Interrupted(
+                f"interrupted: {len(partial.done)} of {len(CLAIMS)} claims finished, kept in {partial.path}; "
+                "`verify all --resume` checks the rest"
+            ) from None
+        if target is not None:
+            write_report(results, target)
+            print(f"Wrote {target / 'paper_checks.md'}", file=stdout)
+        partial.remove()
     counts = {v: sum(r.verdict is v for r in results) for v in Verdict}
     print("Verdicts: " + ", ".join(f"{v.value} {n}" for v, n in counts.items()), file=stdout)
     if any(not r.valid for r in replays):
@@ -120,11 +185,13 @@ def cmd_all(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
 
 
 def cmd_report(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
+    target = Path(args.report) if args.report else project_root()
     try:
-        results = load_results(project_root())
+        results = load_results(target)
     except (OSError, ValueError, KeyError) as e:
         raise UsageError(f"no stored results to report ({e}); run `verify all` first") from None
-    write_report(results, project_root())
-    print(f"Wrote {project_root() / 'paper_checks.md'} from {len(results)} stored results", file=stdout)
+    writable(target)
+    write_report(results, target)
+    print(f"Wrote {target / 'paper_checks.md'} from {len(results)} stored results", file=stdout)
     return EXIT_OK
 

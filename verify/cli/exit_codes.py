@@ -12,6 +12,8 @@ EXIT_ERROR = 2
 
 
 EXIT_INTERNAL = 3
+#: The reader of the output went away (a pipe closed early): 128 + SIGPIPE, as the shell reports it.
+EXIT_PIPE = 141
 
 
 EXIT_CODES = """\
@@ -22,5 +24,6 @@ exit codes:
   3  internal error of the tool (a bug; please report it)
   130  interrupted (SIGINT or SIGTERM): findings so far are saved; verify search leaves a
        checkpoint that --resume continues
+  141  the output was closed early (e.g. piped into head): the program stopped quietly
 """
 

@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 from typing import Any
 
+from verify.claims.readings import MODEL_VARIANTS
 from verify.cli.checking import cmd_all, cmd_check, cmd_list, cmd_report
 from verify.cli.exit_codes import EXIT_CODES
 from verify.cli.export import cmd_export
@@ -17,6 +18,7 @@ from verify.model.model import VIEW_RULES
 from verify.verdicts.bounded import DEFAULT_BUDGET
 from verify.verdicts.check import METHODS
 from verify.verdicts.exhaustive import EXPLORE_DEPTH
+from verify.version import __version__
 
 
 def seconds(text: str) -> float:
@@ -30,6 +32,23 @@ def seconds(text: str) -> float:
     return v
 
 
+def add_common_options(p: argparse.ArgumentParser, default: Any) -> None:
+    """-q and -v, accepted before the command and after it."""
+    p.add_argument("-q", "--quiet", action="store_true", default=default, help="no progress display on stderr")
+    p.add_argument(
+        "-v",
+        "--verbose",
+        action="store_true",
+        default=default,
+        help="progress lines on stderr even when it is not a terminal",
+    )
+
+
+def readings_help() -> str:
+    """Every reading of the model, per algorithm (docs/model.md)."""
+    return "; ".join(f"{alg}: {', '.join(names)}" for alg, names in MODEL_VARIANTS.items())
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(
         prog="verify",
@@ -38,17 +57,24 @@ def build_parser() -> argparse.ArgumentParser:
         epilog=EXIT_CODES,
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
+    parser.add_argument("--version", action="version", version=f"verify {__version__}")
+    add_common_options(parser, False)
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    subcommands: dict[str, argparse.ArgumentParser] = {}
 
     def command(name: str, **kwargs: Any) -> argparse.ArgumentParser:
-        return sub.add_parser(name, epilog=EXIT_CODES, formatter_class=argparse.RawDescriptionHelpFormatter, **kwargs)
+        kwargs.setdefault("description", kwargs.get("help", "").capitalize() + ".")
+        p = sub.add_parser(name, epilog=EXIT_CODES, formatter_class=argparse.RawDescriptionHelpFormatter, **kwargs)
+        add_common_options(p, argparse.SUPPRESS)  # also after the command, without undoing one given before
+        subcommands[name] = p
+        return p
 
     p = command(
         "replay",
         help="validate and re-execute trace files exactly",
         description="Validate each trace file and re-execute it exactly: every view, stop and "
         "frame is checked against the model, recorded states are compared, and a loop is "
-        "validated up to similarity.",
+        "validated up to similarity. A folder stands for every .json file in it (with a summary line).",
     )
     p.add_argument("files", nargs="+", metavar="FILE")
     p.add_argument("--json", action="store_true", help="one JSON object per file on stdout")
@@ -74,7 +100,7 @@ def build_parser() -> argparse.ArgumentParser:
         p.add_argument("--seed", type=int, default=0, help="seed of the random searches (default 0)")
         p.add_argument("--json", action="store_true", help="one JSON object per claim and variant")
         p.add_argument("--strict", action="store_true", help="exit 1 when a claim is refuted")
-        p.add_argument("--dir", help="folder of counterexample files (default: the repository's)")
+        p.add_argument("--dir", help="folder of counterexample files (default: counterexamples/ of the project folder)")
 
     p = command(
         "check",
@@ -87,8 +113,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument(
         "--model",
         metavar="READING",
-        help="check under this reading of the model instead of the paper's (docs/model.md): "
-        "own-point, at-most, distance, ssync (Algorithm 1); k-counts-self, at-most (Algorithm 2)",
+        help="check under this reading of the model instead of the paper's (docs/model.md): " + readings_help(),
     )
     user = p.add_argument_group(
         "your own robogram",
@@ -106,8 +131,13 @@ def build_parser() -> argparse.ArgumentParser:
     p = command(
         "all",
         help="the main job: replay the counterexamples, check every claim, write paper_checks.md",
+        description="Replay every finding in counterexamples/, check every claim of the paper under every "
+        "reading of the model, and write paper_checks.md and paper_checks.json. Each finished claim is kept "
+        "as the run goes (.verify-all.partial): after Ctrl-C or SIGTERM, --resume checks the rest.",
     )
     checking(p)
+    p.add_argument("--report", metavar="DIR", help="write paper_checks.md and .json here (default: the project folder)")
+    p.add_argument("--resume", action="store_true", help="finish an interrupted run, keeping the claims it finished")
     p.set_defaults(func=cmd_all)
     p = command(
         "search",
@@ -121,8 +151,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("claims", nargs="+", metavar="CLAIM")
     p.add_argument("--method", default="all", choices=[*METHODS, "all"])
     p.add_argument(
-        "--time-budget", type=seconds, default=60.0, metavar="S", help="seconds per claim and method (default 60)"
+        "--budget", type=seconds, default=60.0, metavar="SECONDS", help="seconds per claim and method (default 60)"
     )
+    p.add_argument("--time-budget", type=seconds, dest="budget", help=argparse.SUPPRESS)  # its former name
     p.add_argument("--seed", type=int, default=0)
     p.add_argument(
         "--max-depth",
@@ -139,12 +170,13 @@ def build_parser() -> argparse.ArgumentParser:
     )
     p.add_argument("--json", action="store_true")
     p.add_argument("--strict", action="store_true", help="exit 1 when a claim is refuted")
-    p.add_argument("--dir", help="folder for findings (default: the repository's counterexamples/)")
+    p.add_argument("--dir", help="folder for findings (default: counterexamples/ of the project folder)")
     p.add_argument(
         "--model",
         default="stated",
         metavar="READING",
-        help="search under this reading of the model (docs/model.md; default: the paper's)",
+        help="search under this reading of the model (default: the paper's, stated; docs/model.md): "
+        + readings_help(),
     )
     add_split_arguments(p)
     p.set_defaults(func=cmd_search)
@@ -182,11 +214,12 @@ def build_parser() -> argparse.ArgumentParser:
         "report",
         help="rewrite paper_checks.md from the stored results (paper_checks.json), without checking",
     )
+    p.add_argument("--report", metavar="DIR", help="the folder of paper_checks.json (default: the project folder)")
     p.set_defaults(func=cmd_report)
     p = command(
         "simulate",
         help="one random execution of the paper's simulator, exact (a replayable trace) or float",
-        description="Rounds of the paper's simulator (Section 6): a random nonempty set of robots "
+        description="Rounds of the paper's simulator (Section 7): a random nonempty set of robots "
         "(all under FSYNC) looks, each with K drawn from --k, and moves delta towards its destination "
         "(rounded up to 1/1024 of its way), from random grid positions in [0, SIDE]^2. --scheduler async "
         "runs ASYNC events of the random adversary instead (exact only). Exact runs are written as trace "
@@ -210,19 +243,26 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--start", default="random", choices=["random", "collinear"], help="initial placement")
     p.add_argument("--side", type=int, default=10, help="initial positions in [0, SIDE]^2 (default 10)")
     p.add_argument("--out", metavar="FILE", help="write the trace (exact) or the float run here")
-    p.add_argument("--quiet", action="store_true", help="no progress report on stderr")
     p.set_defaults(func=cmd_simulate)
     p = command(
         "reproduce",
         help="reproduce the paper's simulation section: figures, CSV and summary.md",
-        description="Run the experiments of Section 6 of the paper ((4,2) FSYNC exactly; the (N,K) sweep "
+        description="Run the experiments of Section 7 of the paper ((4,2) FSYNC exactly; the (N,K) sweep "
         "for N = 5, 7, ..., 49 over 17 seeds in float mode, with exact spot checks) and write PNG figures, "
         "CSV files and summary.md, which sets the numbers beside the paper's statements.",
     )
-    p.add_argument("--out", metavar="DIR", help="output folder (default: reproduction/ in the repository)")
-    p.add_argument("--quick", action="store_true", help="a small configuration (a few seconds), for tests")
+    p.add_argument(
+        "--out",
+        metavar="DIR",
+        help="output folder (default: reproduction/ of the project folder; with --quick a new temporary folder)",
+    )
+    p.add_argument(
+        "--quick",
+        action="store_true",
+        help="a small configuration (a few seconds), for tests; never written over reproduction/",
+    )
     p.add_argument("--processes", type=int, help="worker processes for the sweep (default 2; quick 1)")
-    p.add_argument("--quiet", action="store_true", help="no progress report on stderr")
     p.set_defaults(func=cmd_reproduce)
+    parser.set_defaults(subcommands=subcommands)
     return parser
 

@@ -11,6 +11,7 @@ from typing import TextIO
 from algorithms.field import format_number
 from verify.claims.replay import ReplayResult, replay_file
 from verify.cli.exit_codes import EXIT_ERROR, EXIT_FOUND, EXIT_OK
+from verify.files import trace_files
 from verify.model.user_robograms import load_user_algorithm
 
 
@@ -48,28 +49,37 @@ def exit_code(results: Sequence[ReplayResult]) -> int:
 def cmd_replay(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
     if args.algorithm:
         load_user_algorithm(args.algorithm)
-    results = [replay_file(f) for f in args.files]
+    files: list[Path] = []
+    for name in args.files:  # a folder stands for every trace file in it
+        path = Path(name)
+        files.extend(trace_files(path) if path.is_dir() else [path])
+    results = [replay_file(f) for f in files]
     for r in results:
         if args.json:
             print(json.dumps(r.to_json()), file=stdout)
         else:
             print(describe(r), file=stdout if r.valid else stderr)
+    if not args.json and any(Path(name).is_dir() for name in args.files):
+        print(summary_line(results), file=stdout)
     return exit_code(results)
 
 
+def summary_line(results: Sequence[ReplayResult]) -> str:
+    n_valid = sum(r.valid for r in results)
+    n_never = sum(bool(r.loop and r.loop.valid and r.loop.never_gathers) for r in results)
+    n_unmet = sum(r.expect_met is False for r in results)
+    return (
+        f"Summary: {n_valid}/{len(results)} valid, {n_never} non-gathering infinite "
+        f"execution(s), {n_unmet} expectation(s) not met"
+    )
+
+
 def replay_summary(folder: Path, stdout: TextIO) -> list[ReplayResult]:
-    files = sorted(folder.glob("*.json"))
+    files = trace_files(folder)
     results = [replay_file(f) for f in files]
     print(f"Replaying {len(files)} counterexample file(s) in {folder}", file=stdout)
     for r in results:
         print("  " + describe(r).replace(str(folder) + "/", ""), file=stdout)
-    n_valid = sum(r.valid for r in results)
-    n_never = sum(bool(r.loop and r.loop.valid and r.loop.never_gathers) for r in results)
-    n_unmet = sum(r.expect_met is False for r in results)
-    print(
-        f"Summary: {n_valid}/{len(results)} valid, {n_never} non-gathering infinite "
-        f"execution(s), {n_unmet} expectation(s) not met",
-        file=stdout,
-    )
+    print(summary_line(results), file=stdout)
     return results
 

@@ -59,7 +59,7 @@ def cmd_search(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
                 found = split[m][c.id]
             else:
                 found = search_claim(
-                    c, m, args.time_budget, args.seed, folder, args.max_depth, reading=args.model, stops=stops
+                    c, m, args.budget, args.seed, folder, args.max_depth, reading=args.model, stops=stops
                 )
             for r in found:
                 results.append(r)

@@ -1,14 +1,16 @@
-"""``verify simulate`` and ``verify reproduce``: the paper's simulator and its Section 6."""
+"""``verify simulate`` and ``verify reproduce``: the paper's simulator and its Section 7."""
 
 from __future__ import annotations
 
 import argparse
+import tempfile
 from pathlib import Path
 from typing import TextIO
 
 from verify.cli.exit_codes import EXIT_OK
 from verify.errors import TraceFormatError, UsageError
-from verify.files import write_json_atomic
+from verify.files import dumps, write_atomic
+from verify.model.limits import MAX_STEPS, replay_limit_problem
 from verify.model.semantics import is_gathered
 from verify.model.trace import Trace, encode_trace
 from verify.project import reproduction_dir
@@ -35,6 +37,13 @@ def cmd_simulate(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> in
     )
     alg, model, initial = setup.algorithm, setup.model, setup.initial
     mode = "float" if args.float else "exact"
+    if args.out and mode == "exact":  # refuse now what verify replay could not read
+        events = model.scheduler == "async"
+        problem = replay_limit_problem(model.n, args.steps) if events else None
+        if args.steps > MAX_STEPS:
+            problem = f"{args.steps} steps are more than the {MAX_STEPS:,} a trace file may hold"
+        if problem:
+            raise UsageError(f"a trace of this run could not be replayed ({problem}); ask for fewer --steps")
     if model.scheduler == "async":
         if mode == "float":
             raise UsageError("float mode runs rounds (--scheduler fsync or ssync); ASYNC events run exactly")
@@ -63,8 +72,14 @@ def cmd_simulate(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> in
         file=stdout,
     )
     if args.out:
+        text = (dumps(encode_trace(trace) if trace is not None else data) + "\n").encode("utf-8")
+        if trace is not None:
+            moves = len(trace.events) if trace.events is not None else sum(len(s.moves) for s in trace.steps)
+            problem = replay_limit_problem(model.n, moves, len(text))
+            if problem:
+                raise UsageError(f"not written: verify replay could not read it ({problem}); ask for fewer --steps")
         try:
-            write_json_atomic(args.out, encode_trace(trace) if trace is not None else data, overwrite=True)
+            write_atomic(args.out, lambda fh: fh.write(text))
         except (OSError, TraceFormatError) as e:
             raise UsageError(f"cannot write {args.out}: {e}") from None
         if trace is not None:
@@ -86,7 +101,12 @@ def cmd_reproduce(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> i
         if args.processes < 1:
             raise UsageError(f"--processes must be at least 1, got {args.processes}")
         ex = dataclasses.replace(ex, processes=args.processes)
-    out = Path(args.out) if args.out else reproduction_dir()
+    if args.out:
+        out = Path(args.out)
+    elif args.quick:  # a smaller experiment never replaces the committed results
+        out = Path(tempfile.mkdtemp(prefix="verify-reproduce-quick-"))
+    else:
+        out = reproduction_dir()
     if out.exists() and not out.is_dir():
         raise UsageError(f"{out} exists and is not a folder")
     with progress(stderr, not args.quiet) as report:
@@ -96,7 +116,7 @@ def cmd_reproduce(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> i
     except OSError as e:
         raise UsageError(f"cannot write into {out}: {e}") from None
     total = sum(res.seconds.values())
-    print(f"Reproduced Section 6 ({ex.name} configuration) in {total:.1f} s; wrote {len(written)} files to {out}:",
+    print(f"Reproduced Section 7 ({ex.name} configuration) in {total:.1f} s; wrote {len(written)} files to {out}:",
           file=stdout)
     for p in written:
         print(f"  {p.name}", file=stdout)

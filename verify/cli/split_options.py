@@ -35,7 +35,7 @@ def add_split_arguments(p: argparse.ArgumentParser) -> None:
     g = p.add_argument_group(
         "parallel search (random and exhaustive methods; docs/cluster.md)",
         "the search is split into tasks fixed by the seed and the work below, so the same seed "
-        "finds the same set of counterexamples with any number of workers; --time-budget only "
+        "finds the same set of counterexamples with any number of workers; --budget only "
         "guards, and a search it cuts short depends on the workers' speed",
     )
     g.add_argument(
@@ -44,7 +44,8 @@ def add_split_arguments(p: argparse.ArgumentParser) -> None:
         metavar="N",
         help=f"local worker processes (default: all cores, {default_workers()})",
     )
-    g.add_argument("--scheduler", metavar="ADDRESS", help="run the tasks on the Dask cluster at tcp://HOST:PORT")
+    g.add_argument("--cluster", metavar="ADDRESS", help="run the tasks on the Dask cluster at tcp://HOST:PORT")
+    g.add_argument("--scheduler", dest="cluster", help=argparse.SUPPRESS)  # its former name
     g.add_argument("--resume", action="store_true", help="continue an interrupted search from its checkpoint")
     g.add_argument(
         "--checkpoint", metavar="FILE", help="checkpoint file (default: .verify-search-HASH.checkpoint in --dir)"
@@ -68,10 +69,10 @@ def add_split_arguments(p: argparse.ArgumentParser) -> None:
 
 
 def executor_for(args: argparse.Namespace) -> Executor:
-    if args.scheduler:
+    if args.cluster:
         if args.workers is not None:
-            raise UsageError("--workers and --scheduler exclude each other (the cluster has its own workers)")
-        return DaskExecutor(args.scheduler)
+            raise UsageError("--workers and --cluster exclude each other (the cluster has its own workers)")
+        return DaskExecutor(args.cluster)
     return LocalExecutor(args.workers or default_workers())
 
 
@@ -102,7 +103,7 @@ def split_results(
         executor_for(args),
         resume=args.resume,
         checkpoint=Path(args.checkpoint) if args.checkpoint else None,
-        time_budget=args.time_budget * pairs,
+        time_budget=args.budget * pairs,
         stderr=stderr,
     )
     out: dict[str, dict[str, list[CheckResult]]] = {}

@@ -1,4 +1,4 @@
-"""The paper's simulator (Section 6): seeded rounds of a random adversary, exact or float.
+"""The paper's simulator (Section 7): seeded rounds of a random adversary, exact or float.
 
 One *step* is what the paper's ``GatheringSystem`` does at each step: a nonempty subset
 of the robots is activated (every robot under FSYNC; under SSYNC each robot with

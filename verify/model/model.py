@@ -20,11 +20,11 @@ AGREEMENTS = ("none", "y-axis")
 #: Readings of the (N,K) view rule (docs/model.md quotes the sentences behind each):
 #: "others" (default): a Look shows exactly min(K, m) of the m distinct positions of the
 #:   other robots, the observer's own point excluded (Section 2);
-#: "k-counts-self": the observer is one of the K (Section 6, "at most K robots (including
-#:   itself)"), so min(K - 1, m) other positions are shown;
+#: "k-counts-self": the observer is one of the K (Section 5, "at most K robot positions ...,
+#:   including the robot's own position"; Section 7.2), so min(K - 1, m) other positions are shown;
 #: "own-point": a robot standing on the observer's point is one of "the positions occupied by
 #:   the other N-1 robots", so the adversary may spend one of the K on it;
-#: "at-most": any number from 1 to min(K, m) (Section 5, "at most K");
+#: "at-most": any number from 1 to min(K, m) (the abstract, "at most K of the other N-1");
 #: "distance": the K nearest other positions, the adversary breaking ties (the
 #:   distance-based model of Kim et al.).
 VIEW_RULES = ("others", "k-counts-self", "own-point", "at-most", "distance")

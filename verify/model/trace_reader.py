@@ -2,7 +2,8 @@
 
 Everything else is rejected with a :class:`~verify.errors.TraceFormatError` naming the
 offending field. Files are read without evaluating anything: numbers are strings of a strict
-grammar, and the limits below bound what a hostile file can make replay do.
+grammar, and the limits of :mod:`verify.model.limits` bound what a hostile file can make
+replay do.
 """
 
 from __future__ import annotations
@@ -18,24 +19,11 @@ from algorithms.geometry.point import Point, parse_point
 from algorithms.geometry.similarity import Similarity
 from algorithms.registry import known_algorithms
 from verify.errors import ModelError, TraceFormatError
+from verify.model import limits
 from verify.model.asynchrony import End, Event, Look, MoveTo
 from verify.model.model import Model
 from verify.model.semantics import ONE, Configuration, Move, Step
 from verify.model.trace import EXPECT_KEYS, FLOAT_RUN_FORMAT, FORMAT, VERSION, Loop, Trace
-
-MAX_FILE_BYTES = 32 * 1024 * 1024
-
-
-MAX_ROBOTS = 1_000
-
-
-MAX_STEPS = 1_000_000
-
-
-#: Replay checks every move against every robot's position: robots x moves (or events)
-#: bounds its work, so a downloaded file cannot keep it busy for hours.
-MAX_WORK = 10_000_000
-
 
 _TOP_KEYS = {
     "format",
@@ -82,11 +70,11 @@ def load_json(path: str | os.PathLike[str]) -> Any:
     p = Path(path)
     try:
         with p.open("rb") as fh:
-            data = fh.read(MAX_FILE_BYTES + 1)
+            data = fh.read(limits.MAX_FILE_BYTES + 1)
     except OSError as e:
         raise TraceFormatError(f"cannot read file: {e.strerror or e}") from None
-    if len(data) > MAX_FILE_BYTES:
-        raise TraceFormatError(f"file is larger than the limit of {MAX_FILE_BYTES} bytes")
+    if len(data) > limits.MAX_FILE_BYTES:
+        raise TraceFormatError(f"file is larger than the limit of {limits.MAX_FILE_BYTES} bytes")
     try:
         text = data.decode("utf-8")
     except UnicodeDecodeError as e:
@@ -160,7 +148,7 @@ def _point(v: Any, where: str) -> Point:
 
 
 def _config(v: Any, where: str, n: int | None = None) -> Configuration:
-    items = _list(v, where, MAX_ROBOTS)
+    items = _list(v, where, limits.MAX_ROBOTS)
     if n is not None and len(items) != n:
         raise TraceFormatError(f"expected {n} positions (model.n), got {len(items)}", where)
     return tuple(_point(p, f"{where}[{i}]") for i, p in enumerate(items))
@@ -231,9 +219,10 @@ def _event(v: Any, where: str, n: int) -> Event:
 
 
 def _work(n: int, moves: int, where: str) -> None:
-    if n * moves > MAX_WORK:
+    if n * moves > limits.MAX_WORK:
         raise TraceFormatError(
-            f"{n} robots and {moves} moves or events exceed the replay limit of {MAX_WORK:,} robots x moves", where
+            f"{n} robots and {moves} moves or events exceed the replay limit of {limits.MAX_WORK:,} robots x moves",
+            where,
         )
 
 
@@ -244,8 +233,8 @@ def _model(v: Any) -> Model:
         if key not in obj:
             raise TraceFormatError(f"missing field {key!r}", "model")
     n = _int(obj["n"], "model.n")
-    if not 1 <= n <= MAX_ROBOTS:
-        raise TraceFormatError(f"n = {n} is outside 1..{MAX_ROBOTS}", "model.n")
+    if not 1 <= n <= limits.MAX_ROBOTS:
+        raise TraceFormatError(f"n = {n} is outside 1..{limits.MAX_ROBOTS}", "model.n")
     k = _list(obj["k"], "model.k")
     if len(k) != 2:
         raise TraceFormatError("expected [kmin, kmax]", "model.k")
@@ -303,14 +292,14 @@ def decode_trace(data: Any) -> Trace:
     if model.scheduler == "async":
         if "steps" in obj or "events" not in obj:
             raise TraceFormatError('an async trace lists "events", not "steps"', "file")
-        raw_events = _list(obj["events"], "events", MAX_STEPS)
+        raw_events = _list(obj["events"], "events", limits.MAX_STEPS)
         _work(model.n, len(raw_events), "events")
         events = [_event(e, f"events[{x}]", model.n) for x, e in enumerate(raw_events)]
     else:
         if "events" in obj or "steps" not in obj:
             raise TraceFormatError(f'a {model.scheduler} trace lists "steps" (rounds), not "events"', "file")
         total_moves = 0
-        for x, st in enumerate(_list(obj["steps"], "steps", MAX_STEPS)):
+        for x, st in enumerate(_list(obj["steps"], "steps", limits.MAX_STEPS)):
             sobj = _obj(st, f"steps[{x}]")
             _keys(sobj, {"moves"}, f"steps[{x}]")
             if "moves" not in sobj:
@@ -321,7 +310,7 @@ def decode_trace(data: Any) -> Trace:
             steps.append(Step(tuple(_move(m, f"steps[{x}].moves[{y}]", model.n) for y, m in enumerate(moves))))
     states = None
     if obj.get("states") is not None:
-        raw = _list(obj["states"], "states", MAX_STEPS)
+        raw = _list(obj["states"], "states", limits.MAX_STEPS)
         states = tuple(_config(c, f"states[{i}]", model.n) for i, c in enumerate(raw))
     loop = None
     if obj.get("loop") is not None:

@@ -194,7 +194,7 @@ def _distributed() -> Any:
         import distributed
     except ImportError:
         raise UsageError(
-            "--scheduler needs Dask: pip install 'defected-view-verify[cluster]' (or 'dask[distributed]')"
+            "--cluster needs Dask: pip install 'defected-view-verify[cluster]' (or 'dask[distributed]')"
         ) from None
     return distributed
 

@@ -24,6 +24,7 @@ from verify.claims.registry import Claim, resolve
 from verify.claims.replay import replay_trace
 from verify.claims.verdict import CheckResult, Verdict
 from verify.errors import CheckpointError, TraceFormatError, UsageError
+from verify.errors import Interrupted as RunInterrupted
 from verify.model.trace_reader import decode_trace
 from verify.scale.checkpoint import checkpoint_path, read_checkpoint, validate_result, write_checkpoint
 from verify.scale.parallel import Executor
@@ -36,7 +37,7 @@ __all__ = ["Interrupted", "SearchRun", "split_search"]
 CHECKPOINT_EVERY = 1.0  # seconds at least between two checkpoint writes while running
 
 
-class Interrupted(Exception):
+class Interrupted(RunInterrupted):
     """The search was stopped by SIGINT or SIGTERM; what was found is saved."""
 
     def __init__(self, message: str, run: SearchRun) -> None:

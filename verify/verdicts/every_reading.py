@@ -24,7 +24,7 @@ from verify.model.model import Model
 from verify.model.trace import rounds_as_events
 from verify.model.trace_reader import read_trace
 from verify.model.user_robograms import register_robogram
-from verify.project import counterexamples_dir
+from verify.project import counterexamples_dir, findings_to_read
 from verify.verdicts.bounded import DEFAULT_BUDGET, random_verdict
 from verify.verdicts.check import check_claim
 from verify.verdicts.evidence import committed, confirm, replayed_counterexamples
@@ -54,7 +54,8 @@ def _derived(claim: Claim, variant: str | None, reading: str, folder: Path) -> C
     target = MODEL_VARIANTS[claim.algorithm or ""][reading]
     scheduler, rule, _ = target
     # files of the paper's own model first, and among them those made for this claim
-    ordered = sorted(replayed_counterexamples(str(folder)), key=lambda f: (f[5] != "stated", f[4] != claim.id))
+    found = replayed_counterexamples(str(findings_to_read(folder)))
+    ordered = sorted(found, key=lambda f: (f[5] != "stated", f[4] != claim.id))
     for path, result, trace_variant, alg, _, mv in ordered:
         if alg != claim.algorithm or mv == reading or (trace_variant or "pseudocode") != (variant or "pseudocode"):
             continue

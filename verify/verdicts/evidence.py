@@ -10,8 +10,9 @@ from verify.claims.readings import model_variant
 from verify.claims.registry import Claim
 from verify.claims.replay import ReplayResult, replay_file, replay_trace
 from verify.claims.verdict import CheckResult, Verdict
+from verify.files import trace_files
 from verify.model.trace import Trace
-from verify.project import relative
+from verify.project import findings_to_read, relative
 from verify.searches.findings import save_finding
 
 #: A committed finding, replayed: (path, result, variant, algorithm, claim, model reading).
@@ -25,7 +26,7 @@ def replayed_counterexamples(folder: str) -> tuple[Replayed, ...]:
     from verify.model.trace_reader import read_trace
 
     out = []
-    for path in sorted(Path(folder).glob("*.json")):
+    for path in trace_files(folder):
         result = replay_file(path)
         if result.valid:
             trace = read_trace(path)
@@ -45,7 +46,7 @@ def replayed_counterexamples(folder: str) -> tuple[Replayed, ...]:
 def committed(claim: Claim, variant: str | None, folder: Path, model: str = "stated") -> CheckResult | None:
     default = variant in (None, "pseudocode")
     # files made for this claim first, then any other file that happens to break it
-    files = sorted(replayed_counterexamples(str(folder)), key=lambda f: f[4] != claim.id)
+    files = sorted(replayed_counterexamples(str(findings_to_read(folder))), key=lambda f: f[4] != claim.id)
     for path, result, trace_variant, alg, _, mv in files:
         if alg != claim.algorithm or (trace_variant in (None, "pseudocode")) != default or mv != model:
             continue

@@ -10,7 +10,7 @@ from typing import Any
 from verify.claims.readings import MODEL_VARIANTS
 from verify.claims.registry import CLAIMS, Claim
 from verify.claims.verdict import CheckResult, Verdict
-from verify.files import write_json_atomic
+from verify.files import write_atomic, write_json_atomic
 
 __all__ = ["load_results", "render", "write_report"]
 
@@ -48,9 +48,9 @@ AMBIGUITIES = """
 - **Algorithm 2**: prose and pseudocode differ in Cases B(2.1) and B(2.2); both are checked
   (`docs/algorithm2.md`). Under both, a corner of the top line on a robot's vertical axis
   sends it to its own position (Case B(2.2.c)).
-- **The model**: K counts other robots (Section 2) while the simulations count the observer
-  (Section 6); Section 2 says "exactly K" positions are shown when more exist, Section 5
-  "at most K"; whether a robot on the observer's own point counts as one of "the positions
+- **The model**: K counts other robots (Section 2) while Section 5 and the simulations count
+  the observer (Section 7.2); Section 2 says "exactly K" positions are shown when more exist,
+  the abstract "at most K"; whether a robot on the observer's own point counts as one of "the positions
   occupied by the other N-1 robots" is open. The main table uses Section 2's rule (exactly
   min(K, m) other positions, the own point not counted); the tables above give each
   claim under every other reading, and under SSYNC for Algorithm 1 (`docs/model.md`).
@@ -157,9 +157,8 @@ def write_report(results: Sequence[CheckResult], root: Path) -> None:
     """Write paper_checks.md and paper_checks.json (the stored results) atomically."""
     data: Any = {"results": [r.to_json() for r in results]}
     write_json_atomic(root / "paper_checks.json", data, overwrite=True)
-    tmp = root / ".paper_checks.md.tmp"
-    tmp.write_text(render(results))
-    tmp.replace(root / "paper_checks.md")
+    text = render(results).encode("utf-8")
+    write_atomic(root / "paper_checks.md", lambda fh: fh.write(text))
 
 
 def load_results(root: Path) -> list[CheckResult]:

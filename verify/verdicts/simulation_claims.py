@@ -1,4 +1,4 @@
-"""Verdicts on the statements of the paper's simulation section (Section 6).
+"""Verdicts on the statements of the paper's simulation section (Section 7).
 
 The (4,2) statements are checked on exact runs of our reproduction of the experiment
 (verify/reproduce.py, the paper's parameters where it gives them and ours where it does
@@ -22,7 +22,7 @@ from verify.experiments.simulation import hull_area, simulate_steps
 from verify.experiments.summary import horizontal_agrees, vertical_agrees
 from verify.experiments.sweep import FULL, collinear_start, model42, noncollinear_start
 from verify.model.semantics import is_gathered
-from verify.project import reproduction_dir
+from verify.project import bundled, reproduction_dir
 
 __all__ = ["RUNS_42", "check_simulation_claim"]
 
@@ -65,7 +65,10 @@ def _check_42(claim: Claim, cmd: str) -> CheckResult:
 
 def _averages(variant: str, column: str) -> list[tuple[int, float]]:
     """Means per N from the committed sweep (reproduction/averages.csv), parsed strictly."""
-    with (reproduction_dir() / "averages.csv").open(newline="") as f:
+    path = reproduction_dir() / "averages.csv"
+    if not path.exists():  # an installed toolkit: the sweep that comes with it
+        path = bundled("reproduction/averages.csv") or path
+    with path.open(newline="") as f:
         rows = list(csv.DictReader(f))
     out = []
     for row in rows:
