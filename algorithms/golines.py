@@ -18,7 +18,15 @@ Geometry used throughout, for a robot at (x0, y0) whose topmost observed line is
 Variants (see ``docs/algorithm2.md`` for the text behind each):
 
 - ``pseudocode`` (default): the pseudocode of Algorithm 2, branch order and contents;
-- ``prose``: the Case B(2.1) and B(2.2.a/b/c) descriptions of Section 6.2.
+- ``prose``: the Case B(2.1) and B(2.2.a/b/c) descriptions of Section 6.2;
+- ``intended-pseudocode`` and ``intended-prose``: each text with the two literal gaps closed
+  that the paper's own proofs say are not meant: a corner of the top line on the robot's
+  vertical axis is reached straight up that axis (the literal perpendicular rule sends the
+  robot to its own position, so it never moves; proofs of Lemmas 7 and 9), and when every
+  visible point of the top line lies on one side outside the Go-lines the perpendicular
+  rule applies (the pseudocode's first branch lets the robot take the Go-line that points
+  away from every robot; proof of Lemma 8). The two still differ where no proof decides:
+  Case B(2.1) with the single point outside the Go-lines.
 
 >>> from algorithms.geometry import point
 >>> destinations(point(0, 0), (point(0, 3),))       # straight up the vertical axis
@@ -38,6 +46,8 @@ __all__ = ["VARIANTS", "destinations", "float_destinations"]
 VARIANTS: dict[str, str] = {
     "pseudocode": "Algorithm 2's pseudocode: branch order and contents as printed",
     "prose": "Section 6.2's case descriptions B(2.1) and B(2.2.a)-(c)",
+    "intended-pseudocode": "the pseudocode with the gaps its proofs rule out closed (docs/algorithm2.md)",
+    "intended-prose": "the case descriptions with the gaps the proofs rule out closed (docs/algorithm2.md)",
 }
 
 
@@ -48,6 +58,15 @@ def _abs(v: QSqrt3) -> QSqrt3:
 def _on_go_line(own: Point, xc: QSqrt3, numbers: Numbers) -> Point:
     """Where the perpendicular through abscissa xc meets the Go-line on its side."""
     return Point(xc, own.y + numbers.sqrt3 * _abs(xc - own.x))
+
+
+def _corner_target(own: Point, xc: QSqrt3, top_y: QSqrt3, intended: bool, numbers: Numbers) -> Point:
+    """Where the perpendicular from the corner at abscissa xc leads. Literally, a corner on the
+    robot's vertical axis gives the robot's own position; the intended reading goes up the
+    axis to the corner, as Case B(2.1) does for a single point on it."""
+    if intended and xc == own.x:
+        return Point(xc, top_y)
+    return _on_go_line(own, xc, numbers)
 
 
 def _nearest(own: Point, candidates: Sequence[Point]) -> tuple[Point, ...]:
@@ -92,9 +111,10 @@ def destinations(
     (y axis shared with every robot); the result is in the same frame. ``numbers`` is the
     kind of the coordinates: exact (the default) or, for screening only, floats.
     """
-    if variant not in (None, "pseudocode", "prose"):
+    if variant is not None and variant not in VARIANTS:
         raise KeyError(variant)
-    prose = variant == "prose"
+    prose = variant in ("prose", "intended-prose")
+    intended = variant in ("intended-pseudocode", "intended-prose")
     if not others:
         return (own,)  # Case A: nothing else seen: stop
     top_y = max(p.y for p in others)
@@ -121,8 +141,12 @@ def destinations(
     xmin, xmax = tops[0], tops[-1]
     left_between = xmin <= g_left <= xmax
     right_between = xmin <= g_right <= xmax
-    corners = _nearest(own, [_on_go_line(own, xmin, numbers), _on_go_line(own, xmax, numbers)])
-    if prose:  # B(2.2.a), (b), (c)
+    # the perpendicular rule from the corners of L1, then Nearest; intended: a corner on
+    # the robot's vertical axis is reached straight up it (proofs of Lemmas 7 and 9)
+    corners = _nearest(
+        own, [_corner_target(own, xc, top_y, intended, numbers) for xc in (xmin, xmax)]
+    )
+    if prose or intended:  # B(2.2.a), (b), (c); intended: Lemma 8's proof prescribes (c)
         if left_between and right_between:
             return _ordered([at_left, at_right])
         if left_between:

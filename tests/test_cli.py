@@ -114,6 +114,7 @@ def test_replay_json_output():
         "steps",
         "states",
         "gathered_at",
+        "met_at",
         "loop",
         "expect_met",
         "violations",

@@ -182,3 +182,52 @@ def test_order_of_observed_points_does_not_matter(obs):
     own, others = obs
     for variant in BOTH:
         assert destinations(own, others, variant) == destinations(own, others[::-1], variant)
+
+
+INTENDED = ("intended-pseudocode", "intended-prose")
+
+
+def test_intended_a_corner_on_the_vertical_axis_is_reached_not_a_freeze():
+    """The literal perpendicular rule sends the robot to itself; the intended one moves it up."""
+    own = Point(exact(0), exact(0))
+    others = (Point(exact(0), exact(3)), Point(exact(Fraction(1, 2)), exact(3)))  # both Go-lines meet L1 outside
+    for literal in BOTH:
+        assert destinations(own, others, literal) == (own,)
+    # candidates: the corner on the axis, (0, 3), at distance 3, and the perpendicular from
+    # (1/2, 3) on the right Go-line, (1/2, sqrt3/2), at distance 1: Nearest takes the latter
+    for variant in INTENDED:
+        assert destinations(own, others, variant) == (Point(exact(Fraction(1, 2)), SQRT3 / 2),)
+    # h = 1: the Go-lines meet L1 at +-1/sqrt3 (about 0.577), outside the span [0, 11/20]; the
+    # other corner's candidate is 2 * 11/20 = 1.1 away, the corner straight up 1: it goes up
+    top = (Point(exact(0), exact(1)), Point(exact(Fraction(11, 20)), exact(1)))
+    for variant in INTENDED:
+        assert destinations(own, top, variant) == (Point(exact(0), exact(1)),)
+
+
+def test_intended_pseudocode_uses_the_perpendicular_rule_when_the_top_line_is_on_one_side():
+    own = Point(exact(0), exact(0))
+    others = (Point(exact(3), exact(1)), Point(exact(5), exact(1)))  # all right of both Go-lines
+    assert len(destinations(own, others, "pseudocode")) == 2  # either Go-line, one pointing away
+    nearer_corner = (Point(exact(3), 3 * SQRT3),)
+    assert destinations(own, others, "prose") == nearer_corner
+    assert destinations(own, others, "intended-pseudocode") == nearer_corner
+
+
+def test_the_intended_variants_differ_only_in_case_b21_outside_the_go_lines():
+    own = Point(exact(0), exact(0))
+    single_outside = (Point(exact(4), exact(1)),)
+    assert destinations(own, single_outside, "intended-pseudocode") == destinations(own, single_outside, "pseudocode")
+    assert destinations(own, single_outside, "intended-prose") == destinations(own, single_outside, "prose")
+    both = {destinations(own, single_outside, v) for v in INTENDED}
+    assert len(both) == 2
+
+
+@given(observations(), st.sampled_from(INTENDED))
+def test_intended_robots_below_the_top_always_move_up(obs, variant):
+    """The sentence of Lemma 7's proof, as a property of the intended robogram."""
+    own, others = obs
+    if others and max(q.y for q in others) > own.y:
+        for d in destinations(own, others, variant):
+            assert d.y > own.y
+            dx, dy = d.x - own.x, d.y - own.y
+            assert dx == 0 or dy * dy == 3 * dx * dx

@@ -188,3 +188,16 @@ def test_reproduce_cli_refuses_a_file_as_folder(tmp_path):
     err = io.StringIO()
     assert main(["reproduce", "--quick", "--out", str(f), "--quiet"], io.StringIO(), err) == 2
     assert len(err.getvalue().strip().splitlines()) == 1
+
+
+def test_quick_reproduce_never_writes_over_the_committed_results(tmp_path, monkeypatch):
+    """Without --out, --quick writes to a new temporary folder; reproduction/ is untouched."""
+    root = Path(__file__).resolve().parent.parent
+    committed = {p.name: p.read_bytes() for p in (root / "reproduction").iterdir()}
+    monkeypatch.chdir(root)
+    out = io.StringIO()
+    assert main(["reproduce", "--quick", "-q"], out, io.StringIO()) == 0
+    written = Path(out.getvalue().split("files to ", 1)[1].split(":\n", 1)[0])
+    assert written.is_dir() and written.resolve() != (root / "reproduction").resolve()
+    assert {p.name: p.read_bytes() for p in (root / "reproduction").iterdir()} == committed
+    assert (written / "summary.md").exists()

@@ -115,7 +115,7 @@ def test_a_second_run_in_the_same_folder_is_refused(project, monkeypatch):
 def test_sigint_to_the_real_run_at_five_moments(tmp_path):
     """End to end: the real checks, interrupted from outside, resumed, the same report."""
     shutil.copytree(ROOT / "counterexamples", tmp_path / "counterexamples")
-    cmd = [sys.executable, "-m", "verify", "all", "--budget", "0.5"]
+    cmd = [sys.executable, "-m", "verify", "all"]  # the default budget: every search bounded by its work
     for i, after in enumerate([8, 4, 12, 6, 20]):  # seconds into each run: replay, a search, z3, ...
         resume = ["--resume"] if i else []
         p = subprocess.Popen(cmd + resume, cwd=tmp_path, stdout=subprocess.PIPE, stderr=subprocess.PIPE)

@@ -231,3 +231,26 @@ def test_simulate_cli_bad_input_is_one_line_and_exit_2(args):
 def test_simulate_cli_conflicting_motion_flags_exit_2():
     code, _, err = run(["simulate", "--algorithm", "golines", "--rigid", "--delta", "1"])
     assert code == 2 and "not allowed with argument --rigid" in err.strip().splitlines()[-1]
+
+
+def test_a_run_too_large_to_replay_is_refused_before_it_runs(tmp_path):
+    """49 robots x 300000 events exceed what replay reads: refused at once, nothing written."""
+    import time
+
+    from verify.model.limits import MAX_WORK
+
+    out = tmp_path / "big.json"
+    t0 = time.perf_counter()
+    err = io.StringIO()
+    args = ["simulate", "--algorithm", "golines", "--n", "49", "--scheduler", "async", "--steps", "300000"]
+    code = main([*args, "--out", str(out)], io.StringIO(), err)
+    assert code == 2 and not out.exists() and time.perf_counter() - t0 < 5
+    assert f"{MAX_WORK:,} robots x moves" in err.getvalue() and err.getvalue().count("\n") == 1
+
+
+def test_a_trace_over_the_file_limit_is_not_written(tmp_path, monkeypatch):
+    monkeypatch.setattr("verify.model.limits.MAX_FILE_BYTES", 2000)
+    out = tmp_path / "t.json"
+    err = io.StringIO()
+    code = main(["simulate", "--algorithm", "gather42", "--steps", "30", "--out", str(out)], io.StringIO(), err)
+    assert code == 2 and not out.exists() and "not written" in err.getvalue()

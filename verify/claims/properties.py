@@ -245,7 +245,7 @@ def _lemma6(trace: Trace, run: Run, records: list[MoveRecord], loop: LoopCheck |
             later = run.positions[k : k + 4]
             if _never_gathers(loop):
                 return [Violation("lemma-6", k, "all robots single and within delta, and the execution never gathers")]
-            if len(later) == 4 and not any(is_gathered(c) for c in later):
+            if len(later) == 4 and not any(run.gathered[k : k + 4]):
                 return [Violation("lemma-6", k, "all robots single and within delta, not gathered 3 rounds later")]
     return []
 
@@ -342,11 +342,9 @@ def _at_T(trace: Trace, run: Run, records: list[MoveRecord], loop: LoopCheck | N
     if _never_gathers(loop):
         assert loop is not None
         return [Violation("lemma-9", loop.to, f"a valid loop that never gathers (T = {t})")]
-    for k, config in enumerate(run.positions):
-        if is_gathered(config):
-            if config[0] != t:
-                return [Violation("lemma-9", k, f"gathered at {config[0]}, not at T = {t}")]
-            return []
+    k = run.gathered_at()
+    if k is not None and run.positions[k][0] != t:
+        return [Violation("lemma-9", k, f"gathered at {run.positions[k][0]}, not at T = {t}")]
     return []
 
 

@@ -37,6 +37,8 @@ class Claim:
 
 _A1 = ("pseudocode",)
 _A2 = ("pseudocode", "prose")
+#: Algorithm 2's correctness claims are also checked under the intended reading (docs/algorithm2.md).
+_A2_INTENDED = (*_A2, "intended-pseudocode", "intended-prose")
 
 CLAIMS: tuple[Claim, ...] = (
     Claim(
@@ -167,7 +169,7 @@ CLAIMS: tuple[Claim, ...] = (
         "Go-Lines ensures the guaranteed vertical progress of active robots along the upward direction",
         "every completed cycle of a robot that saw a position above its own line raises it (y strictly grows)",
         "golines",
-        _A2,
+        _A2_INTENDED,
         ALG2_MODEL,
         "search",
     ),
@@ -180,7 +182,7 @@ CLAIMS: tuple[Claim, ...] = (
         "sqrt(3)/2 * min(delta, |d - s|): the non-rigid guarantee, travelled at 60 degrees or steeper "
         "(read literally, 'at least delta*sqrt(3)/2' fails whenever the destination is nearer than delta)",
         "golines",
-        _A2,
+        _A2_INTENDED,
         ALG2_MODEL,
         "search",
     ),
@@ -192,7 +194,7 @@ CLAIMS: tuple[Claim, ...] = (
         "every completed cycle of a robot that saw a position above its own line moves it vertically up or "
         "along a 60- or 120-degree line (or not at all)",
         "golines",
-        _A2,
+        _A2_INTENDED,
         ALG2_MODEL,
         "search",
     ),
@@ -202,7 +204,7 @@ CLAIMS: tuple[Claim, ...] = (
         "Horizontal width HW() of robot positions decreases monotonically, HW(t+1) <= HW(t).",
         "the horizontal width (max x - min x) never increases, after any event",
         "golines",
-        _A2,
+        _A2_INTENDED,
         ALG2_MODEL,
         "search",
     ),
@@ -213,7 +215,7 @@ CLAIMS: tuple[Claim, ...] = (
         "intersection T of both extremal lines, located at Y_new = Y_max(0) + sqrt(3)/2 d.",
         "every fair execution gathers, and at T, the meeting point of the initial extremal lines",
         "golines",
-        _A2,
+        _A2_INTENDED,
         ALG2_MODEL,
         "search",
     ),
@@ -224,7 +226,7 @@ CLAIMS: tuple[Claim, ...] = (
         "... The Algorithm guarantees that no robot moves across T.",
         "every robot stays in the closed region below both extremal lines of the initial configuration",
         "golines",
-        _A2,
+        _A2_INTENDED,
         ALG2_MODEL,
         "search",
     ),
@@ -235,7 +237,7 @@ CLAIMS: tuple[Claim, ...] = (
         "robots without multiplicity detection, provided they have agreement on the vertical axis.",
         "every fair execution gathers in finite time (refuted by a valid lasso that never gathers)",
         "golines",
-        _A2,
+        _A2_INTENDED,
         ALG2_MODEL,
         "search",
     ),
@@ -341,11 +343,12 @@ def claims_named(name: str | Claim) -> list[Claim]:
     name, with the nearest names."""
     if isinstance(name, Claim):
         return [name]
+    every = CLAIMS + GENERIC_CLAIMS
+    spelled = {c.id.lower(): c.id for c in every} | {c.id.split("/")[0].lower(): c.id.split("/")[0] for c in every}
     try:
-        return resolve(name.lower())
+        return resolve(spelled.get(name.lower(), name.lower()))
     except KeyError:
         pass
-    every = CLAIMS + GENERIC_CLAIMS
     names = sorted({c.id.lower() for c in every} | {c.id.split("/")[0].lower() for c in every} | set(ALIASES))
     near = difflib.get_close_matches(name.lower(), names, n=3, cutoff=0.6)
     hint = f"; did you mean {' or '.join(repr(n) for n in near)}?" if near else ""

@@ -12,7 +12,7 @@ from verify.claims.properties import Violation, violations
 from verify.errors import ToolkitError
 from verify.model.execution import Run, loop_check, run_steps
 from verify.model.loops import LoopCheck
-from verify.model.semantics import Configuration, is_gathered
+from verify.model.semantics import Configuration
 from verify.model.trace import Trace, encode_config
 from verify.model.trace_reader import read_trace
 from verify.model.user_robograms import register_robogram
@@ -38,6 +38,9 @@ class ReplayResult:
     violations: tuple[Violation, ...] = ()
     #: The trace replayed (None when the file could not be read as one).
     trace: Trace | None = field(default=None, compare=False, repr=False)
+    #: The first state with every robot on one point, whether or not they stay there
+    #: (``gathered_at`` counts only gathering for good: verify/model/gathering.py).
+    met_at: int | None = None
 
     def to_json(self) -> dict[str, Any]:
         loop: dict[str, Any] | None = None
@@ -62,6 +65,7 @@ class ReplayResult:
             "steps": self.steps,
             "states": [encode_config(c) for c in self.states],
             "gathered_at": self.gathered_at,
+            "met_at": self.met_at,
             "loop": loop,
             "expect_met": self.expect_met,
             "violations": [v.to_json() for v in self.violations],
@@ -101,7 +105,7 @@ def replay_trace(trace: Trace, file: str = "<trace>") -> ReplayResult:
         bad = _first_mismatch(trace.states, after)
         if bad is not None:
             return ReplayResult(file, False, bad, count, trace=trace)
-    gathered_at = next((k for k, c in enumerate(computed) if is_gathered(c)), None)
+    gathered_at = run.gathered_at()
     loop = loop_check(trace, run) if trace.loop is not None else None
     # A loop is itself a claim of the file: an invalid one is an unmet expectation.
     expect = dict(trace.expect or {})
@@ -110,7 +114,7 @@ def replay_trace(trace: Trace, file: str = "<trace>") -> ReplayResult:
     met = _expectations(expect, gathered_at, loop) if expect else None
     unit = "event" if trace.events is not None else "step"
     found = tuple(violations(trace, run, loop))
-    return ReplayResult(file, True, None, count, after, gathered_at, loop, met, unit, found, trace)
+    return ReplayResult(file, True, None, count, after, gathered_at, loop, met, unit, found, trace, run.met_at())
 
 
 def replay_file(path: str | os.PathLike[str]) -> ReplayResult:

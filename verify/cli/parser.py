@@ -95,7 +95,9 @@ def build_parser() -> argparse.ArgumentParser:
             type=seconds,
             default=DEFAULT_BUDGET,
             metavar="SECONDS",
-            help=f"time for each bounded search (default {DEFAULT_BUDGET:g})",
+            help=f"time for each bounded search (default {DEFAULT_BUDGET:g}); searches are bounded by their "
+            "work, the time only guards (at least 30 s), so a busy machine writes the same report; at most "
+            "0.5 s is a quick look, cut short by the clock",
         )
         p.add_argument("--seed", type=int, default=0, help="seed of the random searches (default 0)")
         p.add_argument("--json", action="store_true", help="one JSON object per claim and variant")

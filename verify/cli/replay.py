@@ -21,6 +21,8 @@ def describe(r: ReplayResult) -> str:
     parts = [f"{r.steps} {r.unit}{'s' if r.steps != 1 else ''}"]
     if r.gathered_at is not None:
         parts.append(f"gathered after {r.unit} {r.gathered_at}")
+    elif r.met_at is not None:
+        parts.append(f"not gathered (the robots meet after {r.unit} {r.met_at} but do not stay together)")
     else:
         parts.append("not gathered")
     if r.loop is not None:

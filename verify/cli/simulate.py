@@ -10,8 +10,8 @@ from typing import TextIO
 from verify.cli.exit_codes import EXIT_OK
 from verify.errors import TraceFormatError, UsageError
 from verify.files import dumps, write_atomic
+from verify.model.gathering import stays_gathered
 from verify.model.limits import MAX_STEPS, replay_limit_problem
-from verify.model.semantics import is_gathered
 from verify.model.trace import Trace, encode_trace
 from verify.project import reproduction_dir
 
@@ -68,7 +68,7 @@ def cmd_simulate(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> in
     )
     print(
         f"final horizontal width {max(xs) - min(xs):.6g}, vertical span {max(ys) - min(ys):.6g}, "
-        f"gathered: {is_gathered(last)}",
+        f"gathered: {stays_gathered(last, alg, args.variant)}",
         file=stdout,
     )
     if args.out:

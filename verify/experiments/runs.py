@@ -18,8 +18,9 @@ from verify.errors import ModelError, UsageError
 from verify.experiments.simulation import SimulationRun, simulate_steps
 from verify.experiments.sweep import collinear_start, random_start
 from verify.model.adversary import simulate_async
+from verify.model.gathering import stays_gathered
 from verify.model.model import Model
-from verify.model.semantics import Configuration, is_gathered
+from verify.model.semantics import Configuration
 from verify.model.trace import Trace
 
 __all__ = ["Setup", "simulate", "simulation_setup"]
@@ -97,7 +98,7 @@ def run_rounds(
         steps,
         seed,
         mode,
-        stop_when=is_gathered,
+        stop_when=lambda config: stays_gathered(config, setup.algorithm, setup.variant),
         record_states=True,
         on_step=on_step,
     )

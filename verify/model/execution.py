@@ -9,6 +9,7 @@ from algorithms.field import MAX_NUMBER_CHARS
 from algorithms.registry import get_algorithm
 from verify.errors import IllegalChoice
 from verify.model.asynchrony import Cycle, End, apply_event, initial_state
+from verify.model.gathering import is_meeting, stays_gathered
 from verify.model.loops import LoopCheck, check_loop
 from verify.model.semantics import Configuration, apply_step
 from verify.model.trace import Trace
@@ -23,6 +24,17 @@ class Run:
     positions: tuple[Configuration, ...]
     #: ASYNC only: the open cycle of each robot after every event.
     cycles: tuple[tuple[Cycle | None, ...], ...] | None = None
+    #: Whether each state is gathered for good (verify/model/gathering.py), not only a meeting;
+    #: empty when not computed (then :meth:`gathered_at` finds none).
+    gathered: tuple[bool, ...] = ()
+
+    def gathered_at(self) -> int | None:
+        """The first state gathered for good (the robots never leave it), or None."""
+        return next((k for k, g in enumerate(self.gathered) if g), None)
+
+    def met_at(self) -> int | None:
+        """The first state with every robot on one point, gathered or not."""
+        return next((k for k, c in enumerate(self.positions) if is_meeting(c)), None)
 
 
 #: A computed coordinate whose rational parts need more bits than this could not be
@@ -58,7 +70,8 @@ def run_steps(trace: Trace) -> Run:
                 raise IllegalChoice(str(e), f"events[{x}]") from None
             positions.append(state.positions)
             cycles.append(state.cycles)
-        return Run(tuple(positions), tuple(cycles))
+        lasting = tuple(stays_gathered(p, alg, trace.variant, c) for p, c in zip(positions, cycles, strict=True))
+        return Run(tuple(positions), tuple(cycles), lasting)
     config = trace.initial
     states = [config]
     for x, step in enumerate(trace.steps):
@@ -68,7 +81,7 @@ def run_steps(trace: Trace) -> Run:
         except IllegalChoice as e:
             raise IllegalChoice(str(e), f"steps[{x}]") from None
         states.append(config)
-    return Run(tuple(states))
+    return Run(tuple(states), None, tuple(stays_gathered(c, alg, trace.variant) for c in states))
 
 
 def loop_check(trace: Trace, run: Run) -> LoopCheck:
@@ -88,4 +101,7 @@ def loop_check(trace: Trace, run: Run) -> LoopCheck:
                 acting.add(event.robot)
                 c = run.cycles[x][event.robot]
                 partial = partial or (c is not None and c.lam != 1 and c.dest != c.start)
-    return check_loop(run.positions, to, robot_map, trace.model, acting=acting, partial=partial, cycles=run.cycles)
+    return check_loop(
+        run.positions, to, robot_map, trace.model, acting=acting, partial=partial, cycles=run.cycles,
+        gathered=run.gathered,
+    )

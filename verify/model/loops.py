@@ -20,7 +20,7 @@ from algorithms.field import QSqrt3
 from algorithms.geometry.similarity import Similarity
 from verify.model.asynchrony import Cycle
 from verify.model.model import Model
-from verify.model.semantics import Configuration, is_gathered
+from verify.model.semantics import Configuration
 
 __all__ = ["LoopCheck", "check_loop", "find_similarity"]
 
@@ -110,12 +110,14 @@ def check_loop(
     acting: set[int],
     partial: bool,
     cycles: Sequence[Sequence[Cycle | None]] | None = None,
+    gathered: Sequence[bool] = (),
 ) -> LoopCheck:
     """Validate the lasso ``positions[to] ~ positions[-1]`` (``positions[0]`` is the start).
 
     ``acting``: robots that act in the repeated part (active in a round, or ending a cycle
     under ASYNC); ``partial``: whether a repeated move stops short of its destination;
-    ``cycles``: the open cycles after each event, for ASYNC.
+    ``cycles``: the open cycles after each event, for ASYNC; ``gathered``: whether each state
+    is gathered for good (a meeting the robots leave again is not gathering).
     """
     last = len(positions) - 1
     n = model.n
@@ -148,5 +150,5 @@ def check_loop(
             f"robots {idle} never act in the repeated part, so the infinite execution would not be fair",
             s,
         )
-    never = not any(is_gathered(c) for c in positions)
+    never = not any(gathered)
     return LoopCheck(True, to, None, s, never)

@@ -24,9 +24,10 @@ from algorithms.field import QSqrt3, exact
 from algorithms.geometry import Point, diameter2, dist2
 from algorithms.registry import AlgorithmSpec, get_algorithm
 from verify.claims.replay import replay_trace
+from verify.model.gathering import stays_gathered
 from verify.model.loops import find_similarity
 from verify.model.model import Model
-from verify.model.semantics import Configuration, Move, Step, apply_step, is_gathered, observe
+from verify.model.semantics import Configuration, Move, Step, apply_step, observe
 from verify.model.trace import Loop, Trace
 from verify.model.views import legal_views
 
@@ -203,7 +204,7 @@ def explore(
                 execution = Trace(algorithm, variant, model, initial, tuple(path_steps) + (step,), claim=claim)
                 if breaks(execution):
                     return execution
-            if is_gathered(nxt):
+            if stays_gathered(nxt, alg, variant):  # a meeting the robots may leave is explored on
                 continue
             key = canonical_key(nxt, model.agreement)
             full = done_key(nxt, key)

@@ -122,11 +122,11 @@ def random_search(
             steps += len(trace.events or ())
         runs += 1
         run = run_steps(trace)
-        if any(all(p == c[0] for p in c) for c in run.positions):
+        if run.gathered_at() is not None:  # for good, not a meeting the robots leave
             gathered += 1
         if violations(trace, run, None, [claim]):
             cut = _shortest(trace, claim)
-            ever = any(all(p == c[0] for p in c) for c in run_steps(cut).positions)
+            ever = run_steps(cut).gathered_at() is not None
             found = dataclasses.replace(
                 cut,
                 claim=claim,

@@ -26,6 +26,17 @@ GUARD = 30.0  # seconds at most for a work-bounded search in verify check / veri
 SYNTHESIS_GUARD = 120.0
 
 
+#: A budget at most this is a quick look: one search, cut short by the clock.
+QUICK = 0.5
+
+
+def work_bound(budget: float) -> float:
+    """The time limit of a search that ``verify check`` bounds by its work: the budget for a
+    quick look, else at least GUARD, so that on a slow or busy machine the same search does
+    the same work and the report stays the same (the clock only guards)."""
+    return budget if budget <= QUICK else max(budget, GUARD)
+
+
 def random_verdict(
     claim: Claim,
     alg: str,

@@ -26,10 +26,12 @@ from verify.proofs.synthesis import SYNTHESIZERS
 from verify.verdicts.bounded import (
     DEFAULT_BUDGET,
     GUARD,
+    QUICK,
     SYNTHESIS_GUARD,
     hypothesis_verdict,
     random_verdict,
     synthesis_verdict,
+    work_bound,
 )
 from verify.verdicts.evidence import committed
 from verify.verdicts.exhaustive import EXPLORE_DEPTH, explore_both, explore_verdict
@@ -61,7 +63,7 @@ def check_claim(
         proof = convexity_proof(claim, None, model, cmd, algorithm) if claim.id in CONVEXITY_PROOFS else None
         if proof is not None:
             return [proof]
-        return [random_verdict(claim, algorithm, None, budget, seed, folder, save, model, cmd)]
+        return [random_verdict(claim, algorithm, None, work_bound(budget), seed, folder, save, model, cmd)]
     return [_check_variant(claim, v, budget, seed, folder, save) for v in (claim.variants or (None,))]
 
 
@@ -90,8 +92,8 @@ def _check_variant(
     if claim.algorithm == "gather42" and claim.id in EVENTUAL:
         first = explore_both(claim, variant, budget, seed, folder, save, cmd)
     else:
-        first = random_verdict(claim, claim.algorithm or "", variant, budget, seed, folder, save, None, cmd)
-    if first.verdict is not Verdict.NOT_REFUTED or budget <= 0.5:  # a tiny budget: a quick look only
+        first = random_verdict(claim, claim.algorithm or "", variant, work_bound(budget), seed, folder, save, None, cmd)
+    if first.verdict is not Verdict.NOT_REFUTED or budget <= QUICK:  # a tiny budget: a quick look only
         return first
     results = [first]
     # the other bounded methods, each with its own work bound (the time is only a guard)

@@ -25,7 +25,7 @@ from verify.model.trace import rounds_as_events
 from verify.model.trace_reader import read_trace
 from verify.model.user_robograms import register_robogram
 from verify.project import counterexamples_dir, findings_to_read
-from verify.verdicts.bounded import DEFAULT_BUDGET, random_verdict
+from verify.verdicts.bounded import DEFAULT_BUDGET, random_verdict, work_bound
 from verify.verdicts.check import check_claim
 from verify.verdicts.evidence import committed, confirm, replayed_counterexamples
 from verify.verdicts.exhaustive import explore_both
@@ -119,7 +119,6 @@ def check_under(
             return dataclasses.replace(proof, model=reading)
     found = committed(claim, variant, folder, reading) or _derived(claim, variant, reading, folder)
     if found is not None:
-        replayed_counterexamples.cache_clear()
         return dataclasses.replace(found, model=reading)
     if claim.method == "exhaustive:collinear":
         model = reading_model(Model(scheduler, 4, (2, 2), False, exact(1) / 10, "none", rule), target)
@@ -128,7 +127,8 @@ def check_under(
         out = explore_both(claim, variant, budget, seed, folder, True, cmd, target)
         return dataclasses.replace(out, model=reading)
     if claim.id in PROPERTIES:
-        out = random_verdict(claim, claim.algorithm or "", variant, budget, seed, folder, True, None, cmd, target)
+        limit = work_bound(budget)
+        out = random_verdict(claim, claim.algorithm or "", variant, limit, seed, folder, True, None, cmd, target)
         return dataclasses.replace(out, model=reading)
     return CheckResult(
         claim.id, variant, Verdict.UNKNOWN, "none", "no checker for this reading yet", cmd, model=reading

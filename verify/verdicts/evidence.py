@@ -19,28 +19,27 @@ from verify.searches.findings import save_finding
 Replayed = tuple[str, ReplayResult, str | None, str, str | None, str | None]
 
 
-@functools.lru_cache(maxsize=4)
 def replayed_counterexamples(folder: str) -> tuple[Replayed, ...]:
-    """Every committed counterexample, replayed once:
-    (path, result, variant, algorithm, claim, model variant)."""
-    from verify.model.trace_reader import read_trace
-
+    """Every committed counterexample of ``folder``, replayed:
+    (path, result, variant, algorithm, claim, model variant). Each file is replayed once
+    for as long as it is unchanged (size and modification time), so a finding saved during
+    a run is seen at once and the others are not replayed again."""
     out = []
     for path in trace_files(folder):
-        result = replay_file(path)
-        if result.valid:
-            trace = read_trace(path)
-            out.append(
-                (
-                    str(path),
-                    result,
-                    trace.variant,
-                    trace.algorithm,
-                    trace.claim,
-                    model_variant(trace.algorithm, trace.model),
-                )
-            )
+        st = path.stat()
+        entry = _replayed_file(str(path), st.st_size, st.st_mtime_ns)
+        if entry is not None:
+            out.append(entry)
     return tuple(out)
+
+
+@functools.lru_cache(maxsize=4096)
+def _replayed_file(path: str, size: int, mtime_ns: int) -> Replayed | None:
+    result = replay_file(path)
+    trace = result.trace
+    if not result.valid or trace is None:
+        return None
+    return (path, result, trace.variant, trace.algorithm, trace.claim, model_variant(trace.algorithm, trace.model))
 
 
 def committed(claim: Claim, variant: str | None, folder: Path, model: str = "stated") -> CheckResult | None:
@@ -97,7 +96,6 @@ def confirm(
         )
     folder.mkdir(parents=True, exist_ok=True)
     path = save_finding(trace, folder)
-    replayed_counterexamples.cache_clear()
     again = [v for v in replay_file(path).violations if v.claim == claim.id]
     if not again:
         return CheckResult(

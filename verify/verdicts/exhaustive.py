@@ -18,7 +18,7 @@ from verify.model.model import Model
 from verify.model.trace import rounds_as_events
 from verify.searches.explore import explore
 from verify.searches.random_search import shapes_for
-from verify.verdicts.bounded import GUARD
+from verify.verdicts.bounded import work_bound
 from verify.verdicts.evidence import confirm
 
 #: Exhaustive exploration: initial configurations per claim, and the depth bound.
@@ -50,7 +50,7 @@ def explore_both(
 ) -> CheckResult:
     """The exhaustive search of ``verify check``: rigid moves to EXPLORE_DEPTH rounds, then
     moves that may also stop at EXPLORE_STOPS to EXPLORE_STOPS_DEPTH rounds."""
-    guard = max(budget, GUARD)  # the rounds bound, not the clock, ends these searches
+    guard = work_bound(budget)  # the rounds bound, not the clock, ends these searches (but a quick look)
     rigid = explore_verdict(claim, variant, guard, seed, folder, save, cmd, EXPLORE_DEPTH, reading, ())
     if rigid.verdict is not Verdict.NOT_REFUTED or reading[2]:  # a rigid reading has no stops
         return rigid
