@@ -24,6 +24,7 @@ class BuildWithFindings(build_py):
         for source, target in BUNDLED:
             src, dst = HERE / source, Path(self.build_lib) / target
             if src.is_dir():
+                shutil.rmtree(dst, ignore_errors=True)  # a finding removed from the repository goes too
                 dst.mkdir(parents=True, exist_ok=True)
                 for f in sorted(src.glob("*.json")):
                     if not f.name.startswith("."):

@@ -107,3 +107,13 @@ def test_no_public_name_shadows_a_wing_or_module_of_the_package():
     package = ROOT / "verify"
     modules = {p.stem for p in package.glob("*.py")} | {p.name for p in package.iterdir() if p.is_dir()}
     assert not set(verify.__all__) & modules
+
+
+def test_check_refuses_arguments_it_would_otherwise_ignore():
+    def stay(own, others, variant=None):
+        return (own,)
+
+    with pytest.raises(verify.UsageError, match="model= is the model of a robogram"):
+        verify.check("lemma-3", model=verify.Model("fsync", 4, (2, 2), True, None))
+    with pytest.raises(verify.UsageError, match="not a reading"):
+        verify.check("generic/hull", algorithm=stay, reading="ssync")

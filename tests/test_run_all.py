@@ -19,7 +19,7 @@ from verify.claims.registry import CLAIMS
 from verify.claims.verdict import CheckResult, Verdict
 from verify.cli import checking
 from verify.cli.main import main
-from verify.cli.resumable import LOCK, PARTIAL, locked
+from verify.cli.resumable import PARTIAL, locked
 
 ROOT = Path(__file__).resolve().parent.parent
 FIG10 = ROOT / "counterexamples" / "theorem-1-8e985c382cef.json"
@@ -85,7 +85,9 @@ def test_interrupted_runs_resume_to_the_report_of_an_uninterrupted_run(project, 
     code, out, _ = _all(project, "--resume")
     assert code == 0 and "Wrote" in out
     assert (project / "report" / "paper_checks.md").read_text() == expected
-    assert not (project / "report" / PARTIAL).exists() and not (project / "report" / LOCK).exists()
+    assert not (project / "report" / PARTIAL).exists()
+    with locked(project / "report"):  # the run let go of its lock
+        pass
 
 
 def test_resume_refuses_a_results_file_of_other_options(project, monkeypatch):

@@ -254,3 +254,11 @@ def test_a_trace_over_the_file_limit_is_not_written(tmp_path, monkeypatch):
     err = io.StringIO()
     code = main(["simulate", "--algorithm", "gather42", "--steps", "30", "--out", str(out)], io.StringIO(), err)
     assert code == 2 and not out.exists() and "not written" in err.getvalue()
+
+
+def test_a_float_run_that_gathers_ends_cleanly():
+    """Gathering for good is decided on float coordinates too (screening runs only)."""
+    out = io.StringIO()
+    args = ["simulate", "--algorithm", "gather42", "--float", "--rigid", "--steps", "300", "-q"]
+    code = main(args, out, io.StringIO())
+    assert code == 0 and "gathered: True" in out.getvalue()

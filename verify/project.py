@@ -8,6 +8,9 @@ reads and writes where its user works.
 
 from __future__ import annotations
 
+import os
+import shutil
+import tempfile
 from pathlib import Path
 
 __all__ = [
@@ -66,10 +69,19 @@ def seed_counterexamples() -> int:
     source = bundled("counterexamples")
     if target.exists() or source is None:
         return 0
-    target.mkdir()
+    # copied into a temporary folder beside it, then renamed into place: an interrupted copy
+    # leaves no half-filled folder, and of two runs starting at once one seeds it
+    staging = Path(tempfile.mkdtemp(prefix=".counterexamples.", dir=target.parent))
     files = sorted(p for p in source.glob("*.json") if not p.name.startswith("."))
-    for f in files:
-        (target / f.name).write_bytes(f.read_bytes())
+    try:
+        for f in files:
+            shutil.copyfile(f, staging / f.name)
+        os.rename(staging, target)
+    except OSError:
+        shutil.rmtree(staging, ignore_errors=True)
+        if not target.is_dir():
+            raise
+        return 0
     return len(files)
 
 

@@ -10,7 +10,7 @@ from typing import Any
 from algorithms.field import format_number
 from verify.claims.properties import Violation, violations
 from verify.errors import ToolkitError
-from verify.model.execution import Run, loop_check, run_steps
+from verify.model.execution import Run, first_mismatch, loop_check, run_steps
 from verify.model.loops import LoopCheck
 from verify.model.semantics import Configuration
 from verify.model.trace import Trace, encode_config
@@ -72,16 +72,6 @@ class ReplayResult:
         }
 
 
-def _first_mismatch(recorded: tuple[Configuration, ...], computed: tuple[Configuration, ...]) -> str | None:
-    if len(recorded) != len(computed):
-        return f"states: the file lists {len(recorded)} states, the replay makes {len(computed)}"
-    for k, (a, b) in enumerate(zip(recorded, computed, strict=True)):
-        for i, (p, q) in enumerate(zip(a, b, strict=True)):
-            if p != q:
-                return f"states[{k}][{i}]: the file says {p}, the replay computes {q}"
-    return None
-
-
 def _expectations(expect: Mapping[str, Any], gathered_at: int | None, loop: LoopCheck | None) -> bool:
     actual = {
         "gathered": gathered_at is not None,
@@ -102,7 +92,7 @@ def replay_trace(trace: Trace, file: str = "<trace>") -> ReplayResult:
     after = computed[1:]
     count = len(after)
     if trace.states is not None:
-        bad = _first_mismatch(trace.states, after)
+        bad = first_mismatch(trace.states, after)
         if bad is not None:
             return ReplayResult(file, False, bad, count, trace=trace)
     gathered_at = run.gathered_at()

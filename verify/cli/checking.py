@@ -69,6 +69,8 @@ def run_checks(
         folder = Path(args.dir) if args.dir else counterexamples_dir()
     every_reading = getattr(args, "every_reading", False)
     reading = getattr(args, "model", None)
+    if reading == "stated":  # the paper's own model: the plain check
+        reading = None
     if reading:
         for c in claims:
             require_reading(c, str(reading))
@@ -89,17 +91,23 @@ def run_checks(
             else:
                 if stop is not None:
                     stop.check()
-                report(f"checking {c.id}", done, units)
-                found = check_claim(c, args.budget, args.seed, folder, algorithm=algorithm, model=model)
-                done += not reading
+                if reading:  # only that reading: the stated check is not run
+                    found = []
+                else:
+                    report(f"checking {c.id}", done, units)
+                    found = check_claim(c, args.budget, args.seed, folder, algorithm=algorithm, model=model)
+                    done += 1
+                variants = [r.variant for r in found] if found else list(c.variants or (None,))
                 extra = []
                 for n in others:
                     if stop is not None:
                         stop.check()
                     report(f"checking {c.id} under {n}", done, units)
-                    extra += [check_under(c, r.variant, n, args.budget, args.seed, folder) for r in found]
+                    extra += [check_under(c, v, n, args.budget, args.seed, folder) for v in variants]
                     done += 1
                 found = ([] if reading else found) + extra
+                if stop is not None:
+                    stop.check()  # an interrupt swallowed on the way: keep nothing it may have cut short
                 if partial is not None:
                     partial.add(c.id, found)
             for r in found:
@@ -144,20 +152,20 @@ def cmd_check(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
 
 
 def cmd_all(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
-    if not args.dir and not counterexamples_dir().exists():
-        writable(project_root())
-        seeded = seed_counterexamples()
-        if seeded:
-            print(f"Started {counterexamples_dir()} with the {seeded} findings that come with the toolkit", file=stdout)
     folder = Path(args.dir) if args.dir else counterexamples_dir()
-    if not folder.is_dir():
-        raise UsageError(f"no such folder: {folder}")
     # the report goes to the project folder, or --report; with only --dir, nowhere
     target = Path(args.report) if args.report else None if args.dir else project_root()
-    writable(folder)  # new findings are saved here
     keep = target if target is not None else folder
+    seeding = not args.dir and not folder.exists()
+    writable(project_root() if seeding else folder)  # new findings are saved here
     writable(keep)
     with locked(keep), stoppable() as stop:
+        if seeding:
+            seeded = seed_counterexamples()
+            if seeded:
+                print(f"Started {folder} with the {seeded} findings that come with the toolkit", file=stdout)
+        if not folder.is_dir():
+            raise UsageError(f"no such folder: {folder}")
         partial = Partial(keep, {"budget": args.budget, "seed": args.seed, "dir": str(folder.resolve())})
         if args.resume:
             partial.load()

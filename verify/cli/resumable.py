@@ -56,11 +56,12 @@ def locked(folder: Path) -> Iterator[None]:
     except BlockingIOError:
         os.close(fd)
         raise UsageError(f"another verify all is running in {folder} (it holds {path}); wait for it to end") from None
+    except OSError as e:
+        os.close(fd)
+        raise UsageError(f"cannot lock {path} ({e.strerror or e})") from None
     try:
         yield
-    finally:
-        with contextlib.suppress(OSError):
-            os.unlink(path)
+    finally:  # the file stays: removing it would let a waiting run and a new one both lock
         fcntl.flock(fd, fcntl.LOCK_UN)
         os.close(fd)
 

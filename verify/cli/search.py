@@ -33,7 +33,7 @@ def _work(stats: dict[str, Any], into: dict[str, int]) -> None:
 
 
 def cmd_search(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
-    from verify.cli.progress import progress
+    from verify.cli.progress import progress, wanted
 
     claims = claims_named(args.claims)
     methods = METHODS if args.method == "all" else (args.method,)
@@ -46,7 +46,7 @@ def cmd_search(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
     results: list[CheckResult] = []
     # Random and exhaustive searches split into tasks, run on local workers or a Dask cluster.
     split = split_results(claims, methods, args, folder, stderr)
-    with progress(stderr, stderr.isatty() and not args.json) as report:
+    with progress(stderr, wanted(args, stderr) and not args.json) as report:
         for c in claims:
             if not any(pc is c for pc, _ in plan):
                 print(

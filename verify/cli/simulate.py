@@ -10,6 +10,7 @@ from typing import TextIO
 from verify.cli.exit_codes import EXIT_OK
 from verify.errors import TraceFormatError, UsageError
 from verify.files import dumps, write_atomic
+from verify.model.execution import run_steps
 from verify.model.gathering import stays_gathered
 from verify.model.limits import MAX_STEPS, replay_limit_problem
 from verify.model.trace import Trace, encode_trace
@@ -17,7 +18,7 @@ from verify.project import reproduction_dir
 
 
 def cmd_simulate(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
-    from verify.cli.progress import progress
+    from verify.cli.progress import progress, wanted
     from verify.experiments.runs import run_events, run_rounds, simulation_setup
     from verify.experiments.simulation import float_run_json
 
@@ -51,7 +52,7 @@ def cmd_simulate(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> in
         assert trace is not None and trace.states is not None
         last, count, unit, data = (trace.states or (initial,))[-1], len(trace.events or ()), "events", None
     else:
-        with progress(stderr, not args.quiet) as report:
+        with progress(stderr, wanted(args, stderr)) as report:
             run = run_rounds(setup, args.steps, args.seed, mode, on_step=lambda t: report("simulate", t, args.steps))
         trace = run.trace
         assert run.states is not None
@@ -68,7 +69,7 @@ def cmd_simulate(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> in
     )
     print(
         f"final horizontal width {max(xs) - min(xs):.6g}, vertical span {max(ys) - min(ys):.6g}, "
-        f"gathered: {stays_gathered(last, alg, args.variant)}",
+        f"gathered: {run_steps(trace).gathered[-1] if trace is not None else stays_gathered(last, alg, args.variant)}",
         file=stdout,
     )
     if args.out:
@@ -92,7 +93,7 @@ def cmd_simulate(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> in
 def cmd_reproduce(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
     import dataclasses
 
-    from verify.cli.progress import progress
+    from verify.cli.progress import progress, wanted
     from verify.experiments.reproduce import write_outputs
     from verify.experiments.sweep import FULL, QUICK, results
 
@@ -109,7 +110,7 @@ def cmd_reproduce(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> i
         out = reproduction_dir()
     if out.exists() and not out.is_dir():
         raise UsageError(f"{out} exists and is not a folder")
-    with progress(stderr, not args.quiet) as report:
+    with progress(stderr, wanted(args, stderr)) as report:
         res = results(ex, report)
     try:
         written = write_outputs(res, out)

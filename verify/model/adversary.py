@@ -13,6 +13,7 @@ from algorithms.field import QSqrt3, exact
 from algorithms.geometry.similarity import Similarity
 from algorithms.registry import AlgorithmSpec
 from verify.model.asynchrony import AsyncState, End, Event, Look, MoveTo, apply_event, initial_state, may_end
+from verify.model.gathering import stays_gathered
 from verify.model.model import Model
 from verify.model.semantics import ONE, Configuration, Move, Step, apply_step, compute, observe
 from verify.model.trace import Trace
@@ -91,7 +92,7 @@ def simulate(
         config = apply_step(config, step, alg, variant, model).config
         steps.append(step)
         states.append(config)
-        if all(p == config[0] for p in config):
+        if stays_gathered(config, alg, variant):  # for good: a meeting the robots may leave goes on
             break
     return Trace(
         alg.id,

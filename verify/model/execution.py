@@ -14,7 +14,7 @@ from verify.model.loops import LoopCheck, check_loop
 from verify.model.semantics import Configuration, apply_step
 from verify.model.trace import Trace
 
-__all__ = ["Run", "loop_check", "run_steps"]
+__all__ = ["Run", "first_mismatch", "loop_check", "run_steps"]
 
 
 @dataclass(frozen=True, slots=True)
@@ -82,6 +82,17 @@ def run_steps(trace: Trace) -> Run:
             raise IllegalChoice(str(e), f"steps[{x}]") from None
         states.append(config)
     return Run(tuple(states), None, tuple(stays_gathered(c, alg, trace.variant) for c in states))
+
+
+def first_mismatch(recorded: tuple[Configuration, ...], computed: tuple[Configuration, ...]) -> str | None:
+    """Where recorded states differ from the computed ones (one line), or None."""
+    if len(recorded) != len(computed):
+        return f"states: the file lists {len(recorded)} states, the replay makes {len(computed)}"
+    for k, (a, b) in enumerate(zip(recorded, computed, strict=True)):
+        for i, (p, q) in enumerate(zip(a, b, strict=True)):
+            if p != q:
+                return f"states[{k}][{i}]: the file says {p}, the replay computes {q}"
+    return None
 
 
 def loop_check(trace: Trace, run: Run) -> LoopCheck:

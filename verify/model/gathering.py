@@ -17,7 +17,6 @@ from collections.abc import Sequence
 from algorithms.geometry.point import Point
 from algorithms.registry import AlgorithmSpec
 from verify.model.asynchrony import Cycle
-from verify.model.semantics import local_frame
 
 __all__ = ["is_meeting", "stays_gathered"]
 
@@ -41,6 +40,7 @@ def stays_gathered(
     point = config[0]
     if cycles is not None and any(c is not None and c.dest != point for c in cycles):
         return False
-    local = local_frame(None, point)
-    own = local.apply(point)
+    # the robot's frame has its origin at the robot (any rotation or scale maps the origin to
+    # itself); written as point - point so that float coordinates stay floats
+    own = Point(point.x - point.x, point.y - point.y)
     return all(d == own for d in algorithm.destinations(own, (), variant))

@@ -15,8 +15,9 @@ import os
 from collections.abc import Sequence
 
 from algorithms.field import format_number
+from verify.errors import TraceFormatError
 from verify.files import write_atomic
-from verify.model.execution import run_steps
+from verify.model.execution import first_mismatch, run_steps
 from verify.model.trace import Trace
 from verify.model.trace_reader import read_trace
 
@@ -28,9 +29,17 @@ Row = tuple[int, int, str, str, float, float]
 
 
 def trajectory_rows(trace: Trace) -> list[Row]:
-    """Every robot's position after every step (ASYNC: every event), initial state first."""
+    """Every robot's position after every step (ASYNC: every event), initial state first.
+
+    The trace is validated as replay validates it (recorded states included): an invalid
+    one raises TraceFormatError."""
+    run = run_steps(trace)
+    if trace.states is not None:
+        mismatch = first_mismatch(trace.states, run.positions[1:])
+        if mismatch is not None:
+            raise TraceFormatError(mismatch)
     rows = []
-    for step, config in enumerate(run_steps(trace).positions):
+    for step, config in enumerate(run.positions):
         for robot, p in enumerate(config):
             rows.append((step, robot, format_number(p.x), format_number(p.y), float(p.x), float(p.y)))
     return rows

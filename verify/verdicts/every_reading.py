@@ -177,6 +177,10 @@ def check(
     ('refuted', 'verify replay counterexamples/lemma-3-19f39a5f1000.json')
     """
     targets = claims_named(claim)
+    if algorithm is None and model is not None:
+        raise UsageError("model= is the model of a robogram of yours: pass algorithm= too")
+    if algorithm is not None and reading != "stated":
+        raise UsageError("a robogram of yours is checked under the model you give (model=), not a reading")
     if algorithm is not None:
         algorithm_id = register_robogram(algorithm)
         only_generic(targets, "for a robogram of yours")

@@ -12,7 +12,7 @@ from verify.claims.replay import ReplayResult, replay_file, replay_trace
 from verify.claims.verdict import CheckResult, Verdict
 from verify.files import trace_files
 from verify.model.trace import Trace
-from verify.project import findings_to_read, relative
+from verify.project import counterexamples_dir, findings_to_read, relative, seed_counterexamples
 from verify.searches.findings import save_finding
 
 #: A committed finding, replayed: (path, result, variant, algorithm, claim, model reading).
@@ -94,6 +94,8 @@ def confirm(
         return CheckResult(
             claim.id, variant, Verdict.REFUTED, method, hits[0].detail + " (not saved)", cmd, None, stats
         )
+    if not folder.exists() and folder.resolve() == counterexamples_dir().resolve():
+        seed_counterexamples()  # the findings that come with the toolkit first: saving one must not hide them
     folder.mkdir(parents=True, exist_ok=True)
     path = save_finding(trace, folder)
     again = [v for v in replay_file(path).violations if v.claim == claim.id]
