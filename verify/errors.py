@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import difflib
+from collections.abc import Iterable
+
 from algorithms.errors import ToolkitError
 
 __all__ = [
@@ -12,6 +15,7 @@ __all__ = [
     "ToolkitError",
     "TraceFormatError",
     "UsageError",
+    "did_you_mean",
 ]
 
 
@@ -44,3 +48,9 @@ class CheckpointError(ToolkitError, ValueError):
 
 class Interrupted(ToolkitError):
     """A run stopped by SIGINT or SIGTERM; what it had finished is kept (exit code 130)."""
+
+
+def did_you_mean(word: str, names: Iterable[str], n: int = 1) -> str:
+    """``"; did you mean 'x'?"`` for the names nearest to ``word`` (any case), or ``""``."""
+    near = difflib.get_close_matches(word.lower(), list(names), n=n, cutoff=0.6)
+    return f"; did you mean {' or '.join(repr(x) for x in near)}?" if near else ""

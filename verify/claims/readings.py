@@ -5,12 +5,11 @@ algorithm's claims speak of.
 from __future__ import annotations
 
 import dataclasses
-import difflib
 from fractions import Fraction
 
 from algorithms.field import exact
 from verify.claims.registry import Claim
-from verify.errors import UsageError
+from verify.errors import UsageError, did_you_mean
 from verify.model.model import Model
 
 
@@ -107,6 +106,5 @@ def require_reading(claim: Claim, reading: str) -> None:
     """UsageError unless ``claim`` is checked under ``reading``."""
     names = readings(claim)
     if reading not in names:
-        near = difflib.get_close_matches(reading.lower(), names, n=1, cutoff=0.6)
-        hint = f"; did you mean {near[0]!r}?" if near else ""
+        hint = did_you_mean(reading, names)
         raise UsageError(f"{claim.id}: no reading {reading!r}{hint} (readings: {', '.join(names)})")

@@ -8,10 +8,9 @@ checked under, the model, and the method.
 
 from __future__ import annotations
 
-import difflib
 from dataclasses import dataclass
 
-from verify.errors import UsageError
+from verify.errors import UsageError, did_you_mean
 
 __all__ = ["ALIASES", "CLAIMS", "GENERIC_CLAIMS", "Claim", "resolve"]
 
@@ -350,8 +349,7 @@ def claims_named(name: str | Claim) -> list[Claim]:
     except KeyError:
         pass
     names = sorted({c.id.lower() for c in every} | {c.id.split("/")[0].lower() for c in every} | set(ALIASES))
-    near = difflib.get_close_matches(name.lower(), names, n=3, cutoff=0.6)
-    hint = f"; did you mean {' or '.join(repr(n) for n in near)}?" if near else ""
+    hint = did_you_mean(name, names, 3)
     raise UsageError(
         f"unknown claim {name!r}{hint} (`verify list` shows the claims: ids, or e.g. lemma-5, lemma-2.1)"
     )

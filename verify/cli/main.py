@@ -5,7 +5,6 @@
 from __future__ import annotations
 
 import contextlib
-import difflib
 import os
 import sys
 from collections.abc import Sequence
@@ -14,7 +13,7 @@ from typing import TextIO
 from verify.cli.exit_codes import EXIT_ERROR, EXIT_INTERNAL, EXIT_OK, EXIT_PIPE
 from verify.cli.parser import build_parser
 from verify.cli.split_options import EXIT_INTERRUPTED
-from verify.errors import Interrupted, ToolkitError
+from verify.errors import Interrupted, ToolkitError, did_you_mean
 
 
 def _unknown_command(argv: Sequence[str], commands: Sequence[str]) -> str | None:
@@ -22,8 +21,7 @@ def _unknown_command(argv: Sequence[str], commands: Sequence[str]) -> str | None
     first = next((a for a in argv if not a.startswith("-")), None)
     if first is None or first in commands:
         return None
-    near = difflib.get_close_matches(first.lower(), commands, n=2, cutoff=0.6)
-    hint = f"; did you mean {' or '.join(repr(n) for n in near)}?" if near else ""
+    hint = did_you_mean(first, commands, 2)
     return f"verify: error: unknown command {first!r}{hint} (verify --help lists the commands)"
 
 

@@ -13,13 +13,13 @@ from pathlib import Path
 from typing import Any
 
 from verify.experiments.sweep import Results
-from verify.files import write_atomic as trace_write_atomic
+from verify.files import write_atomic as write_file_atomic
 
 
 # -- files ---------------------------------------------------------------------------
 def write_atomic(path: Path, data: bytes) -> None:
-    """Write ``data`` to ``path`` atomically (verify.trace.write_atomic)."""
-    trace_write_atomic(path, lambda fh: fh.write(data))
+    """Write ``data`` to ``path`` atomically (verify.files.write_atomic)."""
+    write_file_atomic(path, lambda fh: fh.write(data))
 
 
 def _csv(header: Sequence[str], rows: Sequence[Sequence[Any]]) -> bytes:

@@ -13,7 +13,7 @@ from typing import BinaryIO
 
 from verify.claims.replay import ReplayResult
 from verify.errors import UsageError
-from verify.files import write_atomic as trace_write_atomic
+from verify.files import write_atomic as write_file_atomic
 from verify.model.trace import Trace
 from verify.pictures.scene import MAX_FRAMES, Execution, build_execution, load_execution
 
@@ -22,12 +22,12 @@ FORMATS = ("png", "svg", "gif", "html")
 
 
 def write_atomic(path: str | os.PathLike[str], write: Callable[[BinaryIO], object]) -> None:
-    """Write a picture atomically (verify.trace.write_atomic), into a folder that exists."""
+    """Write a picture atomically (verify.files.write_atomic), into a folder that exists."""
     p = Path(path)
     folder = p.parent if str(p.parent) else Path(".")
     if not folder.is_dir():
         raise UsageError(f"no such folder: {folder}")
-    trace_write_atomic(p, write)
+    write_file_atomic(p, write)
 
 
 def output_format(path: str | os.PathLike[str]) -> str:
