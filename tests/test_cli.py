@@ -118,14 +118,24 @@ def test_replay_json_output():
         "loop",
         "expect_met",
         "violations",
+        "infinite",
     }
+    # Lemma 6 breaks in the infinite execution, beyond the one recorded round: the
+    # triangle's side^2 12 shrinks by 1/4 a round and is within delta^2 = 1/100 after 6.
     assert obj["violations"] == [
+        {
+            "claim": "lemma-6",
+            "step": 6,
+            "detail": "all robots single and within delta, and the execution never gathers",
+            "cycle": {"pass": 6, "offset": 1},
+        },
         {
             "claim": "theorem-1",
             "step": 0,
             "detail": "a valid loop: the execution repeats for ever and never gathers",
-        }
+        },
     ]
+    assert obj["infinite"]["complete"] is True
     assert obj["valid"] and obj["gathered_at"] is None and obj["expect_met"] is True
     assert obj["loop"]["valid"] and obj["loop"]["never_gathers"]
     assert obj["states"] == [[["1/2", "1/2*sqrt(3)"], ["-1", "0"], ["1/2", "-1/2*sqrt(3)"], ["0", "0"]]]

@@ -51,9 +51,7 @@ def _umask() -> int:
     return mask
 
 
-def write_atomic(
-    path: str | os.PathLike[str], write: Callable[[BinaryIO], object], overwrite: bool = True
-) -> None:
+def write_atomic(path: str | os.PathLike[str], write: Callable[[BinaryIO], object], overwrite: bool = True) -> None:
     """Write a file atomically: ``write`` fills a temporary file in the same folder, which
     is flushed to disk and then renamed onto ``path``; the file gets the usual permissions
     (the umask's), not the temporary file's private ones. Without ``overwrite``, an

@@ -35,4 +35,3 @@ def lasso_breaks(claim: str) -> Callable[[Trace], bool]:
         return any(v.claim == claim for v in replay_trace(lasso).violations)
 
     return breaks
-

@@ -9,9 +9,8 @@ robots gather) fail on a valid lasso that never gathers.
 from __future__ import annotations
 
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
 
-from algorithms.field import SQRT3, QSqrt3, brief
+from algorithms.field import SQRT3, brief
 from algorithms.geometry import (
     Point,
     convex_hull,
@@ -24,12 +23,18 @@ from algorithms.geometry import (
     isosceles_vertex,
     midpoint,
 )
-from algorithms.registry import get_algorithm
 from verify.claims.readings import APPLIES, model_variant
-from verify.model.asynchrony import End, Look
+from verify.claims.records import (
+    MoveRecord,
+    Violation,
+    extremal_apex,
+    extremal_lines,
+    horizontal_width,
+    move_records,
+)
 from verify.model.execution import Run
 from verify.model.loops import LoopCheck
-from verify.model.semantics import compute, is_gathered
+from verify.model.semantics import is_gathered
 from verify.model.trace import Trace
 
 __all__ = [
@@ -43,73 +48,6 @@ __all__ = [
     "move_records",
     "violations",
 ]
-
-
-@dataclass(frozen=True, slots=True)
-class Violation:
-    """Where a claim fails in a trace: a step (round or event index) and what happened."""
-
-    claim: str
-    step: int | None
-    detail: str
-
-    def to_json(self) -> dict[str, object]:
-        return {"claim": self.claim, "step": self.step, "detail": self.detail}
-
-
-@dataclass(frozen=True, slots=True)
-class MoveRecord:
-    """One completed Look-Compute-Move cycle of one robot."""
-
-    robot: int
-    step: int  # the step (round) or the event index of its End, counted from 1
-    start: Point
-    seen: tuple[Point, ...]  # the other positions it observed (global coordinates)
-    dest: Point
-    end: Point
-
-
-def move_records(trace: Trace, run: Run) -> list[MoveRecord]:
-    """Every completed cycle of the run, with what the robot saw and where it went."""
-    alg = get_algorithm(trace.algorithm)
-    out: list[MoveRecord] = []
-    if trace.events is None:
-        for k, step in enumerate(trace.steps):
-            config = run.positions[k]
-            for m in step.moves:
-                dest = compute(config, m, alg, trace.variant, trace.model)
-                seen = tuple(config[j] for j in m.view)
-                out.append(MoveRecord(m.robot, k + 1, config[m.robot], seen, dest, run.positions[k + 1][m.robot]))
-        return out
-    assert run.cycles is not None
-    looked: dict[int, tuple[Point, tuple[Point, ...]]] = {}
-    for x, e in enumerate(trace.events):
-        if isinstance(e, Look):
-            config = run.positions[x]
-            looked[e.robot] = (config[e.robot], tuple(config[j] for j in e.view))
-        elif isinstance(e, End):
-            start, seen = looked.pop(e.robot)
-            cycle = run.cycles[x][e.robot]
-            assert cycle is not None
-            out.append(MoveRecord(e.robot, x + 1, start, seen, cycle.dest, run.positions[x + 1][e.robot]))
-    return out
-
-
-# -- helpers ---------------------------------------------------------------------------
-def horizontal_width(config: Sequence[Point]) -> QSqrt3:
-    """The largest difference of two robots' x coordinates."""
-    xs = [p.x for p in config]
-    return max(xs) - min(xs)
-
-
-def extremal_lines(config: Sequence[Point]) -> tuple[QSqrt3, QSqrt3]:
-    """The extremal lines of a configuration: y - sqrt3 x <= c1 and y + sqrt3 x <= c2."""
-    return max(p.y - SQRT3 * p.x for p in config), max(p.y + SQRT3 * p.x for p in config)
-
-
-def extremal_apex(c1: QSqrt3, c2: QSqrt3) -> Point:
-    """T, where the extremal lines y - sqrt3 x = c1 and y + sqrt3 x = c2 meet."""
-    return Point((c2 - c1) / (2 * SQRT3), (c1 + c2) / 2)
 
 
 def _never_gathers(loop: LoopCheck | None) -> bool:
@@ -375,14 +313,36 @@ PROPERTIES: dict[str, tuple[str, Checker]] = {
 }
 
 
-def violations(trace: Trace, run: Run, loop: LoopCheck | None, claims: Sequence[str] | None = None) -> list[Violation]:
-    """Violations of every registered property whose algorithm and model the trace runs."""
+def checked_claims(trace: Trace, claims: Sequence[str] | None = None) -> list[str]:
+    """The registered properties whose algorithm and model the trace runs."""
     user = trace.algorithm not in APPLIES
     if not user and (not APPLIES[trace.algorithm](trace.model) or model_variant(trace.algorithm, trace.model) is None):
         return []
-    records = move_records(trace, run)
+    return [
+        claim
+        for claim, (alg, _) in PROPERTIES.items()
+        if (alg == trace.algorithm or (user and alg == "*")) and (claims is None or claim in claims)
+    ]
+
+
+def violations(
+    trace: Trace,
+    run: Run,
+    loop: LoopCheck | None,
+    claims: Sequence[str] | None = None,
+    records: list[MoveRecord] | None = None,
+) -> list[Violation]:
+    """Violations of every registered property whose algorithm and model the trace runs.
+
+    ``run`` and ``records`` may go on past the trace's recorded steps (a lasso's
+    repetitions: verify/claims/infinite.py); by default they are the trace's own.
+    """
+    names = checked_claims(trace, claims)
+    if not names:
+        return []
+    if records is None:
+        records = move_records(trace, run)
     out: list[Violation] = []
-    for claim, (alg, checker) in PROPERTIES.items():
-        if (alg == trace.algorithm or (user and alg == "*")) and (claims is None or claim in claims):
-            out.extend(checker(trace, run, records, loop))
+    for claim in names:
+        out.extend(PROPERTIES[claim][1](trace, run, records, loop))
     return out

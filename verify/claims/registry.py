@@ -350,6 +350,4 @@ def claims_named(name: str | Claim) -> list[Claim]:
         pass
     names = sorted({c.id.lower() for c in every} | {c.id.split("/")[0].lower() for c in every} | set(ALIASES))
     hint = did_you_mean(name, names, 3)
-    raise UsageError(
-        f"unknown claim {name!r}{hint} (`verify list` shows the claims: ids, or e.g. lemma-5, lemma-2.1)"
-    )
+    raise UsageError(f"unknown claim {name!r}{hint} (`verify list` shows the claims: ids, or e.g. lemma-5, lemma-2.1)")

@@ -8,6 +8,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from algorithms.field import format_number
+from verify.claims.infinite import Coverage, lasso_violations
 from verify.claims.properties import Violation, violations
 from verify.errors import ToolkitError
 from verify.model.execution import Run, first_mismatch, loop_check, run_steps
@@ -41,6 +42,8 @@ class ReplayResult:
     #: The first state with every robot on one point, whether or not they stay there
     #: (``gathered_at`` counts only gathering for good: verify/model/gathering.py).
     met_at: int | None = None
+    #: For a valid loop: how much of its infinite execution the claims were read on.
+    coverage: Coverage | None = None
 
     def to_json(self) -> dict[str, Any]:
         loop: dict[str, Any] | None = None
@@ -69,6 +72,7 @@ class ReplayResult:
             "loop": loop,
             "expect_met": self.expect_met,
             "violations": [v.to_json() for v in self.violations],
+            "infinite": self.coverage.to_json() if self.coverage is not None else None,
         }
 
 
@@ -103,8 +107,15 @@ def replay_trace(trace: Trace, file: str = "<trace>") -> ReplayResult:
         expect.setdefault("loop_valid", True)
     met = _expectations(expect, gathered_at, loop) if expect else None
     unit = "event" if trace.events is not None else "step"
-    found = tuple(violations(trace, run, loop))
-    return ReplayResult(file, True, None, count, after, gathered_at, loop, met, unit, found, trace, run.met_at())
+    coverage = None
+    if loop is not None and loop.valid:
+        listed, coverage = lasso_violations(trace, run, loop)
+        found = tuple(listed)
+    else:
+        found = tuple(violations(trace, run, loop))
+    return ReplayResult(
+        file, True, None, count, after, gathered_at, loop, met, unit, found, trace, run.met_at(), coverage
+    )
 
 
 def replay_file(path: str | os.PathLike[str]) -> ReplayResult:
@@ -131,8 +142,8 @@ def replay(
     >>> result = replay("counterexamples/theorem-1-8e985c382cef.json")
     >>> result.valid, result.gathered_at, result.loop.never_gathers
     (True, None, True)
-    >>> [v.claim for v in result.violations]
-    ['theorem-1']
+    >>> [(v.claim, v.step) for v in result.violations]  # Lemma 6 in the loop's 6th pass
+    [('lemma-6', 6), ('theorem-1', 0)]
     >>> bad = replay("no-such-file.json")
     >>> bad.valid, bad.error
     (False, 'cannot read file: No such file or directory')

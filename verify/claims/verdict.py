@@ -79,4 +79,3 @@ def combined(results: list[CheckResult]) -> CheckResult:
         ),
         stats={k: v for r in results for k, v in (r.stats if " + " in r.method else {r.method: r.stats}).items()},
     )
-

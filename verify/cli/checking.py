@@ -202,4 +202,3 @@ def cmd_report(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
     write_report(results, target)
     print(f"Wrote {target / 'paper_checks.md'} from {len(results)} stored results", file=stdout)
     return EXIT_OK
-

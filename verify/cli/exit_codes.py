@@ -26,4 +26,3 @@ exit codes:
        checkpoint that --resume continues
   141  the output was closed early (e.g. piped into head): the program stopped quietly
 """
-

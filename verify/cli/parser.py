@@ -177,8 +177,7 @@ def build_parser() -> argparse.ArgumentParser:
         "--model",
         default="stated",
         metavar="READING",
-        help="search under this reading of the model (default: the paper's, stated; docs/model.md): "
-        + readings_help(),
+        help="search under this reading of the model (default: the paper's, stated; docs/model.md): " + readings_help(),
     )
     add_split_arguments(p)
     p.set_defaults(func=cmd_search)
@@ -267,4 +266,3 @@ def build_parser() -> argparse.ArgumentParser:
     p.set_defaults(func=cmd_reproduce)
     parser.set_defaults(subcommands=subcommands)
     return parser
-

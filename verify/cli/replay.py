@@ -35,9 +35,23 @@ def describe(r: ReplayResult) -> str:
             parts.append(s)
         else:
             parts.append(f"loop INVALID: {r.loop.reason}")
+    if r.violations:
+        parts.append("breaks " + ", ".join(_first_breaks(r)))
     if r.expect_met is not None:
         parts.append("expectation met" if r.expect_met else "EXPECTATION NOT MET")
     return f"{r.file}: valid; " + "; ".join(parts)
+
+
+def _first_breaks(r: ReplayResult) -> list[str]:
+    """Each broken claim once, where it first breaks (a pass of the cycle beyond the record)."""
+    out: dict[str, str] = {}
+    for v in r.violations:
+        if v.claim not in out:
+            where = f" at {r.unit} {v.step}" if v.step is not None else ""
+            if v.cycle is not None and v.cycle[0] > 1:
+                where += f" (pass {v.cycle[0]} of the cycle)"
+            out[v.claim] = v.claim + where
+    return list(out.values())
 
 
 def exit_code(results: Sequence[ReplayResult]) -> int:
@@ -84,4 +98,3 @@ def replay_summary(folder: Path, stdout: TextIO) -> list[ReplayResult]:
         print("  " + describe(r).replace(str(folder) + "/", ""), file=stdout)
     print(summary_line(results), file=stdout)
     return results
-

@@ -75,4 +75,3 @@ def cmd_search(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
             spent = ", ".join(f"{n} {WORK[k]}" for k, n in work.items())
             print(f"Work: {spent}", file=stdout)  # no times: the same search prints the same lines
     return verdict_code(results, args.strict)
-

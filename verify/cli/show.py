@@ -21,4 +21,3 @@ def cmd_show(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
     states = len(execution.frames)
     print(f"Wrote {args.out} ({fmt.upper()}, {states} state{'s' if states != 1 else ''})", file=stdout)
     return EXIT_OK
-

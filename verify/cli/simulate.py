@@ -117,9 +117,10 @@ def cmd_reproduce(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> i
     except OSError as e:
         raise UsageError(f"cannot write into {out}: {e}") from None
     total = sum(res.seconds.values())
-    print(f"Reproduced Section 7 ({ex.name} configuration) in {total:.1f} s; wrote {len(written)} files to {out}:",
-          file=stdout)
+    print(
+        f"Reproduced Section 7 ({ex.name} configuration) in {total:.1f} s; wrote {len(written)} files to {out}:",
+        file=stdout,
+    )
     for p in written:
         print(f"  {p.name}", file=stdout)
     return EXIT_OK
-

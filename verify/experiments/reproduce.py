@@ -174,4 +174,3 @@ def write_outputs(res: Results, out: Path) -> list[Path]:
         put(name, data)
     put("summary.md", summary.summary(res).encode())
     return written
-

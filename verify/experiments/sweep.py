@@ -288,4 +288,3 @@ def results(ex: Experiment = FULL, progress: Progress | None = None) -> Results:
     )
     seconds["movement"] = time.perf_counter() - t0
     return Results(ex, col, non, areas, spans, tuple(rows), tuple(spots), movement, seconds)
-

@@ -113,6 +113,12 @@ def loop_check(trace: Trace, run: Run) -> LoopCheck:
                 c = run.cycles[x][event.robot]
                 partial = partial or (c is not None and c.lam != 1 and c.dest != c.start)
     return check_loop(
-        run.positions, to, robot_map, trace.model, acting=acting, partial=partial, cycles=run.cycles,
+        run.positions,
+        to,
+        robot_map,
+        trace.model,
+        acting=acting,
+        partial=partial,
+        cycles=run.cycles,
         gathered=run.gathered,
     )

@@ -258,8 +258,11 @@ def decode_trace(data: Any) -> Trace:
     """Build a Trace from parsed JSON, checking its shape (not yet its legality)."""
     obj = _obj(data, "file")
     if obj.get("format") == FLOAT_RUN_FORMAT:
-        raise TraceFormatError("a float run (screening only, not exact) cannot be replayed; "
-                               "`verify simulate --exact` writes a replayable trace", "format")
+        raise TraceFormatError(
+            "a float run (screening only, not exact) cannot be replayed; "
+            "`verify simulate --exact` writes a replayable trace",
+            "format",
+        )
     if obj.get("format") != FORMAT:
         raise TraceFormatError(f'expected "format": "{FORMAT}"', "format")
     if type(obj.get("version")) is not int or obj.get("version") != VERSION:
@@ -375,4 +378,3 @@ def load_trace(path: str | os.PathLike[str]) -> Trace:
     Point(x=QSqrt3('-1'), y=QSqrt3('sqrt(3)'))
     """
     return read_trace(path)
-

@@ -293,4 +293,3 @@ def caption(execution: Execution, index: int) -> str:
 def load_execution(path: str | os.PathLike[str]) -> Execution:
     """Read a trace file and build its :class:`Execution` (TraceFormatError if invalid)."""
     return build_execution(read_trace(path), os.fspath(path))
-

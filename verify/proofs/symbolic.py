@@ -228,9 +228,7 @@ class Poly:
         parts = []
         for m in sorted(self.terms, reverse=True):
             c = self.terms[m]
-            names = "*".join(
-                (f"{'xy'[j % 2]}{j // 2}" + (f"^{e}" if e > 1 else "")) for j, e in enumerate(m) if e
-            )
+            names = "*".join((f"{'xy'[j % 2]}{j // 2}" + (f"^{e}" if e > 1 else "")) for j, e in enumerate(m) if e)
             if not names:
                 parts.append(str(c))
             elif c == 1:
@@ -352,4 +350,3 @@ def convex_certificate(
                     conds = " and ".join(map(str, path.conditions)) or "always"
                     return False, f"destination {show(dest)} (seeing {seen} points) when {conds}", total
     return True, f"{total} paths for 0..{max_seen} observed points", total
-

@@ -165,4 +165,3 @@ def synthesis_verdict(
         None,
         s,
     )
-

@@ -122,4 +122,3 @@ def confirm(
         relative(path),
         stats,
     )
-

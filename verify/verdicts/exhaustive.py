@@ -150,9 +150,13 @@ def explore_verdict(
                 cmd,
             )
     stats = {"starts": starts, "rounds_applied": states, "canonical_states": distinct, "depth": depth}
-    moves = "rigid moves" if model.rigid else "moves that reach their destination or stop at " + ", ".join(
-        format_number(f) for f in stops
-    ) + " of the way (when that travels at least delta = 1/10)"
+    moves = (
+        "rigid moves"
+        if model.rigid
+        else "moves that reach their destination or stop at "
+        + ", ".join(format_number(f) for f in stops)
+        + " of the way (when that travels at least delta = 1/10)"
+    )
     return CheckResult(
         claim.id,
         variant,
@@ -170,4 +174,3 @@ def explore_verdict(
         None,
         stats,
     )
-
