@@ -84,11 +84,17 @@ def test_figure_10_breaks_lemma_6_in_its_sixth_pass():
 
 
 def test_later_passes_do_not_repeat_a_violation():
+    """The freeze round repeats for ever: its two violations are listed once, in pass 1."""
+    result = replay_file(ROOT / "counterexamples" / "theorem-2-61c876862c76.json")
+    assert result.coverage is not None and result.coverage.passes > 2  # later passes were read
+    progress = [v for v in result.violations if v.claim == "lemma-7/progress"]
+    assert [(v.step, v.cycle) for v in progress] == [(1, (1, 1)), (1, (1, 1))]
+    assert {v.detail.split(",")[0] for v in progress} == {"robot 0", "robot 3"}
+
+
+def test_round_claims_say_nothing_of_async_executions():
     result = replay_file(ASYNC_LASSO)
-    strict = [v for v in result.violations if v.claim == "lemma-5/strict"]
-    assert strict and all(v.cycle is None or v.cycle[0] == 1 for v in strict)
-    offsets = [v.cycle[1] for v in strict if v.cycle is not None]
-    assert len(offsets) == len(set(offsets))
+    assert result.valid and not [v for v in result.violations if v.claim in ("lemma-5/strict", "lemma-6")]
 
 
 def test_a_rising_lasso_leaves_the_initial_lines_in_closed_form():

@@ -23,7 +23,7 @@ from algorithms.geometry import (
     isosceles_vertex,
     midpoint,
 )
-from verify.claims.readings import APPLIES, model_variant
+from verify.claims.readings import APPLIES, ROUND_CLAIMS, model_variant
 from verify.claims.records import (
     MoveRecord,
     Violation,
@@ -314,14 +314,17 @@ PROPERTIES: dict[str, tuple[str, Checker]] = {
 
 
 def checked_claims(trace: Trace, claims: Sequence[str] | None = None) -> list[str]:
-    """The registered properties whose algorithm and model the trace runs."""
+    """The registered properties whose algorithm and model the trace runs (a claim about
+    rounds says nothing of an ASYNC execution)."""
     user = trace.algorithm not in APPLIES
     if not user and (not APPLIES[trace.algorithm](trace.model) or model_variant(trace.algorithm, trace.model) is None):
         return []
     return [
         claim
         for claim, (alg, _) in PROPERTIES.items()
-        if (alg == trace.algorithm or (user and alg == "*")) and (claims is None or claim in claims)
+        if (alg == trace.algorithm or (user and alg == "*"))
+        and (claims is None or claim in claims)
+        and not (trace.events is not None and claim in ROUND_CLAIMS)
     ]
 
 

@@ -35,6 +35,9 @@ class CheckResult:
     stats: dict[str, Any] = field(default_factory=dict)
     #: The reading of the model the verdict is under (docs/model.md); "stated" = the paper's.
     model: str = "stated"
+    #: For a refutation: every (variant, reading) of the claim its file breaks, each
+    #: re-checked by replay under that reading (verify/verdicts/strongest.py).
+    refutes: tuple[tuple[str | None, str], ...] = ()
 
     def to_json(self) -> dict[str, Any]:
         return {
@@ -47,6 +50,7 @@ class CheckResult:
             "command": self.command,
             "counterexample": self.counterexample,
             "stats": self.stats,
+            "refutes": [list(c) for c in self.refutes],
         }
 
     @classmethod
@@ -61,6 +65,7 @@ class CheckResult:
             d.get("counterexample"),
             d.get("stats", {}),
             d.get("model", "stated"),
+            tuple((v, r) for v, r in d.get("refutes", [])),
         )
 
 

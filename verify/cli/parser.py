@@ -81,6 +81,21 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument(
         "--algorithm", metavar="MODULE:FUNCTION", help="load this robogram of yours, for traces that name it"
     )
+    p.add_argument(
+        "--variant",
+        metavar="VARIANT",
+        help="replay under this variant of the algorithm's text (gather42: pseudocode; golines: pseudocode, "
+        "prose, intended-pseudocode, intended-prose), the adversary's choices unchanged",
+    )
+    p.add_argument(
+        "--model",
+        metavar="READING",
+        help="replay under this reading of the model (docs/model.md; gather42: "
+        + ", ".join(MODEL_VARIANTS["gather42"])
+        + "; golines: "
+        + ", ".join(MODEL_VARIANTS["golines"])
+        + "), the adversary's choices unchanged; a round-based trace replays as ASYNC events",
+    )
     p.set_defaults(func=cmd_replay)
     p = command(
         "list",

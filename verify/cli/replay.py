@@ -9,9 +9,12 @@ from pathlib import Path
 from typing import TextIO
 
 from algorithms.field import format_number
-from verify.claims.replay import ReplayResult, replay_file
+from verify.claims.reinterpret import as_reading
+from verify.claims.replay import ReplayResult, replay_file, replay_trace
 from verify.cli.exit_codes import EXIT_ERROR, EXIT_FOUND, EXIT_OK
+from verify.errors import ToolkitError
 from verify.files import trace_files
+from verify.model.trace_reader import read_trace
 from verify.model.user_robograms import load_user_algorithm
 
 
@@ -69,7 +72,7 @@ def cmd_replay(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
     for name in args.files:  # a folder stands for every trace file in it
         path = Path(name)
         files.extend(trace_files(path) if path.is_dir() else [path])
-    results = [replay_file(f) for f in files]
+    results = [_replay(f, args.variant, args.model) for f in files]
     for r in results:
         if args.json:
             print(json.dumps(r.to_json()), file=stdout)
@@ -78,6 +81,20 @@ def cmd_replay(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
     if not args.json and any(Path(name).is_dir() for name in args.files):
         print(summary_line(results), file=stdout)
     return exit_code(results)
+
+
+def _replay(path: Path, variant: str | None, reading: str | None) -> ReplayResult:
+    """Replay one file, under another variant or reading of the model when asked."""
+    if variant is None and reading is None:
+        return replay_file(path)
+    try:
+        trace = read_trace(path)
+    except ToolkitError as e:
+        return ReplayResult(str(path), False, str(e))
+    moved = as_reading(trace, variant, reading)  # a UsageError (unknown name) ends the command
+    if moved is None:
+        return ReplayResult(str(path), False, f"an ASYNC execution has no rounds: it cannot be replayed as {reading}")
+    return replay_trace(moved, str(path))
 
 
 def summary_line(results: Sequence[ReplayResult]) -> str:

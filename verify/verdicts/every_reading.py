@@ -1,9 +1,9 @@
 """Each claim's verdict under each reading of the model (docs/model.md).
 
-For a reading other than the paper's own model, a claim is refuted by a counterexample
-file of that reading, or by a counterexample of another reading that is also a legal
-execution under this one (replayed under it, then saved with its model); otherwise it is
-searched again under this reading. Statements about point sets do not depend on the model.
+For a reading other than the paper's own model, a claim is refuted by the strongest
+committed file that breaks it when replayed under this reading (a file of this reading, or
+of another one whose adversary choices are also legal here: verify/verdicts/strongest.py);
+otherwise it is searched again under this reading. Statements about point sets do not depend on the model.
 """
 
 from __future__ import annotations
@@ -17,17 +17,14 @@ from verify.claims.breaks import EVENTUAL
 from verify.claims.properties import PROPERTIES
 from verify.claims.readings import MODEL_VARIANTS, reading_model, require_reading
 from verify.claims.registry import GENERIC_CLAIMS, Claim, claims_named
-from verify.claims.replay import replay_trace
 from verify.claims.verdict import CheckResult, Verdict
 from verify.errors import ModelError, UsageError
 from verify.model.model import Model
-from verify.model.trace import rounds_as_events
-from verify.model.trace_reader import read_trace
 from verify.model.user_robograms import register_robogram
-from verify.project import counterexamples_dir, findings_to_read
+from verify.project import counterexamples_dir
 from verify.verdicts.bounded import DEFAULT_BUDGET, random_verdict, work_bound
 from verify.verdicts.check import check_claim
-from verify.verdicts.evidence import committed, confirm, replayed_counterexamples
+from verify.verdicts.evidence import committed
 from verify.verdicts.exhaustive import explore_both
 from verify.verdicts.proved import CONVEXITY_PROOFS, collinear_check, convexity_proof
 
@@ -47,44 +44,6 @@ CARRIED_OVER = {
     ("smt:lemma-4/scalene", "distance"): "distance-based views are (4,2) views, so this covers them",
     ("exhaustive:collinear", "distance"): "distance-based views are (4,2) views, so this covers them",
 }
-
-
-def _derived(claim: Claim, variant: str | None, reading: str, folder: Path) -> CheckResult | None:
-    """A counterexample of another reading that is also legal under this one."""
-    target = MODEL_VARIANTS[claim.algorithm or ""][reading]
-    scheduler, rule, _ = target
-    # files of the paper's own model first, and among them those made for this claim
-    found = replayed_counterexamples(str(findings_to_read(folder)))
-    ordered = sorted(found, key=lambda f: (f[5] != "stated", f[4] != claim.id))
-    for path, result, trace_variant, alg, _, mv in ordered:
-        if alg != claim.algorithm or mv == reading or (trace_variant or "pseudocode") != (variant or "pseudocode"):
-            continue
-        if not any(v.claim == claim.id for v in result.violations):
-            continue
-        trace = read_trace(path)
-        if scheduler == "async" and trace.events is None:
-            moved = rounds_as_events(trace, rule)
-        else:
-            if trace.events is not None and scheduler != "async":
-                continue  # an ASYNC execution is not a round-based one
-            moved = dataclasses.replace(trace, model=reading_model(trace.model, target), states=None)
-        replayed = replay_trace(moved)
-        if replayed.valid and any(v.claim == claim.id for v in replayed.violations):
-            meta = dict(trace.meta)
-            meta["derived_from"] = Path(path).name
-            meta["note"] = f"the same execution, legal under the {reading!r} reading of the model"
-            out = confirm(
-                claim,
-                variant,
-                dataclasses.replace(moved, meta=meta),
-                folder,
-                True,
-                f"counterexample of the {mv} model, also legal here, replayed",
-                {},
-                "",
-            )
-            return dataclasses.replace(out, model=reading)
-    return None
 
 
 def check_under(
@@ -117,7 +76,7 @@ def check_under(
         proof = convexity_proof(claim, variant, model, cmd)
         if proof is not None:
             return dataclasses.replace(proof, model=reading)
-    found = committed(claim, variant, folder, reading) or _derived(claim, variant, reading, folder)
+    found = committed(claim, variant, folder, reading)
     if found is not None:
         return dataclasses.replace(found, model=reading)
     if claim.method == "exhaustive:collinear":
@@ -174,7 +133,7 @@ def check(
     (<Verdict.PROVED: 'proved'>, 'z3, complete case split')
     >>> [r] = check("lemma-3")
     >>> r.verdict.value, r.command
-    ('refuted', 'verify replay counterexamples/lemma-3-19f39a5f1000.json')
+    ('refuted', 'verify replay counterexamples/lemma-3-2f2d9abfb36e.json --model stated')
     """
     targets = claims_named(claim)
     if algorithm is None and model is not None:

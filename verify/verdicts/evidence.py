@@ -2,68 +2,40 @@
 
 from __future__ import annotations
 
-import functools
 from pathlib import Path
 from typing import Any
 
-from verify.claims.readings import model_variant
+from verify.claims.readings import MODEL_VARIANTS
 from verify.claims.registry import Claim
-from verify.claims.replay import ReplayResult, replay_file, replay_trace
+from verify.claims.replay import replay_file, replay_trace
 from verify.claims.verdict import CheckResult, Verdict
-from verify.files import trace_files
 from verify.model.trace import Trace
 from verify.project import counterexamples_dir, findings_to_read, relative, seed_counterexamples
 from verify.searches.findings import save_finding
-
-#: A committed finding, replayed: (path, result, variant, algorithm, claim, model reading).
-Replayed = tuple[str, ReplayResult, str | None, str, str | None, str | None]
-
-
-def replayed_counterexamples(folder: str) -> tuple[Replayed, ...]:
-    """Every committed counterexample of ``folder``, replayed:
-    (path, result, variant, algorithm, claim, model variant). Each file is replayed once
-    for as long as it is unchanged (size and modification time), so a finding saved during
-    a run is seen at once and the others are not replayed again."""
-    out = []
-    for path in trace_files(folder):
-        st = path.stat()
-        entry = _replayed_file(str(path), st.st_size, st.st_mtime_ns)
-        if entry is not None:
-            out.append(entry)
-    return tuple(out)
-
-
-@functools.lru_cache(maxsize=4096)
-def _replayed_file(path: str, size: int, mtime_ns: int) -> Replayed | None:
-    result = replay_file(path)
-    trace = result.trace
-    if not result.valid or trace is None:
-        return None
-    return (path, result, trace.variant, trace.algorithm, trace.claim, model_variant(trace.algorithm, trace.model))
+from verify.verdicts.strongest import refuted_readings, replay_command, strongest
 
 
 def committed(claim: Claim, variant: str | None, folder: Path, model: str = "stated") -> CheckResult | None:
-    default = variant in (None, "pseudocode")
-    # files made for this claim first, then any other file that happens to break it
-    files = sorted(replayed_counterexamples(str(findings_to_read(folder))), key=lambda f: f[4] != claim.id)
-    for path, result, trace_variant, alg, _, mv in files:
-        if alg != claim.algorithm or (trace_variant in (None, "pseudocode")) != default or mv != model:
-            continue
-        if not default and trace_variant != variant:
-            continue
-        hits = [v for v in result.violations if v.claim == claim.id]
-        if hits:
-            where = f"{'event' if result.unit == 'event' else 'step'} {hits[0].step}"
-            return CheckResult(
-                claim.id,
-                variant,
-                Verdict.REFUTED,
-                "counterexample replayed exactly",
-                f"{hits[0].detail} ({where})",
-                f"verify replay {relative(path)}",
-                relative(path),
-            )
-    return None
+    """The strongest committed file refuting the claim under (variant, model), if any: every
+    file of the claim's algorithm replayed under that reading, ranked (strongest.py)."""
+    found = strongest(claim, variant, model, findings_to_read(folder))
+    if found is None:
+        return None
+    where = f"{found.unit} {found.step}"
+    method = "counterexample replayed exactly"
+    if not found.own:
+        method += " under this reading (a file of another reading, the same adversary choices)"
+    return CheckResult(
+        claim.id,
+        variant,
+        Verdict.REFUTED,
+        method,
+        f"{found.detail} ({where}); {found.reasons}",
+        replay_command(found.path, claim, found, relative(found.path)),
+        relative(found.path),
+        model=model,
+        refutes=found.refutes,
+    )
 
 
 def confirm(
@@ -121,4 +93,5 @@ def confirm(
         f"verify replay {flag}{relative(path)}",
         relative(path),
         stats,
+        refutes=tuple(refuted_readings(str(path), claim)) if claim.algorithm in MODEL_VARIANTS else (),
     )

@@ -21,7 +21,10 @@ Paper: *Gathering Autonomous Mobile Robots Under the Adversarial Defected View M
 (or `verify report` from the stored results in `paper_checks.json`); do not edit it by hand.
 
 Verdicts: **proved** (an exact decision procedure covered the whole claim),
-**refuted** (a counterexample file that replays exactly: run the command shown),
+**refuted** (a counterexample file that replays exactly: run the command shown; when
+several files refute a cell, the strongest is cited: one that also breaks the intended
+reading and the most readings, then one with no degenerate coincidence, then the
+shortest; the evidence says which readings its file refutes, each re-checked by replay),
 **not-refuted** (a bounded search found nothing; the evidence says what was searched; this
 is not a proof), **unknown** (no checker yet, or a solver gave up). A claim with several
 readings has one row per reading; a claim about Algorithm 2 has one row per reading of
@@ -84,6 +87,8 @@ def render(results: Sequence[CheckResult]) -> str:
             evidence = r.evidence
             if r.counterexample:
                 evidence = f"[`{Path(r.counterexample).name}`]({r.counterexample}): {evidence}"
+            if r.refutes:
+                evidence += f"; the file refutes {refutes_text(r.refutes)}"
             lines.append(
                 f"| `{c.id}` | {r.variant or '-'} | {_cell(c.where)} | {_SHOW[r.verdict]} | {_cell(r.method)} "
                 f"| {_cell(evidence)} | `{r.command}` |"
@@ -106,6 +111,18 @@ def render(results: Sequence[CheckResult]) -> str:
     return "\n".join(lines).rstrip() + "\n"
 
 
+def refutes_text(cells: Sequence[tuple[str | None, str]]) -> str:
+    """The (variant, reading) cells a file refutes, variants with the same readings grouped:
+    ``pseudocode, prose under stated, at-most``."""
+    by_variant: dict[str, list[str]] = {}
+    for v, m in cells:
+        by_variant.setdefault(v or "-", []).append(m)
+    groups: dict[tuple[str, ...], list[str]] = {}
+    for v, ms in by_variant.items():
+        groups.setdefault(tuple(ms), []).append(v)
+    return "; ".join(f"{', '.join(vs)} under {', '.join(ms)}" for ms, vs in groups.items())
+
+
 def _short(r: CheckResult) -> str:
     text = _SHOW[r.verdict]
     if r.counterexample:
@@ -121,8 +138,10 @@ def _readings_tables(results: Sequence[CheckResult]) -> str:
         "## Verdicts under each reading of the model",
         "",
         "The same claims under the readings of the model the paper leaves open (defined, with the "
-        "sentences they come from, in `docs/model.md`). A refuted cell links a counterexample file whose "
-        "own model is that reading; `verify check CLAIM --model READING` reproduces a cell.",
+        "sentences they come from, in `docs/model.md`). A refuted cell links the strongest committed file "
+        "that breaks the claim when replayed under that reading (its own or another whose adversary "
+        "choices are legal there; the main table's command replays it so); `verify check CLAIM --model "
+        "READING` reproduces a cell.",
     ]
     for alg, title in (("gather42", "Algorithm 1"), ("golines", "Algorithm 2")):
         names = list(MODEL_VARIANTS[alg])
