@@ -51,7 +51,7 @@ def test_every_trace_property_belongs_to_a_claim():
 
 
 def test_resolve_aliases_and_families():
-    assert [c.id for c in resolve("lemma-5")] == ["lemma-5/non-increasing", "lemma-5/strict"]
+    assert [c.id for c in resolve("lemma-5")] == ["lemma-5/non-increasing", "lemma-5/strict", "lemma-5/no-wait"]
     assert [c.id for c in resolve("lemma-2.1")] == ["lemma-7/progress", "lemma-7/bounded", "lemma-7/go-lines"]
     assert [c.id for c in resolve("lemma-2")] == ["lemma-2"]
     assert [c.id for c in resolve("lemma-5/strict")] == ["lemma-5/strict"]

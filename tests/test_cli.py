@@ -122,19 +122,20 @@ def test_replay_json_output():
     }
     # Lemma 6 breaks in the infinite execution, beyond the one recorded round: the
     # triangle's side^2 12 shrinks by 1/4 a round and is within delta^2 = 1/100 after 6.
-    assert obj["violations"] == [
-        {
-            "claim": "lemma-6",
-            "step": 6,
-            "detail": "all robots single and within delta, and the execution never gathers",
-            "cycle": {"pass": 6, "offset": 1},
-        },
-        {
-            "claim": "theorem-1",
-            "step": 0,
-            "detail": "a valid loop: the execution repeats for ever and never gathers",
-        },
-    ]
+    listed = {v["claim"]: v for v in obj["violations"]}
+    assert listed["lemma-6"] == {
+        "claim": "lemma-6",
+        "step": 6,
+        "detail": "all robots single and within delta, and the execution never gathers",
+        "cycle": {"pass": 6, "offset": 1},
+    }
+    assert listed["theorem-1"] == {
+        "claim": "theorem-1",
+        "step": 0,
+        "detail": "a valid loop: the execution repeats for ever and never gathers",
+    }
+    # the centre robot waits for ever, and the configuration stays symmetric
+    assert set(listed) == {"lemma-6", "theorem-1", "lemma-5/no-wait", "symmetry-broken", "lemma-6/three-longest"}
     assert obj["infinite"]["complete"] is True
     assert obj["valid"] and obj["gathered_at"] is None and obj["expect_met"] is True
     assert obj["loop"]["valid"] and obj["loop"]["never_gathers"]

@@ -131,3 +131,26 @@ def test_sigint_to_the_real_run_at_five_moments(tmp_path):
     (tmp_path / "paper_checks.md").unlink()
     again = subprocess.run(cmd, cwd=tmp_path, capture_output=True, text=True, timeout=600)
     assert again.returncode == 0 and (tmp_path / "paper_checks.md").read_text() == interrupted
+
+
+@pytest.mark.slow
+def test_a_busy_machine_gives_the_same_report_as_an_idle_one(tmp_path):
+    """Every search is bounded by its work, never by the clock: with the other core kept
+    busy the report is byte for byte the idle run's, and the committed one."""
+    cmd = [sys.executable, "-m", "verify", "all", "-q"]
+    reports = []
+    for name, busy in (("idle", False), ("busy", True)):
+        folder = tmp_path / name
+        shutil.copytree(ROOT / "counterexamples", folder / "counterexamples")
+        hog = subprocess.Popen([sys.executable, "-c", "while True: pass"]) if busy else None
+        try:
+            done = subprocess.run(cmd, cwd=folder, capture_output=True, text=True, timeout=1800)
+        finally:
+            if hog is not None:
+                hog.kill()
+                hog.wait()
+        assert done.returncode == 0, done.stderr
+        reports.append(((folder / "paper_checks.md").read_text(), (folder / "paper_checks.json").read_text()))
+    assert reports[0] == reports[1]
+    assert reports[0][0] == (ROOT / "paper_checks.md").read_text()
+    assert reports[0][1] == (ROOT / "paper_checks.json").read_text()

@@ -9,7 +9,16 @@ from verify.claims.replay import replay_trace
 from verify.model.execution import run_steps
 from verify.model.trace import Trace
 
-EVENTUAL = {"lemma-1/gathers", "theorem-1", "theorem-2", "lemma-9", "lemma-6", "generic/gathers"}
+EVENTUAL = {
+    "lemma-1/gathers",
+    "theorem-1",
+    "theorem-2",
+    "lemma-9",
+    "lemma-6",
+    "generic/gathers",
+    "lemma-5/no-wait",
+    "symmetry-broken",
+}
 
 
 def step_breaks(claim: str) -> Callable[[Trace], bool] | None:
@@ -25,7 +34,7 @@ def step_breaks(claim: str) -> Callable[[Trace], bool] | None:
 
 #: Claims measured against the initial configuration (its extremal lines and T): the
 #: exhaustive search may not identify similar configurations reached from it.
-RELATIVE_TO_START = {"no-cross-T", "lemma-9"}
+RELATIVE_TO_START = {"no-cross-T", "lemma-9", "lemma-9/formula", "lemma-9/extremal-apex"}
 
 
 def lasso_breaks(claim: str) -> Callable[[Trace], bool]:

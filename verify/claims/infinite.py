@@ -27,6 +27,7 @@ from dataclasses import dataclass, replace
 from algorithms.field import SQRT3, QSqrt3, exact
 from algorithms.geometry import Point, diameter2, dist2
 from algorithms.geometry.similarity import Similarity
+from verify.claims.proof_claims import whole_cycle_passes
 from verify.claims.properties import PROPERTIES, checked_claims
 from verify.claims.records import MoveRecord, Violation, extremal_lines, move_records
 from verify.model.execution import Run
@@ -37,7 +38,9 @@ from verify.model.trace import Trace
 __all__ = ["Coverage", "lasso_violations"]
 
 #: Claims that compare lengths with delta.
-DELTA_CLAIMS = frozenset({"lemma-6", "lemma-7/bounded"})
+DELTA_CLAIMS = frozenset({"lemma-6", "lemma-6/three-longest", "lemma-6/four-longest", "lemma-7/bounded"})
+#: Claims about each robot for ever: read over every relabelling of the cycle.
+WHOLE_CYCLE_CLAIMS = frozenset({"lemma-5/no-wait"})
 #: How many states past a configuration Lemma 6 looks (gathered 3 rounds later).
 LOOK_AHEAD = 3
 
@@ -152,6 +155,11 @@ def lasso_violations(
             r = MAX_PASSES
         extra += r
     passes = 1 + extra
+    if WHOLE_CYCLE_CLAIMS.intersection(names):
+        whole = whole_cycle_passes(lasso.robot_map)
+        if whole > MAX_PASSES:
+            incomplete.extend(sorted(WHOLE_CYCLE_CLAIMS.intersection(names)))
+        passes = max(passes, min(whole, MAX_PASSES))
     long_run = unroll(run, lasso, passes)
     long_records = list(records)
     for r in range(1, passes):

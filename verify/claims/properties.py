@@ -8,7 +8,7 @@ robots gather) fail on a valid lasso that never gathers.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 
 from algorithms.field import SQRT3, brief
 from algorithms.geometry import (
@@ -23,8 +23,10 @@ from algorithms.geometry import (
     isosceles_vertex,
     midpoint,
 )
+from verify.claims.proof_claims import PROOF_PROPERTIES
 from verify.claims.readings import APPLIES, ROUND_CLAIMS, model_variant
 from verify.claims.records import (
+    Checker,
     MoveRecord,
     Violation,
     extremal_apex,
@@ -60,7 +62,6 @@ def _triangles(config: Sequence[Point]) -> list[tuple[Point, Point, Point]]:
 
 
 # -- the properties ----------------------------------------------------------------------
-Checker = Callable[[Trace, Run, list[MoveRecord], LoopCheck | None], list[Violation]]
 
 
 def _span_non_increasing(claim: str) -> Checker:
@@ -310,6 +311,8 @@ PROPERTIES: dict[str, tuple[str, Checker]] = {
     "generic/gathers": ("*", _gathers("generic/gathers")),
     "generic/span": ("*", _span_non_increasing("generic/span")),
     "generic/hull": ("*", _hull),
+    # the statements the proofs rely on
+    **PROOF_PROPERTIES,
 }
 
 

@@ -80,7 +80,16 @@ APPLIES = {"gather42": paper_model_alg1, "golines": paper_model_alg2}
 
 #: Claims about one round (or a number of rounds): they have no meaning under ASYNC,
 #: where robots do not act in rounds.
-ROUND_CLAIMS = {"lemma-1/same-midpoint", "lemma-3", "lemma-4/as-stated", "lemma-4/scalene", "lemma-5/strict", "lemma-6"}
+ROUND_CLAIMS = {
+    "lemma-1/same-midpoint",
+    "lemma-3",
+    "lemma-4/as-stated",
+    "lemma-4/scalene",
+    "lemma-5/strict",
+    "lemma-6",
+    "lemma-6/three-longest",
+    "lemma-6/four-longest",
+}
 
 
 def readings(claim: Claim) -> list[str]:

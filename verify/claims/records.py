@@ -5,7 +5,7 @@ Also the shapes Algorithm 2's claims measure (horizontal width, extremal lines, 
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 from algorithms.field import SQRT3, QSqrt3
@@ -13,10 +13,11 @@ from algorithms.geometry import Point
 from algorithms.registry import get_algorithm
 from verify.model.asynchrony import End, Look
 from verify.model.execution import Run
+from verify.model.loops import LoopCheck
 from verify.model.semantics import compute
 from verify.model.trace import Trace
 
-__all__ = ["MoveRecord", "Violation", "extremal_apex", "extremal_lines", "horizontal_width", "move_records"]
+__all__ = ["Checker", "MoveRecord", "Violation", "extremal_apex", "extremal_lines", "horizontal_width", "move_records"]
 
 
 @dataclass(frozen=True, slots=True)
@@ -89,3 +90,8 @@ def extremal_lines(config: Sequence[Point]) -> tuple[QSqrt3, QSqrt3]:
 def extremal_apex(c1: QSqrt3, c2: QSqrt3) -> Point:
     """T, where the extremal lines y - sqrt3 x = c1 and y + sqrt3 x = c2 meet."""
     return Point((c2 - c1) / (2 * SQRT3), (c1 + c2) / 2)
+
+
+#: A claim's checker: the trace, its run, its completed cycles and its loop (if valid) ->
+#: where the claim fails.
+Checker = Callable[[Trace, Run, list[MoveRecord], LoopCheck | None], list[Violation]]

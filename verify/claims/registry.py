@@ -8,36 +8,14 @@ checked under, the model, and the method.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
+from verify.claims.algorithm2_claims import ALGORITHM2_CLAIMS
+from verify.claims.claim import ALG1_MODEL, Claim
 from verify.errors import UsageError, did_you_mean
 
 __all__ = ["ALIASES", "CLAIMS", "GENERIC_CLAIMS", "Claim", "resolve"]
 
-ALG1_MODEL = "FSYNC, N = 4, adversarial (4,2) view, non-rigid (delta > 0), no agreement"
-ALG2_MODEL = "ASYNC, N >= 3, adversarial (N,K) view with K in [1, N-2] per Look, non-rigid, y-axis agreement"
-
-
-@dataclass(frozen=True, slots=True)
-class Claim:
-    """One checkable reading of a statement of the paper."""
-
-    id: str
-    where: str
-    quote: str
-    reading: str
-    algorithm: str | None
-    variants: tuple[str, ...]
-    model: str
-    #: How it is checked: "smt:<name>", "exhaustive:<name>", "search" (bounded random
-    #: executions, checked step by step), or "simulation" (the paper's experiments).
-    method: str
-
-
 _A1 = ("pseudocode",)
 _A2 = ("pseudocode", "prose")
-#: Algorithm 2's correctness claims are also checked under the intended reading (docs/algorithm2.md).
-_A2_INTENDED = (*_A2, "intended-pseudocode", "intended-prose")
 
 CLAIMS: tuple[Claim, ...] = (
     Claim(
@@ -131,12 +109,50 @@ CLAIMS: tuple[Claim, ...] = (
         "search",
     ),
     Claim(
+        "lemma-5/no-wait",
+        "Section 4.3, proof of Lemma 5",
+        "As no robot in the hull waits indefinitely, and there exists at least two positions defining the "
+        "geometrical span, we can conclude that the geometrical span of the robot positions is monotonically "
+        "decreasing",
+        "in every fair execution that does not gather, every robot moves again and again: no robot stays on one "
+        "point for ever (refuted by a valid lasso in which a robot never moves once the loop starts)",
+        "gather42",
+        _A1,
+        ALG1_MODEL,
+        "search",
+    ),
+    Claim(
         "lemma-6",
         "Section 4.3, Lemma 6",
         "Assume that all the robots are single. If the distance between every robot position is less than or "
         "equal to delta, then gathering can be achieved in at most three rounds.",
         "for every execution, if at some round all robots are single and pairwise within delta, they are "
         "gathered at most three rounds later",
+        "gather42",
+        _A1,
+        ALG1_MODEL,
+        "search",
+    ),
+    Claim(
+        "lemma-6/three-longest",
+        "Section 4.3, proof of Lemma 6",
+        "If there are three longest lines: ... In all these scenarios, gathering will be achieved in at most 2 "
+        "rounds.",
+        "4 single robots within delta of each other whose four triangles have exactly three distinct longest "
+        "sides (tied longest sides all counted) are gathered at most 2 rounds later",
+        "gather42",
+        _A1,
+        ALG1_MODEL,
+        "search",
+    ),
+    Claim(
+        "lemma-6/four-longest",
+        "Section 4.3, proof of Lemma 6",
+        "If there are four longest lines: According to Lemma 2, there must be either an isosceles or equilateral "
+        "triangle. Now, according to Lemma 16 discussed in [kim2023gathering], that type of configuration can be "
+        "gathered in two rounds.",
+        "4 single robots within delta of each other whose four triangles have four distinct longest sides "
+        "(tied longest sides all counted) are gathered at most 2 rounds later",
         "gather42",
         _A1,
         ALG1_MODEL,
@@ -163,83 +179,19 @@ CLAIMS: tuple[Claim, ...] = (
         "search",
     ),
     Claim(
-        "lemma-7/progress",
-        "Section 6.3, Lemma 7 (2.1)",
-        "Go-Lines ensures the guaranteed vertical progress of active robots along the upward direction",
-        "every completed cycle of a robot that saw a position above its own line raises it (y strictly grows)",
-        "golines",
-        _A2_INTENDED,
-        ALG2_MODEL,
+        "symmetry-broken",
+        "Section 4.1, High-Level Idea",
+        "Symmetric configurations that could prevent progress are handled through carefully designed waiting "
+        "rules, ensuring that symmetry is eventually broken even under adversarial defected observations.",
+        "no fair execution stays symmetric for ever without gathering: refuted by a valid lasso that never "
+        "gathers in which every configuration has a symmetry (an isometry other than the identity maps the "
+        "positions, with their multiplicities, onto themselves)",
+        "gather42",
+        _A1,
+        ALG1_MODEL,
         "search",
     ),
-    Claim(
-        "lemma-7/bounded",
-        "Section 6.3, Lemma 7 (2.1)",
-        "it moves at least delta along the 60 degree line, so in each move y-coordinate of r_i's location "
-        "increases by at least delta*sqrt(3)/2 units",
-        "every completed cycle of a robot that saw a position above its own line raises it by at least "
-        "sqrt(3)/2 * min(delta, |d - s|): the non-rigid guarantee, travelled at 60 degrees or steeper "
-        "(read literally, 'at least delta*sqrt(3)/2' fails whenever the destination is nearer than delta)",
-        "golines",
-        _A2_INTENDED,
-        ALG2_MODEL,
-        "search",
-    ),
-    Claim(
-        "lemma-7/go-lines",
-        "Section 6.3, proof of Lemma 7 (2.1)",
-        "Every active robot located below L1() always moves either along its vertical axis or along the "
-        "computed Go-Lines.",
-        "every completed cycle of a robot that saw a position above its own line moves it vertically up or "
-        "along a 60- or 120-degree line (or not at all)",
-        "golines",
-        _A2_INTENDED,
-        ALG2_MODEL,
-        "search",
-    ),
-    Claim(
-        "lemma-8",
-        "Section 6.3, Lemma 8 (2.2)",
-        "Horizontal width HW() of robot positions decreases monotonically, HW(t+1) <= HW(t).",
-        "the horizontal width (max x - min x) never increases, after any event",
-        "golines",
-        _A2_INTENDED,
-        ALG2_MODEL,
-        "search",
-    ),
-    Claim(
-        "lemma-9",
-        "Section 6.3, Lemma 9 (2.3)",
-        "If the distance between extremal points on L1(t0) is d, then all the robots definitely gather at the "
-        "intersection T of both extremal lines, located at Y_new = Y_max(0) + sqrt(3)/2 d.",
-        "every fair execution gathers, and at T, the meeting point of the initial extremal lines",
-        "golines",
-        _A2_INTENDED,
-        ALG2_MODEL,
-        "search",
-    ),
-    Claim(
-        "no-cross-T",
-        "Section 6.3, proofs of Lemmas 8 and 9",
-        "The Algorithm is designed in such a way that non-extremal robots never move outside the extremal line. "
-        "... The Algorithm guarantees that no robot moves across T.",
-        "every robot stays in the closed region below both extremal lines of the initial configuration",
-        "golines",
-        _A2_INTENDED,
-        ALG2_MODEL,
-        "search",
-    ),
-    Claim(
-        "theorem-2",
-        "Section 6.3, Theorem 2",
-        "In the adversarial (N, K) defected view model (N >= 3), Algorithm 2 solves gathering for asynchronous "
-        "robots without multiplicity detection, provided they have agreement on the vertical axis.",
-        "every fair execution gathers in finite time (refuted by a valid lasso that never gathers)",
-        "golines",
-        _A2_INTENDED,
-        ALG2_MODEL,
-        "search",
-    ),
+    *ALGORITHM2_CLAIMS,
     Claim(
         "sim-42-collinear",
         "Section 7.1",

@@ -142,8 +142,8 @@ def replay(
     >>> result = replay("counterexamples/theorem-1-8e985c382cef.json")
     >>> result.valid, result.gathered_at, result.loop.never_gathers
     (True, None, True)
-    >>> [(v.claim, v.step) for v in result.violations]  # Lemma 6 in the loop's 6th pass
-    [('lemma-6', 6), ('theorem-1', 0)]
+    >>> [(v.claim, v.step, v.cycle) for v in result.violations if v.claim in ("lemma-6", "theorem-1")]
+    [('lemma-6', 6, (6, 1)), ('theorem-1', 0, None)]
     >>> bad = replay("no-such-file.json")
     >>> bad.valid, bad.error
     (False, 'cannot read file: No such file or directory')

@@ -38,6 +38,9 @@ class CheckResult:
     #: For a refutation: every (variant, reading) of the claim its file breaks, each
     #: re-checked by replay under that reading (verify/verdicts/strongest.py).
     refutes: tuple[tuple[str | None, str], ...] = ()
+    #: When this run's search found the file: which search (shown on the command line,
+    #: never stored, so a report is the same whether the file was found now or committed).
+    found_by: str | None = field(default=None, compare=False)
 
     def to_json(self) -> dict[str, Any]:
         return {

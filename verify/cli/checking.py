@@ -44,7 +44,8 @@ def result_line(r: CheckResult, colour: bool = False) -> str:
     verdict = f"{r.verdict.value:<12}"
     if colour:
         verdict = f"\033[{COLOURS[r.verdict]}m{r.verdict.value}\033[0m" + " " * (12 - len(r.verdict.value))
-    return f"{r.claim:<24} {variant:<11} {verdict} {model}{r.method}: {r.evidence}"
+    found = f" [found now by {r.found_by}]" if r.found_by else ""
+    return f"{r.claim:<24} {variant:<11} {verdict} {model}{r.method}: {r.evidence}{found}"
 
 
 def run_checks(

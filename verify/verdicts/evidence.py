@@ -2,17 +2,18 @@
 
 from __future__ import annotations
 
+import dataclasses
 from pathlib import Path
 from typing import Any
 
-from verify.claims.readings import MODEL_VARIANTS
+from verify.claims.readings import MODEL_VARIANTS, model_variant
 from verify.claims.registry import Claim
 from verify.claims.replay import replay_file, replay_trace
 from verify.claims.verdict import CheckResult, Verdict
 from verify.model.trace import Trace
 from verify.project import counterexamples_dir, findings_to_read, relative, seed_counterexamples
 from verify.searches.findings import save_finding
-from verify.verdicts.strongest import refuted_readings, replay_command, strongest
+from verify.verdicts.strongest import replay_command, strongest
 
 
 def committed(claim: Claim, variant: str | None, folder: Path, model: str = "stated") -> CheckResult | None:
@@ -82,6 +83,12 @@ def confirm(
             None,
             stats,
         )
+    reading = model_variant(trace.algorithm, trace.model) if claim.algorithm in MODEL_VARIANTS else None
+    if reading is not None:
+        # cited as the committed files are: the strongest of them all, the new one included
+        best = committed(claim, variant, folder, reading)
+        if best is not None:
+            return dataclasses.replace(best, found_by=method)
     flag = f"--algorithm {user_algorithm} " if user_algorithm else ""
     where = f" ({'event' if trace.events is not None else 'step'} {again[0].step})"
     return CheckResult(
@@ -93,5 +100,5 @@ def confirm(
         f"verify replay {flag}{relative(path)}",
         relative(path),
         stats,
-        refutes=tuple(refuted_readings(str(path), claim)) if claim.algorithm in MODEL_VARIANTS else (),
+        found_by=method,
     )
