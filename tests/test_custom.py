@@ -26,7 +26,7 @@ def run(*argv):
     return code, out.getvalue(), err.getvalue()
 
 
-def test_a_sound_robogram_is_not_refuted(tmp_path):
+def test_the_centroid_robogram_converges_but_never_gathers(tmp_path):
     code, out, _ = run(
         "check",
         "generic",
@@ -40,9 +40,15 @@ def test_a_sound_robogram_is_not_refuted(tmp_path):
     )
     assert code == 0
     verdicts = {json.loads(line)["claim"]: json.loads(line)["verdict"] for line in out.splitlines()}
-    # the centroid is a convex combination on its only path: hull and span are proved symbolically
-    assert verdicts == {"generic/gathers": "not-refuted", "generic/span": "proved", "generic/hull": "proved"}
-    assert list(tmp_path.iterdir()) == []
+    # the centroid is a convex combination on its only path: hull and span are proved symbolically;
+    # gathering fails: a run comes back to a similar configuration, smaller, so it repeats for ever
+    assert verdicts == {"generic/gathers": "refuted", "generic/span": "proved", "generic/hull": "proved"}
+    [found] = list(tmp_path.iterdir())
+    code, out, _ = run("replay", "--json", "--algorithm", "examples.centroid:robogram", str(found))
+    obj = json.loads(out)
+    assert code == 0 and obj["loop"]["valid"] and obj["loop"]["never_gathers"]
+    scale2 = obj["loop"]["scale2"]
+    assert "/" in scale2 and int(scale2.split("/")[0]) < int(scale2.split("/")[1])  # it shrinks: convergence
 
 
 def test_a_wrong_robogram_is_refuted_and_its_files_replay_only_with_the_flag(tmp_path):

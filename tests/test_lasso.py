@@ -125,3 +125,33 @@ def test_replay_json_reports_coverage(tmp_path):
     f.write_text(json.dumps(data))
     plain = replay_file(f)
     assert plain.coverage is None and all(v.claim != "lemma-6" for v in plain.violations)
+
+
+def _stay(own, others, variant=None):
+    return [own]
+
+
+def _to_first_seen(own, others, variant=None):
+    """Halfway to the first robot seen: two FSYNC robots meet at their midpoint."""
+    if not others:
+        return [own]
+    q = others[0]
+    return [type(own)((own.x + q.x) / 2, (own.y + q.y) / 2)]
+
+
+def test_random_search_turns_a_repeated_configuration_into_a_lasso():
+    from algorithms.field import exact as ex
+    from verify.model.model import Model
+    from verify.model.user_robograms import register_robogram
+    from verify.searches.random_search import random_search
+
+    model = Model("fsync", 3, (1, 1), False, ex(Fraction(1, 10)), "none")
+    found = random_search("generic/gathers", register_robogram(_stay), None, 60.0, 0, max_runs=5, model=model)
+    assert found.found is not None and found.found.loop is not None
+    result = replay_trace(found.found)
+    assert result.loop is not None and result.loop.valid and result.loop.never_gathers
+    assert [v.claim for v in result.violations] == ["generic/gathers"]
+    # a robogram whose runs gather leaves nothing to find
+    model2 = Model("fsync", 2, (1, 1), False, ex(Fraction(1, 10)), "none")
+    none = random_search("generic/gathers", register_robogram(_to_first_seen), None, 60.0, 0, max_runs=5, model=model2)
+    assert none.found is None and none.stats["gathered_runs"] == 5

@@ -67,3 +67,29 @@ def test_seeding_copies_every_bundled_finding_once(tmp_path, monkeypatch):
     assert project.seed_counterexamples() == 1
     assert [p.name for p in (work / "counterexamples").iterdir()] == [LEMMA3.name]
     assert not [p for p in work.iterdir() if p.name.startswith(".counterexamples.")]  # no staging left
+
+
+def test_another_distribution_with_our_import_names_is_named(monkeypatch, tmp_path):
+    from verify.installation import name_clashes
+
+    ours = {"verify": ["defected-view-verify"], "algorithms": ["defected_view_verify"], "numpy": ["numpy"]}
+    assert name_clashes(lambda: ours) == []
+    clash = {"verify": ["defected-view-verify", "verify"], "algorithms": ["defected-view-verify"]}
+    [line] = name_clashes(lambda: clash)
+    assert "'verify' is also provided by verify" in line and "own virtual environment" in line
+    assert name_clashes() == []  # this checkout's environment has no clash
+    # verify all says so in one line before it works
+    import io
+
+    from verify.cli import checking
+    from verify.cli.main import main
+    from verify.errors import UsageError
+
+    def stop(*_):
+        raise UsageError("stopped here")
+
+    monkeypatch.setattr(checking, "name_clashes", lambda: [line])
+    monkeypatch.setattr(checking, "replay_summary", stop)
+    out, err = io.StringIO(), io.StringIO()
+    assert main(["all", "--dir", str(LEMMA3.parent), "--report", str(tmp_path)], out, err) == 2
+    assert err.getvalue().splitlines()[0] == f"verify: warning: {line}"

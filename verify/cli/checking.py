@@ -18,6 +18,7 @@ from verify.cli.progress import colour_on, progress, wanted
 from verify.cli.replay import replay_summary
 from verify.cli.resumable import Partial, Stop, locked, stoppable, writable
 from verify.errors import Interrupted, UsageError
+from verify.installation import name_clashes
 from verify.model.model import Model
 from verify.model.user_robograms import load_user_algorithm
 from verify.project import counterexamples_dir, project_root, seed_counterexamples
@@ -160,6 +161,8 @@ def cmd_all(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
     seeding = not args.dir and not folder.exists()
     writable(project_root() if seeding else folder)  # new findings are saved here
     writable(keep)
+    for clash in name_clashes():
+        print(f"verify: warning: {clash}", file=stderr)
     with locked(keep), stoppable() as stop:
         if seeding:
             seeded = seed_counterexamples()

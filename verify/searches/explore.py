@@ -31,7 +31,7 @@ from verify.model.semantics import Configuration, Move, Step, apply_step, observ
 from verify.model.trace import Loop, Trace
 from verify.model.views import legal_views
 
-__all__ = ["ExploreOutcome", "canonical_key", "explore"]
+__all__ = ["ExploreOutcome", "canonical_key", "explore", "robot_maps"]
 
 Key = tuple[tuple[QSqrt3, QSqrt3, int], ...]
 ONE = exact(1)
@@ -137,7 +137,7 @@ def _steps(
             yield Step(tuple(choice))
 
 
-def _robot_maps(base: Configuration, final: Configuration, model: Model) -> Iterator[tuple[int, ...]]:
+def robot_maps(base: Configuration, final: Configuration, model: Model) -> Iterator[tuple[int, ...]]:
     """Relabellings under which ``final`` is a similar copy of ``base``."""
     for perm in itertools.permutations(range(len(base))):
         if find_similarity(base, final, perm, model) is not None:
@@ -211,7 +211,7 @@ def explore(
             seen.add(full)
             if key in path_keys and breaks is None:  # looking for lassos
                 to = path_keys.index(key)
-                for rmap in _robot_maps(path_configs[to], nxt, model):
+                for rmap in robot_maps(path_configs[to], nxt, model):
                     lasso = Trace(
                         algorithm,
                         variant,

@@ -17,19 +17,24 @@ from fractions import Fraction
 from algorithms.field import exact
 from algorithms.geometry import Point, diameter2
 from algorithms.registry import get_algorithm
+from verify.claims.breaks import EVENTUAL
 from verify.claims.properties import violations
 from verify.claims.readings import reading_model
+from verify.claims.replay import replay_trace
 from verify.model.adversary import simulate, simulate_async
-from verify.model.execution import run_steps
+from verify.model.execution import Run, run_steps
 from verify.model.generators import configuration
 from verify.model.model import Model
-from verify.model.trace import Trace
+from verify.model.trace import Loop, Trace
+from verify.searches.explore import canonical_key, robot_maps
 
 __all__ = ["SearchOutcome", "random_search", "shapes_for"]
 
 DELTA = exact(Fraction(1, 10))
 ROUNDS = 10
 EVENTS = 120
+#: Claims a run can break only through a loop (eventual ones), or also through one.
+LASSO_CLAIMS = EVENTUAL | {"no-cross-T"}
 
 
 @dataclass(frozen=True, slots=True)
@@ -80,6 +85,35 @@ def _shortest(trace: Trace, claim: str) -> Trace:
     return trace
 
 
+#: Robots beyond which a run is not scanned for repeated configurations (the relabellings
+#: of a repeat are tried one by one).
+LOOP_ROBOTS = 6
+
+
+def _lasso(trace: Trace, run: Run, claim: str) -> Trace | None:
+    """A loop in the run itself: a state similar to an earlier one (ASYNC: with every robot
+    idle in both), made a lasso and kept if replay finds it valid and breaking the claim."""
+    if trace.model.n > LOOP_ROBOTS:
+        return None
+    first: dict[object, int] = {}
+    for j, config in enumerate(run.positions):
+        if run.cycles is not None and any(c is not None for c in run.cycles[j]):
+            continue
+        key = canonical_key(config, trace.model.agreement)
+        i = first.setdefault(key, j)
+        if i == j:
+            continue
+        for rmap in robot_maps(run.positions[i], config, trace.model):
+            if trace.events is not None:
+                cut = dataclasses.replace(trace, events=trace.events[:j], states=None, loop=Loop(i, rmap))
+            else:
+                cut = dataclasses.replace(trace, steps=trace.steps[:j], states=None, loop=Loop(i, rmap))
+            result = replay_trace(cut)
+            if result.loop is not None and result.loop.valid and any(v.claim == claim for v in result.violations):
+                return cut
+    return None
+
+
 def random_search(
     claim: str,
     alg_id: str,
@@ -124,19 +158,19 @@ def random_search(
         run = run_steps(trace)
         if run.gathered_at() is not None:  # for good, not a meeting the robots leave
             gathered += 1
-        if violations(trace, run, None, [claim]):
-            cut = _shortest(trace, claim)
-            ever = run_steps(cut).gathered_at() is not None
-            found = dataclasses.replace(
-                cut,
-                claim=claim,
-                expect={"gathered": ever},
-                meta={
-                    "title": f"random search found a violation of {claim}",
-                    "found_by": f"verify.searches.random_search, seed {seed}, run {runs}",
-                },
-            )
-            return SearchOutcome(found, {"runs": runs})
+        lasso = _lasso(trace, run, claim) if claim in LASSO_CLAIMS else None
+        if lasso is not None:
+            found, expect, how = lasso, {"loop_valid": True}, f"lasso that breaks {claim}"
+        elif violations(trace, run, None, [claim]):
+            found = _shortest(trace, claim)
+            expect, how = {"gathered": run_steps(found).gathered_at() is not None}, f"violation of {claim}"
+        else:
+            continue
+        meta = {
+            "title": f"random search found a {how}",
+            "found_by": f"verify.searches.random_search, seed {seed}, run {runs}",
+        }
+        return SearchOutcome(dataclasses.replace(found, claim=claim, expect=expect, meta=meta), {"runs": runs})
     if model is not None:
         rounds = model.scheduler != "async"
     elif reading is not None:

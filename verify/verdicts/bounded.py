@@ -73,7 +73,8 @@ def random_verdict(
         + ("; the time budget ran out first" if s["budget_exhausted"] else "")
         + f"); {s['gathered_runs']} of them gathered"
         + (
-            ". A random run refutes an eventual property only through a loop, which it does not look for"
+            "; a run refutes an eventual property only through a loop, and none of them reached a "
+            "configuration similar to an earlier one of the same run"
             if claim.id in EVENTUAL
             else ""
         ),

@@ -100,5 +100,4 @@ def confirm(
         f"verify replay {flag}{relative(path)}",
         relative(path),
         stats,
-        found_by=method,
     )
