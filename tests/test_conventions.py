@@ -106,7 +106,7 @@ def test_colour_only_on_a_terminal_and_never_with_no_color(monkeypatch):
     assert not colour_on(Tty())
 
 
-@pytest.mark.parametrize("old,new", [("--time-budget", "--budget"), ("--scheduler", "--cluster")])
+@pytest.mark.parametrize("old,new", [("--time-budget", "--budget")])
 def test_the_former_option_names_still_work(old, new):
     from verify.cli.parser import build_parser
 

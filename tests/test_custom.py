@@ -99,3 +99,43 @@ def test_the_worked_example_in_the_docs_runs():
     text = (ROOT / "docs" / "your-algorithm.md").read_text()
     assert "verify check generic --algorithm examples.centroid:robogram" in text
     assert os.path.exists(ROOT / "examples" / "centroid.py")
+
+
+def test_search_takes_your_robogram_and_its_model(tmp_path, monkeypatch):
+    monkeypatch.chdir(ROOT)
+    args = ["search", "generic/gathers", "--algorithm", "tests.robograms:stay", "--n", "3", "--k", "1", "1"]
+    code, out, _ = run(*args, "--method", "exhaustive", "--rigid", "--dir", str(tmp_path), "--json")
+    [line] = out.splitlines()
+    r = json.loads(line)
+    assert code == 0 and r["verdict"] == "refuted" and r["method"] == "exhaustive search, counterexample replayed"
+    assert "--algorithm tests.robograms:stay" in r["command"]
+    [found] = list(tmp_path.iterdir())
+    trace = json.loads(found.read_text())
+    assert trace["model"]["n"] == 3 and trace["model"]["k"] == [1, 1] and trace["loop"] is not None
+    # every option is in the model of the finding, or in the command that repeats the search
+    more = tmp_path / "more"
+    code, out, _ = run(*args, "--method", "random", "--delta", "1/4", "--dir", str(more), "--json")
+    assert json.loads(out)["verdict"] == "refuted"
+    [found] = list(more.iterdir())
+    assert json.loads(found.read_text())["model"]["delta"] == "1/4"
+    hull = ["search", "generic/hull", *args[2:], "--method", "random", "--delta", "1/4", "--dir", str(more), "--json"]
+    r = json.loads(run(*hull)[1])
+    assert r["verdict"] == "not-refuted" and "--n 3 --k 1 1 --agreement none --delta 1/4" in r["command"]
+    # a method that has no search for a robogram of yours says so
+    code, out, _ = run(*args, "--method", "hypothesis", "--dir", str(tmp_path))
+    assert code == 0 and "no hypothesis search applies" in out
+    # a bad delta is one line, exit 2
+    code, _, err = run(*args, "--method", "random", "--delta", "0.1", "--dir", str(tmp_path))
+    assert code == 2 and err.startswith("verify: error: --delta") and err.count("\n") == 1
+
+
+def test_simulate_runs_your_robogram_exactly(tmp_path, monkeypatch):
+    monkeypatch.chdir(ROOT)
+    out_file = tmp_path / "run.json"
+    base = ["simulate", "--algorithm", "tests.robograms:stay", "--n", "3", "--k", "1", "1", "--steps", "3"]
+    code, out, _ = run(*base, "--out", str(out_file))
+    assert code == 0 and f"verify replay --algorithm tests.robograms:stay {out_file}" in out
+    code, out, _ = run("replay", "--algorithm", "tests.robograms:stay", str(out_file))
+    assert code == 0 and "valid; 3 steps; not gathered" in out
+    code, _, err = run(*base, "--float")
+    assert code == 2 and "runs exactly" in err

@@ -15,6 +15,7 @@ from verify.claims.registry import claims_named as claims_for
 from verify.claims.verdict import CheckResult, Verdict
 from verify.cli.exit_codes import EXIT_ERROR, EXIT_FOUND, EXIT_OK
 from verify.cli.progress import colour_on, progress, wanted
+from verify.cli.proofs import recheck_proofs, write_proofs
 from verify.cli.replay import replay_summary
 from verify.cli.resumable import Partial, Stop, locked, stoppable, writable
 from verify.errors import Interrupted, UsageError
@@ -64,7 +65,7 @@ def run_checks(
     if algorithm:
         only_generic(claims, "with --algorithm")
         load_user_algorithm(algorithm)
-        model: Model | None = user_model(args.scheduler, args.n, tuple(args.k), args.agreement)
+        model: Model | None = user_model(args.scheduler, args.n, tuple(args.k), args.agreement, args.rigid, args.delta)
         folder = Path(args.dir) if args.dir else Path("findings")
     else:
         model = None
@@ -149,7 +150,16 @@ def cmd_list(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
 
 
 def cmd_check(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
-    results = run_checks(claims_named(args.claims), args, stdout, stderr)
+    if args.recheck:
+        if args.claims:
+            raise UsageError("--recheck DIR re-runs the proof files in DIR: name no claim with it")
+        return recheck_proofs(Path(args.recheck), stdout)
+    if not args.claims:
+        raise UsageError("name at least one claim (`verify list` shows them), or give --recheck DIR")
+    claims = claims_named(args.claims)
+    results = run_checks(claims, args, stdout, stderr)
+    if args.proof_dir:
+        write_proofs(claims, results, Path(args.proof_dir), stdout)
     return verdict_code(results, args.strict)
 
 

@@ -21,6 +21,25 @@ from verify.verdicts.exhaustive import EXPLORE_DEPTH
 from verify.version import __version__
 
 
+def add_robogram_options(p: argparse.ArgumentParser) -> None:
+    """--algorithm and the model of a robogram of yours (check and search)."""
+    user = p.add_argument_group(
+        "your own robogram",
+        "the generic claims (generic/gathers, generic/span, generic/hull) for a function of yours, under "
+        "this model; see docs/your-algorithm.md",
+    )
+    user.add_argument("--algorithm", metavar="MODULE:FUNCTION", help="import and check this robogram")
+    user.add_argument("--scheduler", default="fsync", choices=["fsync", "ssync", "async"])
+    user.add_argument("--n", type=int, default=4, help="number of robots (default 4)")
+    user.add_argument(
+        "--k", type=int, nargs=2, default=[2, 2], metavar=("KMIN", "KMAX"), help="range of K per Look (default 2 2)"
+    )
+    user.add_argument("--agreement", default="none", choices=["none", "y-axis"])
+    motion = user.add_mutually_exclusive_group()
+    motion.add_argument("--rigid", action="store_true", help="robots always reach their destination")
+    motion.add_argument("--delta", default="1/10", metavar="D", help="the non-rigid move length (default 1/10)")
+
+
 def seconds(text: str) -> float:
     """A time budget: a number of seconds, positive and finite."""
     try:
@@ -125,25 +144,25 @@ def build_parser() -> argparse.ArgumentParser:
         description="Check each named claim (an id such as lemma-2 or lemma-5/strict, a lemma with "
         "several readings such as lemma-5, or an alias such as lemma-2.1).",
     )
-    p.add_argument("claims", nargs="+", metavar="CLAIM")
+    p.add_argument("claims", nargs="*", metavar="CLAIM")
+    p.add_argument(
+        "--proof-dir",
+        metavar="DIR",
+        help="for a claim proved by a case split, write its SMT-LIB 2 queries (one file each, the case it "
+        "covers in a comment) and a manifest under DIR/<claim>/",
+    )
+    p.add_argument(
+        "--recheck",
+        metavar="DIR",
+        help="re-run the proof files under DIR (written by --proof-dir) with z3 and cvc5; exit 1 if any differs",
+    )
     checking(p)
     p.add_argument(
         "--model",
         metavar="READING",
         help="check under this reading of the model instead of the paper's (docs/model.md): " + readings_help(),
     )
-    user = p.add_argument_group(
-        "your own robogram",
-        "check the generic claims (generic/gathers, generic/span, generic/hull) for a "
-        "function of yours; see docs/your-algorithm.md",
-    )
-    user.add_argument("--algorithm", metavar="MODULE:FUNCTION", help="import and check this robogram")
-    user.add_argument("--scheduler", default="fsync", choices=["fsync", "ssync", "async"])
-    user.add_argument("--n", type=int, default=4, help="number of robots (default 4)")
-    user.add_argument(
-        "--k", type=int, nargs=2, default=[2, 2], metavar=("KMIN", "KMAX"), help="range of K per Look (default 2 2)"
-    )
-    user.add_argument("--agreement", default="none", choices=["none", "y-axis"])
+    add_robogram_options(p)
     p.set_defaults(func=cmd_check)
     p = command(
         "all",
@@ -194,6 +213,7 @@ def build_parser() -> argparse.ArgumentParser:
         metavar="READING",
         help="search under this reading of the model (default: the paper's, stated; docs/model.md): " + readings_help(),
     )
+    add_robogram_options(p)
     add_split_arguments(p)
     p.set_defaults(func=cmd_search)
     p = command(
@@ -241,7 +261,12 @@ def build_parser() -> argparse.ArgumentParser:
         "runs ASYNC events of the random adversary instead (exact only). Exact runs are written as trace "
         "files that `verify replay` re-executes; float runs are screening only and are not traces.",
     )
-    p.add_argument("--algorithm", required=True, metavar="ID", help="gather42 or golines")
+    p.add_argument(
+        "--algorithm",
+        required=True,
+        metavar="ID",
+        help="gather42, golines, or MODULE:FUNCTION for a robogram of yours (docs/your-algorithm.md)",
+    )
     p.add_argument("--variant", metavar="V", help="a reading of the algorithm (e.g. prose for golines)")
     p.add_argument("--n", type=int, metavar="N", help="robots (default 4 for gather42, 9 for golines)")
     p.add_argument("--k", type=int, nargs=2, metavar=("A", "B"), help="K range (default 2 2; golines 1 N-2)")

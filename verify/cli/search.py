@@ -4,15 +4,26 @@ from __future__ import annotations
 
 import argparse
 import json
+from collections.abc import Sequence
 from pathlib import Path
 from typing import Any, TextIO
 
 from verify.claims.readings import require_reading
+from verify.claims.registry import Claim
 from verify.claims.verdict import CheckResult, Verdict
 from verify.cli.checking import claims_named, result_line, verdict_code
 from verify.cli.split_options import split_results
+from verify.model.user_robograms import load_user_algorithm
 from verify.project import counterexamples_dir
-from verify.verdicts.check import METHODS, applicable, search_claim, stop_fractions
+from verify.verdicts.check import (
+    METHODS,
+    applicable,
+    applicable_to_yours,
+    search_claim,
+    search_yours,
+    stop_fractions,
+)
+from verify.verdicts.every_reading import only_generic, user_model
 
 #: Work counters of the search methods, summed in ``verify search``'s statistics line.
 WORK = {
@@ -32,13 +43,34 @@ def _work(stats: dict[str, Any], into: dict[str, int]) -> None:
             into[k] = into.get(k, 0) + v
 
 
+def _search_yours(claims: list[Claim], methods: Sequence[str], args: argparse.Namespace, stdout: TextIO) -> int:
+    """The searches of a robogram of yours (the generic claims), on this machine."""
+    only_generic(claims, "with --algorithm")
+    load_user_algorithm(args.algorithm)
+    algorithm = args.algorithm
+    model = user_model(args.scheduler, args.n, tuple(args.k), args.agreement, args.rigid, args.delta)
+    folder = Path(args.dir) if args.dir else Path("findings")
+    results = []
+    for c in claims:
+        usable = [m for m in methods if applicable_to_yours(c, m)]
+        if not usable:
+            print(f"{c.id:<24} {'-':<11} {'-':<12} no {args.method} search applies to this claim", file=stdout)
+        for m in usable:
+            r = search_yours(c, m, algorithm, model, args.budget, args.seed, folder, args.max_depth, args.stops_parsed)
+            results.append(r)
+            print(json.dumps(r.to_json()) if args.json else result_line(r), file=stdout)
+    return verdict_code(results, args.strict)
+
+
 def cmd_search(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
     from verify.cli.progress import progress, wanted
 
     claims = claims_named(args.claims)
     methods = METHODS if args.method == "all" else (args.method,)
-    folder = Path(args.dir) if args.dir else counterexamples_dir()
     args.stops_parsed = stops = stop_fractions(args.stops.split(",")) if args.stops else ()
+    if args.algorithm:
+        return _search_yours(claims, methods, args, stdout)
+    folder = Path(args.dir) if args.dir else counterexamples_dir()
     for c in claims:
         if any(applicable(c, m) for m in methods):
             require_reading(c, args.model)

@@ -14,6 +14,7 @@ from verify.model.execution import run_steps
 from verify.model.gathering import stays_gathered
 from verify.model.limits import MAX_STEPS, replay_limit_problem
 from verify.model.trace import Trace, encode_trace
+from verify.model.user_robograms import load_user_algorithm
 from verify.project import reproduction_dir
 
 
@@ -22,6 +23,10 @@ def cmd_simulate(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> in
     from verify.experiments.runs import run_events, run_rounds, simulation_setup
     from verify.experiments.simulation import float_run_json
 
+    if ":" in args.algorithm:  # a robogram of yours
+        if args.float:
+            raise UsageError("float mode runs the paper's algorithms only; a robogram of yours runs exactly")
+        load_user_algorithm(args.algorithm)
     setup = simulation_setup(
         args.algorithm,
         args.variant,
@@ -84,7 +89,8 @@ def cmd_simulate(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> in
         except (OSError, TraceFormatError) as e:
             raise UsageError(f"cannot write {args.out}: {e}") from None
         if trace is not None:
-            print(f"trace written to {args.out} (verify replay {args.out})", file=stdout)
+            flag = f"--algorithm {args.algorithm} " if ":" in args.algorithm else ""
+            print(f"trace written to {args.out} (verify replay {flag}{args.out})", file=stdout)
         else:
             print(f"float run written to {args.out} (not a trace: verify replay refuses it)", file=stdout)
     return EXIT_OK

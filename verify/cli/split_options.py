@@ -45,7 +45,6 @@ def add_split_arguments(p: argparse.ArgumentParser) -> None:
         help=f"local worker processes (default: all cores, {default_workers()})",
     )
     g.add_argument("--cluster", metavar="ADDRESS", help="run the tasks on the Dask cluster at tcp://HOST:PORT")
-    g.add_argument("--scheduler", dest="cluster", help=argparse.SUPPRESS)  # its former name
     g.add_argument("--resume", action="store_true", help="continue an interrupted search from its checkpoint")
     g.add_argument(
         "--checkpoint", metavar="FILE", help="checkpoint file (default: .verify-search-HASH.checkpoint in --dir)"

@@ -52,8 +52,9 @@ def check_claim(
 
     ``folder``: where findings are read and saved (default: the project's counterexamples/).
 
-    ``algorithm`` and ``model``: a user's robogram, checked against a generic claim by
-    random search under that model.
+    ``algorithm`` and ``model``: a user's robogram, checked against a generic claim under
+    that model: its convexity proof when one applies, else random search, then (under
+    rounds, or ASYNC played as SSYNC rounds) the exhaustive search modulo similarity.
     """
     folder = folder if folder is not None else counterexamples_dir()
     if claim.algorithm == "*":
@@ -63,12 +64,17 @@ def check_claim(
         proof = convexity_proof(claim, None, model, cmd, algorithm) if claim.id in CONVEXITY_PROOFS else None
         if proof is not None:
             return [proof]
-        return [random_verdict(claim, algorithm, None, work_bound(budget), seed, folder, save, model, cmd)]
+        first = random_verdict(claim, algorithm, None, work_bound(budget), seed, folder, save, model, cmd)
+        if first.verdict is not Verdict.NOT_REFUTED or budget <= QUICK:
+            return [first]
+        deep = explore_both(claim, None, budget, seed, folder, save, cmd, user=(algorithm, model))
+        return [combined([first, deep])]
     return [_check_variant(claim, v, budget, seed, folder, save) for v in (claim.variants or (None,))]
 
 
 def _model_flags(m: Model) -> str:
-    return f"--scheduler {m.scheduler} --n {m.n} --k {m.k[0]} {m.k[1]} --agreement {m.agreement}"
+    motion = "--rigid" if m.rigid or m.delta is None else f"--delta {format_number(m.delta)}"
+    return f"--scheduler {m.scheduler} --n {m.n} --k {m.k[0]} {m.k[1]} --agreement {m.agreement} {motion}"
 
 
 def _check_variant(
@@ -116,6 +122,43 @@ def applicable(claim: Claim, method: str) -> bool:
     return claim.method == "search" and claim.algorithm not in (None, "*")  # random, hypothesis
 
 
+def applicable_to_yours(claim: Claim, method: str) -> bool:
+    """Whether ``method`` searches ``claim`` for a robogram of yours (the generic claims)."""
+    if claim.algorithm != "*":
+        return False
+    if method == "smt":
+        return claim.id in CONVEXITY_PROOFS
+    return method in ("random", "exhaustive")
+
+
+def search_yours(
+    claim: Claim,
+    method: str,
+    algorithm: str,
+    model: Model,
+    budget: float,
+    seed: int,
+    folder: Path,
+    max_depth: int = EXPLORE_DEPTH,
+    stops: tuple[QSqrt3, ...] = (),
+) -> CheckResult:
+    """A fresh search by one method for a robogram of yours (its id) under ``model``."""
+    cmd = f"verify search {claim.id} --method {method} --algorithm {algorithm} {_model_flags(model)} --seed {seed}"
+    if method == "smt":
+        proof = convexity_proof(claim, None, model, cmd, algorithm)
+        if proof is not None:
+            return proof
+        return CheckResult(
+            claim.id, None, Verdict.UNKNOWN, "symbolic execution, convexity", "no convexity proof applies", cmd
+        )
+    if method == "exhaustive":
+        cmd += f" --max-depth {max_depth}" + (f" --stops {','.join(map(format_number, stops))}" * bool(stops))
+        return explore_verdict(
+            claim, None, budget, seed, folder, True, cmd, max_depth, stops=stops, user=(algorithm, model)
+        )
+    return random_verdict(claim, algorithm, None, budget, seed, folder, True, model, cmd)
+
+
 def search_claim(
     claim: Claim,
     method: str,
@@ -143,7 +186,7 @@ def search_claim(
                 claim.id,
                 v,
                 Verdict.UNKNOWN,
-                "z3, complete case split",
+                "z3 and cvc5, complete case split",
                 "the case split is a proof under the paper's stated model only; the verdict under this reading "
                 f"is `verify check {claim.id} --model {reading}`",
                 cmd,

@@ -12,7 +12,8 @@ import dataclasses
 from collections.abc import Callable, Sequence
 from pathlib import Path
 
-from algorithms.field import exact
+from algorithms.errors import NumberFormatError
+from algorithms.field import exact, parse_number
 from verify.claims.breaks import EVENTUAL
 from verify.claims.properties import PROPERTIES
 from verify.claims.readings import MODEL_VARIANTS, reading_model, require_reading
@@ -101,10 +102,21 @@ def only_generic(claims: Sequence[Claim], context: str) -> None:
         raise UsageError(f"{context} only the generic claims apply: {names}")
 
 
-def user_model(scheduler: str = "fsync", n: int = 4, k: tuple[int, int] = (2, 2), agreement: str = "none") -> Model:
-    """The model a user's robogram is checked under: non-rigid moves with delta = 1/10."""
+def user_model(
+    scheduler: str = "fsync",
+    n: int = 4,
+    k: tuple[int, int] = (2, 2),
+    agreement: str = "none",
+    rigid: bool = False,
+    delta: str = "1/10",
+) -> Model:
+    """The model a user's robogram is checked under (default: non-rigid moves, delta = 1/10)."""
     try:
-        return Model(scheduler, n, k, False, exact(1) / 10, agreement)
+        d = parse_number(delta)
+    except NumberFormatError as e:
+        raise UsageError(f"--delta: {e}") from None
+    try:
+        return Model(scheduler, n, k, rigid, None if rigid else d, agreement)
     except ModelError as e:
         raise UsageError(str(e)) from None
 
@@ -130,7 +142,7 @@ def check(
 
     >>> [r] = check("lemma-2")
     >>> r.verdict, r.method
-    (<Verdict.PROVED: 'proved'>, 'z3, complete case split')
+    (<Verdict.PROVED: 'proved'>, 'z3 and cvc5, complete case split')
     >>> [r] = check("lemma-3")
     >>> r.verdict.value, r.command
     ('refuted', 'verify replay counterexamples/lemma-3-2f2d9abfb36e.json --model stated')

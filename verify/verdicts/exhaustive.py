@@ -47,14 +47,18 @@ def explore_both(
     save: bool,
     cmd: str,
     reading: tuple[str, str, bool] = ("fsync", "others", False),
+    user: tuple[str, Model] | None = None,
 ) -> CheckResult:
     """The exhaustive search of ``verify check``: rigid moves to EXPLORE_DEPTH rounds, then
-    moves that may also stop at EXPLORE_STOPS to EXPLORE_STOPS_DEPTH rounds."""
+    moves that may also stop at EXPLORE_STOPS to EXPLORE_STOPS_DEPTH rounds. ``user``: a
+    robogram of yours (its id) and its model, instead of the claim's algorithm."""
     guard = work_bound(budget)  # the rounds bound, not the clock, ends these searches (but a quick look)
-    rigid = explore_verdict(claim, variant, guard, seed, folder, save, cmd, EXPLORE_DEPTH, reading, ())
-    if rigid.verdict is not Verdict.NOT_REFUTED or reading[2]:  # a rigid reading has no stops
-        return rigid
-    stops = explore_verdict(claim, variant, guard, seed, folder, save, cmd, EXPLORE_STOPS_DEPTH, reading, EXPLORE_STOPS)
+    rigid = explore_verdict(claim, variant, guard, seed, folder, save, cmd, EXPLORE_DEPTH, reading, (), user)
+    if rigid.verdict is not Verdict.NOT_REFUTED or reading[2] or (user is not None and user[1].rigid):
+        return rigid  # a rigid model has no stops
+    stops = explore_verdict(
+        claim, variant, guard, seed, folder, save, cmd, EXPLORE_STOPS_DEPTH, reading, EXPLORE_STOPS, user
+    )
     if stops.verdict is not Verdict.NOT_REFUTED:
         return stops
     fractions = ", ".join(map(format_number, EXPLORE_STOPS))
@@ -89,15 +93,26 @@ def explore_verdict(
     depth: int = EXPLORE_DEPTH,
     reading: tuple[str, str, bool] = ("fsync", "others", False),
     stops: tuple[QSqrt3, ...] = EXPLORE_STOPS,
+    user: tuple[str, Model] | None = None,
 ) -> CheckResult:
     """Every legal adversary choice of each round (views, destinations, stops at the given
     fractions, global axes), depth first up to ``depth`` rounds from EXPLORE_STARTS
     generated configurations: for an eventual claim a lasso that never gathers, for any
-    other claim a round that breaks it. ``reading``: the (scheduler, view rule) played."""
+    other claim a round that breaks it. ``reading``: the (scheduler, view rule) played.
+    ``user``: a robogram of yours (its id) and its model: its scheduler (ASYNC played as
+    SSYNC rounds), robots, K, agreement and delta; rigid when no stops are given."""
     rng = random.Random(f"{claim.id}/{seed}")
-    algorithm = claim.algorithm or ""
-    as_events = reading[0] == "async"
-    model = explore_model(algorithm, reading, stops)
+    if user is not None:
+        algorithm, given = user
+        as_events = given.scheduler == "async"
+        model = dataclasses.replace(
+            given, scheduler="ssync" if as_events else given.scheduler, rigid=given.rigid or not stops
+        )
+        reading = (given.scheduler, given.view_rule, given.rigid)
+    else:
+        algorithm = claim.algorithm or ""
+        as_events = reading[0] == "async"
+        model = explore_model(algorithm, reading, stops)
     shapes = shapes_for(claim.id) or SHAPES
     t_end = time.monotonic() + budget
     states = distinct = starts = 0
@@ -106,7 +121,7 @@ def explore_verdict(
         if time.monotonic() > t_end or states >= EXPLORE_ROUNDS:
             complete = False
             break
-        start = configuration(rng, 4, shapes)
+        start = configuration(rng, 4, shapes) if user is None else configuration(rng, model.n, shapes)
         out = explore(
             algorithm,
             variant,
@@ -148,6 +163,7 @@ def explore_verdict(
                 "exhaustive search, counterexample replayed",
                 {"starts": starts, "rounds_applied": states},
                 cmd,
+                algorithm if user is not None else None,
             )
     stats = {"starts": starts, "rounds_applied": states, "canonical_states": distinct, "depth": depth}
     moves = (

@@ -86,7 +86,7 @@ def convexity_proof(
 
 
 def smt_check(claim: Claim, variant: str | None, budget: float, cmd: str) -> CheckResult:
-    """Lemma 2 or Lemma 4 (scalene) by z3 on a complete case split (verify/proofs/smt.py)."""
+    """Lemma 2 or Lemma 4 (scalene) by z3 and cvc5 on a complete case split (verify/proofs/smt.py)."""
     prover = lemma2 if claim.method == "smt:lemma-2" else lemma4_scalene
     out = prover(max(budget, 60.0))
     stats = {"queries": out.queries}
@@ -98,10 +98,11 @@ def smt_check(claim: Claim, variant: str | None, budget: float, cmd: str) -> Che
             claim.id,
             variant,
             Verdict.PROVED,
-            "z3, complete case split",
+            "z3 and cvc5, complete case split",
             f"every {split} that would break the claim is unsat over the six squared distances taken as "
             f"free positive reals (a relaxation of every configuration of 4 points with no two equal sides "
-            f"in a triangle, degenerate triangles included): {out.queries} queries, each unsat",
+            f"in a triangle, degenerate triangles included): {out.queries} queries, each unsat ({out.detail}; "
+            f"`verify check {claim.id} --proof-dir DIR` writes them as SMT-LIB 2 files)",
             cmd,
             None,
             stats,
@@ -110,8 +111,8 @@ def smt_check(claim: Claim, variant: str | None, budget: float, cmd: str) -> Che
         claim.id,
         variant,
         Verdict.UNKNOWN,
-        "z3, complete case split",
-        f"z3: {out.detail}",
+        "z3 and cvc5, complete case split",
+        f"z3 and cvc5: {out.detail}",
         cmd,
         None,
         stats,

@@ -103,6 +103,7 @@ def render(results: Sequence[CheckResult]) -> str:
         f"under every reading: {totals(results)}."
     )
     lines.append(_readings_tables(results))
+    lines.append(_cited_files(results))
     lines.append("")
     lines.append("## The claims in full")
     for c in CLAIMS:
@@ -158,6 +159,29 @@ def _readings_tables(results: Sequence[CheckResult]) -> str:
             for v in c.variants or (None,):
                 cells = [_short(cell[(c.id, v, n)]) if (c.id, v, n) in cell else "-" for n in names]
                 out.append(f"| `{c.id}` | {v or '-'} | " + " | ".join(cells) + " |")
+    return "\n".join(out)
+
+
+def _cited_files(results: Sequence[CheckResult]) -> str:
+    """Every cited file with every cell it refutes, claim by claim (each re-checked by replay)."""
+    by_file: dict[str, dict[str, tuple[tuple[str | None, str], ...]]] = {}
+    for r in results:
+        if r.counterexample and r.refutes:
+            by_file.setdefault(r.counterexample, {}).setdefault(r.claim, r.refutes)
+    out = [
+        "",
+        "## The cited files and what each refutes",
+        "",
+        "Every file a refuted cell cites, with every cell (variant of the algorithm's text, reading of the "
+        "model) in which it breaks each claim it is cited for, each found by replaying the file there "
+        "(`verify replay FILE --variant V --model R`).",
+        "",
+    ]
+    order = {c.id: k for k, c in enumerate(CLAIMS)}
+    for path in sorted(by_file):
+        claims = sorted(by_file[path].items(), key=lambda kv: order.get(kv[0], len(order)))
+        parts = "; ".join(f"`{claim}`: {refutes_text(cells)}" for claim, cells in claims)
+        out.append(f"- [`{Path(path).name}`]({path}): {parts}")
     return "\n".join(out)
 
 

@@ -1,0 +1,21 @@
+; Lemma 4 under the hypothesis of Lemma 3's proof, case 29 of 30
+; the longest side of each triangle (no isosceles triangle): 012: d12, 013: d13, 023: d02, 123: d23
+; expected: unsat
+(set-logic QF_LRA)
+(declare-const d01 Real)
+(declare-const d02 Real)
+(declare-const d03 Real)
+(declare-const d12 Real)
+(declare-const d13 Real)
+(declare-const d23 Real)
+(assert (> d01 0))
+(assert (> d02 0))
+(assert (> d03 0))
+(assert (> d12 0))
+(assert (> d13 0))
+(assert (> d23 0))
+(assert (and (> d12 d01) (> d12 d02) (not (= d01 d02))))
+(assert (and (> d13 d01) (> d13 d03) (not (= d01 d03))))
+(assert (and (> d02 d03) (> d02 d23) (not (= d03 d23))))
+(assert (and (> d23 d12) (> d23 d13) (not (= d12 d13))))
+(check-sat)
