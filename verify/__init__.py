@@ -12,8 +12,9 @@ Check the claims
     :func:`check`, :func:`search`, :data:`CLAIMS`, :func:`readings`
 Run and draw
     :func:`simulate`, :func:`show`
-Your own robogram
-    :func:`register_robogram` (a function of type :data:`Robogram`)
+Your own robogram and claims
+    :func:`register_robogram` (a function of type :data:`Robogram`), :func:`register_claim`,
+    :func:`claim`
 Values
     :class:`Model`, :class:`Trace`, :class:`Loop`, :class:`Step`, :class:`Move`,
     :class:`ReplayResult`, :class:`Violation`, :class:`CheckResult`, :class:`Verdict`,
@@ -35,6 +36,7 @@ from verify.claims.properties import Violation
 from verify.claims.readings import readings
 from verify.claims.registry import CLAIMS, Claim
 from verify.claims.replay import ReplayResult, replay
+from verify.claims.user_claims import claim, register_claim
 from verify.claims.verdict import CheckResult, Verdict
 from verify.errors import IllegalChoice, ModelError, ToolkitError, TraceFormatError, UsageError
 from verify.experiments.runs import simulate
@@ -72,9 +74,11 @@ __all__ = [
     "Violation",
     "__version__",
     "check",
+    "claim",
     "export_csv",
     "load_trace",
     "readings",
+    "register_claim",
     "register_robogram",
     "replay",
     "save_trace",

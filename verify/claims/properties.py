@@ -318,17 +318,18 @@ PROPERTIES: dict[str, tuple[str, Checker]] = {
 
 def checked_claims(trace: Trace, claims: Sequence[str] | None = None) -> list[str]:
     """The registered properties whose algorithm and model the trace runs (a claim about
-    rounds says nothing of an ASYNC execution)."""
+    rounds says nothing of an ASYNC execution), and every claim of yours (any algorithm)."""
+    yours = [c for c, (alg, _) in PROPERTIES.items() if alg == "**" and (claims is None or c in claims)]
     user = trace.algorithm not in APPLIES
     if not user and (not APPLIES[trace.algorithm](trace.model) or model_variant(trace.algorithm, trace.model) is None):
-        return []
+        return yours
     return [
         claim
         for claim, (alg, _) in PROPERTIES.items()
         if (alg == trace.algorithm or (user and alg == "*"))
         and (claims is None or claim in claims)
         and not (trace.events is not None and claim in ROUND_CLAIMS)
-    ]
+    ] + yours
 
 
 def violations(

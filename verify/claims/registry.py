@@ -12,7 +12,10 @@ from verify.claims.algorithm2_claims import ALGORITHM2_CLAIMS
 from verify.claims.claim import ALG1_MODEL, Claim
 from verify.errors import UsageError, did_you_mean
 
-__all__ = ["ALIASES", "CLAIMS", "GENERIC_CLAIMS", "Claim", "resolve"]
+__all__ = ["ALIASES", "CLAIMS", "GENERIC_CLAIMS", "USER_CLAIMS", "Claim", "resolve"]
+
+#: The claims of yours registered in this process (verify/claims/user_claims.py), by id.
+USER_CLAIMS: dict[str, Claim] = {}
 
 _A1 = ("pseudocode",)
 _A2 = ("pseudocode", "prose")
@@ -281,7 +284,7 @@ def resolve(name: str) -> list[Claim]:
     """The claims a name stands for: an id, an alias (``lemma-2.1``), or a claim of the
     paper with several readings (``lemma-5`` gives each reading of Lemma 5)."""
     name = ALIASES.get(name, name)
-    every = CLAIMS + GENERIC_CLAIMS
+    every = CLAIMS + GENERIC_CLAIMS + tuple(USER_CLAIMS.values())
     found = [c for c in every if c.id == name] or [c for c in every if c.id.split("/")[0] == name]
     if not found:
         raise KeyError(name)
@@ -294,6 +297,8 @@ def claims_named(name: str | Claim) -> list[Claim]:
     name, with the nearest names."""
     if isinstance(name, Claim):
         return [name]
+    if name in USER_CLAIMS:  # ids of yours are case-sensitive module:function names
+        return [USER_CLAIMS[name]]
     every = CLAIMS + GENERIC_CLAIMS
     spelled = {c.id.lower(): c.id for c in every} | {c.id.split("/")[0].lower(): c.id.split("/")[0] for c in every}
     try:

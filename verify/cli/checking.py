@@ -12,6 +12,7 @@ from typing import TextIO
 from verify.claims.readings import readings, require_reading
 from verify.claims.registry import CLAIMS, Claim
 from verify.claims.registry import claims_named as claims_for
+from verify.claims.user_claims import load_user_claim, user_claims
 from verify.claims.verdict import CheckResult, Verdict
 from verify.cli.exit_codes import EXIT_ERROR, EXIT_FOUND, EXIT_OK
 from verify.cli.progress import colour_on, progress, wanted
@@ -149,14 +150,22 @@ def cmd_list(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
     return EXIT_OK
 
 
+def named_and_yours(args: argparse.Namespace) -> list[Claim]:
+    """The claims named on the command line, then those of yours given with --claim."""
+    named = claims_named(args.claims) if args.claims else []
+    return named + user_claims([load_user_claim(spec) for spec in getattr(args, "claim", [])])
+
+
 def cmd_check(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
     if args.recheck:
         if args.claims:
             raise UsageError("--recheck DIR re-runs the proof files in DIR: name no claim with it")
         return recheck_proofs(Path(args.recheck), stdout)
-    if not args.claims:
-        raise UsageError("name at least one claim (`verify list` shows them), or give --recheck DIR")
-    claims = claims_named(args.claims)
+    claims = named_and_yours(args)
+    if not claims:
+        raise UsageError(
+            "name at least one claim (`verify list` shows them), --claim MODULE:FUNCTION, or --recheck DIR"
+        )
     results = run_checks(claims, args, stdout, stderr)
     if args.proof_dir:
         write_proofs(claims, results, Path(args.proof_dir), stdout)

@@ -29,6 +29,13 @@ def add_robogram_options(p: argparse.ArgumentParser) -> None:
         "this model; see docs/your-algorithm.md",
     )
     user.add_argument("--algorithm", metavar="MODULE:FUNCTION", help="import and check this robogram")
+    user.add_argument(
+        "--claim",
+        action="append",
+        default=[],
+        metavar="MODULE:FUNCTION",
+        help="a claim of yours to check besides those named (repeatable; docs/your-claims.md)",
+    )
     user.add_argument("--scheduler", default="fsync", choices=["fsync", "ssync", "async"])
     user.add_argument("--n", type=int, default=4, help="number of robots (default 4)")
     user.add_argument(
@@ -99,6 +106,13 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--json", action="store_true", help="one JSON object per file on stdout")
     p.add_argument(
         "--algorithm", metavar="MODULE:FUNCTION", help="load this robogram of yours, for traces that name it"
+    )
+    p.add_argument(
+        "--claim",
+        action="append",
+        default=[],
+        metavar="MODULE:FUNCTION",
+        help="also check this claim of yours (repeatable; docs/your-claims.md)",
     )
     p.add_argument(
         "--variant",
@@ -184,7 +198,7 @@ def build_parser() -> argparse.ArgumentParser:
         "synthesis of a one-round violation). Findings are "
         "replayed, then saved under counterexamples/ (a finding already saved is not saved again).",
     )
-    p.add_argument("claims", nargs="+", metavar="CLAIM")
+    p.add_argument("claims", nargs="*", metavar="CLAIM")
     p.add_argument("--method", default="all", choices=[*METHODS, "all"])
     p.add_argument(
         "--budget", type=seconds, default=60.0, metavar="SECONDS", help="seconds per claim and method (default 60)"

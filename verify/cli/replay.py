@@ -11,6 +11,7 @@ from typing import TextIO
 from algorithms.field import format_number
 from verify.claims.reinterpret import as_reading
 from verify.claims.replay import ReplayResult, replay_file, replay_trace
+from verify.claims.user_claims import load_user_claim
 from verify.cli.exit_codes import EXIT_ERROR, EXIT_FOUND, EXIT_OK
 from verify.errors import ToolkitError
 from verify.files import trace_files
@@ -68,6 +69,8 @@ def exit_code(results: Sequence[ReplayResult]) -> int:
 def cmd_replay(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
     if args.algorithm:
         load_user_algorithm(args.algorithm)
+    for spec in args.claim:
+        load_user_claim(spec)
     files: list[Path] = []
     for name in args.files:  # a folder stands for every trace file in it
         path = Path(name)

@@ -11,8 +11,9 @@ from typing import Any, TextIO
 from verify.claims.readings import require_reading
 from verify.claims.registry import Claim
 from verify.claims.verdict import CheckResult, Verdict
-from verify.cli.checking import claims_named, result_line, verdict_code
+from verify.cli.checking import named_and_yours, result_line, verdict_code
 from verify.cli.split_options import split_results
+from verify.errors import UsageError
 from verify.model.user_robograms import load_user_algorithm
 from verify.project import counterexamples_dir
 from verify.verdicts.check import (
@@ -65,7 +66,9 @@ def _search_yours(claims: list[Claim], methods: Sequence[str], args: argparse.Na
 def cmd_search(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
     from verify.cli.progress import progress, wanted
 
-    claims = claims_named(args.claims)
+    claims = named_and_yours(args)
+    if not claims:
+        raise UsageError("name at least one claim (`verify list` shows them), or --claim MODULE:FUNCTION")
     methods = METHODS if args.method == "all" else (args.method,)
     args.stops_parsed = stops = stop_fractions(args.stops.split(",")) if args.stops else ()
     if args.algorithm:

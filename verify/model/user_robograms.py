@@ -21,7 +21,7 @@ from algorithms.geometry.point import Point
 from algorithms.registry import AlgorithmSpec, register_user_algorithm
 from verify.errors import UsageError
 
-__all__ = ["load_user_algorithm", "register_robogram"]
+__all__ = ["import_function", "load_user_algorithm", "register_robogram"]
 
 _SPEC = re.compile(r"[A-Za-z_][A-Za-z0-9_]*(\.[A-Za-z_][A-Za-z0-9_]*)*:[A-Za-z_][A-Za-z0-9_]*")
 
@@ -46,10 +46,11 @@ def _checked(name: str, fn: object):  # type: ignore[no-untyped-def]
     return robogram
 
 
-def load_user_algorithm(spec: str) -> AlgorithmSpec:
-    """Import ``module:function`` and register it as an algorithm with that id."""
+def import_function(spec: str, flag: str, example: str) -> tuple[Callable[..., object], str]:
+    """The function ``module:function`` names (imported from the current folder or the
+    installed packages), and where it comes from; UsageError in one line otherwise."""
     if not _SPEC.fullmatch(spec):
-        raise UsageError(f"--algorithm takes module:function (e.g. examples.centroid:robogram), got {spec!r}")
+        raise UsageError(f"{flag} takes module:function (e.g. {example}), got {spec!r}")
     module_name, func_name = spec.split(":")
     cwd = str(Path.cwd())
     if cwd not in sys.path:
@@ -61,10 +62,16 @@ def load_user_algorithm(spec: str) -> AlgorithmSpec:
     fn = getattr(module, func_name, None)
     if not callable(fn):
         raise UsageError(f"{module_name!r} has no function {func_name!r}")
+    return fn, getattr(module, "__file__", module_name) or module_name
+
+
+def load_user_algorithm(spec: str) -> AlgorithmSpec:
+    """Import ``module:function`` and register it as an algorithm with that id."""
+    fn, where = import_function(spec, "--algorithm", "examples.centroid:robogram")
     algorithm = AlgorithmSpec(
         id=spec,
         title=f"user robogram {spec}",
-        where=getattr(module, "__file__", module_name) or module_name,
+        where=where,
         variants={"default": "the function as given"},
         default_variant="default",
         robogram=_checked(spec, fn),

@@ -33,8 +33,8 @@ __all__ = ["SearchOutcome", "random_search", "shapes_for"]
 DELTA = exact(Fraction(1, 10))
 ROUNDS = 10
 EVENTS = 120
-#: Claims a run can break only through a loop (eventual ones), or also through one.
-LASSO_CLAIMS = EVENTUAL | {"no-cross-T"}
+#: Claims a run can also break through a loop, besides the eventual ones (verify.claims.breaks.EVENTUAL).
+LASSO_CLAIMS = {"no-cross-T"}
 
 
 @dataclass(frozen=True, slots=True)
@@ -158,7 +158,7 @@ def random_search(
         run = run_steps(trace)
         if run.gathered_at() is not None:  # for good, not a meeting the robots leave
             gathered += 1
-        lasso = _lasso(trace, run, claim) if claim in LASSO_CLAIMS else None
+        lasso = _lasso(trace, run, claim) if claim in EVENTUAL or claim in LASSO_CLAIMS else None
         if lasso is not None:
             found, expect, how = lasso, {"loop_valid": True}, f"lasso that breaks {claim}"
         elif violations(trace, run, None, [claim]):
