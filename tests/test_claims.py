@@ -75,13 +75,23 @@ def test_stored_results_render_to_the_committed_report():
     assert {(r.claim, r.variant or "-") for r in results} == {(c.id, v) for c in CLAIMS for v in (c.variants or ("-",))}
 
 
-def test_every_refuted_verdict_cites_a_file_that_replays_the_violation():
+def test_every_refuted_verdict_cites_a_file_whose_command_replays_the_violation(monkeypatch):
+    """The command each refuted cell shows (``verify replay FILE``, with ``--variant`` and
+    ``--model`` for a file of another reading) reproduces the violation."""
+    monkeypatch.chdir(ROOT)
+    done = set()
     for r in load_results(ROOT):
         if r.verdict is Verdict.REFUTED:
             assert r.counterexample, r.claim
-            result = replay_file(ROOT / r.counterexample)
-            assert result.valid, (r.claim, result.error)
-            assert any(v.claim == r.claim for v in result.violations), r.claim
+            words = r.command.split()
+            assert words[:2] == ["verify", "replay"] and r.counterexample in words, r.command
+            if (r.claim, r.command) in done:
+                continue
+            done.add((r.claim, r.command))
+            code, out, _ = run(*words[1:], "--json")
+            result = json.loads(out)
+            assert code in (0, 1) and result["valid"], (r.claim, r.command, result["error"])
+            assert any(v["claim"] == r.claim for v in result["violations"]), (r.claim, r.command)
 
 
 def test_every_committed_counterexample_breaks_the_claim_it_names():
