@@ -1,6 +1,6 @@
 import os
 
-from hypothesis import HealthCheck, settings
+from hypothesis import HealthCheck, Phase, settings
 
 # CI runs derandomized so a red build is reproducible; locally use HYPOTHESIS_PROFILE=dev.
 settings.register_profile(
@@ -12,4 +12,11 @@ settings.register_profile(
     suppress_health_check=[HealthCheck.too_slow],
 )
 settings.register_profile("dev", max_examples=500, deadline=None)
+# Mutation testing (docs/testing.md, `--hypothesis-profile=mutation`): the CI examples,
+# but a failure is reported as found, without shrinking it to a minimal example.
+settings.register_profile(
+    "mutation",
+    parent=settings.get_profile("ci"),
+    phases=[Phase.explicit, Phase.reuse, Phase.generate],
+)
 settings.load_profile(os.environ.get("HYPOTHESIS_PROFILE", "ci"))
