@@ -10,7 +10,7 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 from algorithms import Point
-from algorithms.geometry import centroid, midpoint
+from algorithms.geometry import centroid, dist2, midpoint
 
 
 def robogram(own: Point, others: Sequence[Point], variant: str | None = None) -> tuple[Point, ...]:
@@ -19,8 +19,10 @@ def robogram(own: Point, others: Sequence[Point], variant: str | None = None) ->
 
 
 def overshoot(own: Point, others: Sequence[Point], variant: str | None = None) -> tuple[Point, ...]:
-    """A deliberately wrong rule: jump past the midpoint of the first point seen."""
+    """A deliberately wrong rule: jump past the midpoint of the nearest point seen (the
+    lowest, then leftmost, of the nearest: a function of what is seen, not of its order)."""
     if not others:
         return (own,)
-    m = midpoint(own, others[0])
+    nearest = min(others, key=lambda p: (dist2(own, p), p.y, p.x))
+    m = midpoint(own, nearest)
     return (Point(3 * m.x - 2 * own.x, 3 * m.y - 2 * own.y),)

@@ -85,7 +85,7 @@ def test_a_wrong_robogram_is_refuted_and_its_files_replay_only_with_the_flag(tmp
         (["check", "generic/hull"], "pass --algorithm"),
         (
             ["check", "generic/hull", "--algorithm", "examples.centroid:robogram", "--n", "4", "--k", "3", "9"],
-            "k must be",
+            "--k KMIN KMAX: 1 <= KMIN <= KMAX <= 3",
         ),
     ],
 )
@@ -139,3 +139,48 @@ def test_simulate_runs_your_robogram_exactly(tmp_path, monkeypatch):
     assert code == 0 and "valid; 3 steps; not gathered" in out
     code, _, err = run(*base, "--float")
     assert code == 2 and "runs exactly" in err
+
+
+@pytest.mark.parametrize(
+    ("robogram", "scheduler"),
+    [("to_the_other", "fsync"), ("to_the_midpoint", "ssync"), ("to_the_midpoint", "async")],
+)
+def test_textbook_robograms_that_do_not_gather_are_refuted_with_a_loop(robogram, scheduler, tmp_path):
+    """Two robots: jumping onto each other swaps them for ever under FSYNC; going halfway
+    never meets under SSYNC or ASYNC (one robot moved at a time), the distance halving."""
+    spec = f"tests.robograms:{robogram}"
+    code, out, _ = run(
+        "check", "generic/gathers", "--algorithm", spec, "--n", "2", "--rigid", "--scheduler", scheduler,
+        "--dir", str(tmp_path), "--json",
+    )  # fmt: skip
+    r = json.loads(out)
+    assert code == 0 and r["verdict"] == "refuted", r
+    [found] = list(tmp_path.iterdir())
+    code, out, _ = run("replay", "--json", "--algorithm", spec, str(found))
+    obj = json.loads(out)
+    assert obj["loop"]["valid"] and obj["loop"]["never_gathers"]
+    # and the midpoint rule does gather two FSYNC robots: nothing to refute there
+    if robogram == "to_the_midpoint":
+        code, out, _ = run("check", "generic/gathers", "--algorithm", spec, "--n", "2", "--rigid", "--json",
+                           "--dir", str(tmp_path / "fsync"), "--budget", "0.5")  # fmt: skip
+        assert json.loads(out)["verdict"] == "not-refuted"
+
+
+def test_model_options_name_their_flag():
+    code, _, err = run("check", "generic", "--algorithm", "tests.robograms:stay", "--n", "2", "--k", "2", "2")
+    assert code == 2 and err.strip() == (
+        "verify: error: --k KMIN KMAX: 1 <= KMIN <= KMAX <= 1 (the other robots) for --n 2, got 2 2"
+    )
+    code, _, err = run("check", "generic", "--algorithm", "tests.robograms:stay", "--n", "1")
+    assert code == 2 and err.startswith("verify: error: --n:")
+
+
+@pytest.mark.parametrize(
+    ("robogram", "says"),
+    [("first_seen", "depends on the order of the robots it sees"), ("counting", "answers one observation twice")],
+)
+def test_an_order_dependent_or_stateful_robogram_is_one_line_with_the_observation(robogram, says, tmp_path):
+    code, _, err = run(
+        "check", "generic/hull", "--algorithm", f"tests.robograms:{robogram}", "--n", "3", "--dir", str(tmp_path)
+    )
+    assert code == 2 and says in err and " shown [" in err and err.count("\n") == 1, err

@@ -94,3 +94,23 @@ def test_a_claim_that_raises_is_one_line_exit_2(tmp_path):
     assert code == 2 and err.strip() == "verify: error: claim raising:boom raised ValueError: no"
     code, _, err = run("replay", str(LEMMA8), "--claim", "no-colon")
     assert code == 2 and "--claim takes module:function" in err
+
+
+def test_a_paper_claim_written_as_a_claim_of_yours_agrees_with_the_built_in_one():
+    """Lemma 8 and Theorem 2's gathering, imported the way a user would, on every committed file."""
+    from verify.claims.user_claims import load_user_claim
+
+    width = load_user_claim("examples.paper_claims:width_never_grows")
+    gathers = load_user_claim("examples.paper_claims:gathers")
+    checked = 0
+    for path in sorted((ROOT / "counterexamples").glob("*.json")):
+        result = verify.replay(path)
+        if result.trace is None or result.trace.algorithm != "golines":
+            continue
+        built_in = [v.step for v in result.violations if v.claim == "lemma-8"]
+        yours = [v.step for v in result.violations if v.claim == width]
+        assert yours == built_in, path.name
+        never = result.loop is not None and result.loop.valid and result.loop.never_gathers
+        assert any(v.claim == gathers for v in result.violations) == never, path.name
+        checked += bool(built_in) + never
+    assert checked >= 20

@@ -66,7 +66,9 @@ def run_checks(
     if algorithm:
         only_generic(claims, "with --algorithm")
         load_user_algorithm(algorithm)
-        model: Model | None = user_model(args.scheduler, args.n, tuple(args.k), args.agreement, args.rigid, args.delta)
+        model: Model | None = user_model(
+            args.scheduler, args.n, tuple(args.k) if args.k else None, args.agreement, args.rigid, args.delta
+        )
         folder = Path(args.dir) if args.dir else Path("findings")
     else:
         model = None

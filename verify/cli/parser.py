@@ -39,7 +39,11 @@ def add_robogram_options(p: argparse.ArgumentParser) -> None:
     user.add_argument("--scheduler", default="fsync", choices=["fsync", "ssync", "async"])
     user.add_argument("--n", type=int, default=4, help="number of robots (default 4)")
     user.add_argument(
-        "--k", type=int, nargs=2, default=[2, 2], metavar=("KMIN", "KMAX"), help="range of K per Look (default 2 2)"
+        "--k",
+        type=int,
+        nargs=2,
+        metavar=("KMIN", "KMAX"),
+        help="range of K per Look, at most N-1 (default 2 2, or 1 1 for two robots)",
     )
     user.add_argument("--agreement", default="none", choices=["none", "y-axis"])
     motion = user.add_mutually_exclusive_group()

@@ -49,7 +49,9 @@ def _search_yours(claims: list[Claim], methods: Sequence[str], args: argparse.Na
     only_generic(claims, "with --algorithm")
     load_user_algorithm(args.algorithm)
     algorithm = args.algorithm
-    model = user_model(args.scheduler, args.n, tuple(args.k), args.agreement, args.rigid, args.delta)
+    model = user_model(
+        args.scheduler, args.n, tuple(args.k) if args.k else None, args.agreement, args.rigid, args.delta
+    )
     folder = Path(args.dir) if args.dir else Path("findings")
     results = []
     for c in claims:

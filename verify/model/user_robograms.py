@@ -26,22 +26,46 @@ __all__ = ["import_function", "load_user_algorithm", "register_robogram"]
 _SPEC = re.compile(r"[A-Za-z_][A-Za-z0-9_]*(\.[A-Za-z_][A-Za-z0-9_]*)*:[A-Za-z_][A-Za-z0-9_]*")
 
 
+def _points(ps: Sequence[Point]) -> str:
+    return "[" + ", ".join(str(p) for p in ps) + "]"
+
+
 def _checked(name: str, fn: object):  # type: ignore[no-untyped-def]
-    def robogram(own: Point, others: Sequence[Point], variant: str | None = None) -> tuple[Point, ...]:
+    def call(own: Point, others: tuple[Point, ...], variant: str | None) -> tuple[Point, ...]:
         try:
-            out = fn(own, tuple(others), variant)  # type: ignore[operator]
+            out = fn(own, others, variant)  # type: ignore[operator]
         except Exception as e:  # the user's code: report it, do not crash the tool
             raise UsageError(f"{name} raised {type(e).__name__}: {e}") from None
         if isinstance(out, Point):
             out = (out,)
         if not isinstance(out, (tuple, list)) or not out:
             raise UsageError(f"{name} must return a nonempty tuple of points, got {out!r:.80}")
+        return tuple(out)
+
+    def robogram(own: Point, others: Sequence[Point], variant: str | None = None) -> tuple[Point, ...]:
+        seen = tuple(others)
+        out = call(own, seen, variant)
         if type(own.x) is not QSqrt3:  # a symbolic run (verify/symbolic.py) checks its own results
-            return tuple(out)
+            return out
         for p in out:
             if not (isinstance(p, Point) and type(p.x) is QSqrt3 and type(p.y) is QSqrt3):
                 raise UsageError(f"{name} returned {p!r:.80}, not an exact Point (use algorithms.point)")
-        return tuple(out)
+        # robots are anonymous and oblivious: the answer may depend on neither the order in
+        # which the others are listed nor anything kept from an earlier call
+        if len(seen) > 1:
+            turned = call(own, seen[::-1], variant)
+            if set(turned) != set(out):
+                raise UsageError(
+                    f"{name} depends on the order of the robots it sees (they are anonymous): at {own} "
+                    f"shown {_points(seen)} it returns {_points(out)}, shown {_points(seen[::-1])} {_points(turned)}"
+                )
+        again = call(own, seen, variant)
+        if set(again) != set(out):
+            raise UsageError(
+                f"{name} answers one observation twice differently (robots are oblivious: no state): at {own} "
+                f"shown {_points(seen)} it returns {_points(out)}, then {_points(again)}"
+            )
+        return out
 
     return robogram
 

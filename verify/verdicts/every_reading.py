@@ -105,12 +105,19 @@ def only_generic(claims: Sequence[Claim], context: str) -> None:
 def user_model(
     scheduler: str = "fsync",
     n: int = 4,
-    k: tuple[int, int] = (2, 2),
+    k: tuple[int, int] | None = None,
     agreement: str = "none",
     rigid: bool = False,
     delta: str = "1/10",
 ) -> Model:
-    """The model a user's robogram is checked under (default: non-rigid moves, delta = 1/10)."""
+    """The model a user's robogram is checked under (default: non-rigid moves, delta = 1/10;
+    K = 2 when there are at least 3 robots, else 1). Out-of-range values name their flag."""
+    if n < 2:
+        raise UsageError(f"--n: gathering needs at least 2 robots, got {n}")
+    top = n - 1
+    k = k if k is not None else ((2, 2) if n >= 3 else (1, 1))
+    if not 1 <= k[0] <= k[1] <= top:
+        raise UsageError(f"--k KMIN KMAX: 1 <= KMIN <= KMAX <= {top} (the other robots) for --n {n}, got {k[0]} {k[1]}")
     try:
         d = parse_number(delta)
     except NumberFormatError as e:
