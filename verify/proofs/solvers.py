@@ -21,25 +21,31 @@ __all__ = ["SOLVERS", "Decision", "decide", "decide_all", "summary"]
 SOLVERS = ("z3", "cvc5")
 
 
-def _z3(text: str, seconds: float) -> str:
+def _z3(text: str, seconds: float, rlimit: int | None = None) -> str:
     try:
         import z3
     except ImportError:  # pragma: no cover - depends on the installation
         raise ToolkitError("z3 is not installed: pip install z3-solver") from None
     solver = z3.Solver()
-    solver.set("timeout", max(1, int(seconds * 1000)))
+    if rlimit is not None:
+        solver.set("rlimit", rlimit)
+    else:
+        solver.set("timeout", max(1, int(seconds * 1000)))
     solver.from_string(text)
     return str(solver.check())
 
 
-def _cvc5(text: str, seconds: float) -> str:
+def _cvc5(text: str, seconds: float, rlimit: int | None = None) -> str:
     try:
         import cvc5
     except ImportError:  # pragma: no cover - depends on the installation
         raise ToolkitError("cvc5 is not installed: pip install cvc5") from None
     tm = cvc5.TermManager()
     solver = cvc5.Solver(tm)
-    solver.setOption("tlimit-per", str(max(1, int(seconds * 1000))))
+    if rlimit is not None:  # deterministic units: the same answer on any machine
+        solver.setOption("rlimit-per", str(rlimit))
+    else:
+        solver.setOption("tlimit-per", str(max(1, int(seconds * 1000))))
     if "QF_NRA" in text:
         solver.setOption("nl-cov", "true")
     symbols = cvc5.SymbolManager(tm)
@@ -56,12 +62,13 @@ def _cvc5(text: str, seconds: float) -> str:
     return answer if answer in ("sat", "unsat") else "unknown"
 
 
-def decide(text: str, solver: str, seconds: float = 60.0) -> str:
-    """``sat``, ``unsat`` or ``unknown``: one solver's answer to one SMT-LIB 2 query."""
+def decide(text: str, solver: str, seconds: float = 60.0, rlimit: int | None = None) -> str:
+    """``sat``, ``unsat`` or ``unknown``: one solver's answer to one SMT-LIB 2 query, within
+    ``seconds`` or, when given, the solver's own deterministic resource limit ``rlimit``."""
     if solver == "z3":
-        return _z3(text, seconds)
+        return _z3(text, seconds, rlimit)
     if solver == "cvc5":
-        return _cvc5(text, seconds)
+        return _cvc5(text, seconds, rlimit)
     raise ToolkitError(f"no solver {solver!r} (solvers: {', '.join(SOLVERS)})")
 
 
