@@ -199,6 +199,10 @@ def _distributed() -> Any:
     return distributed
 
 
+#: How often a task lost with its worker is submitted again before the search gives up.
+LOST_RETRIES = 3
+
+
 class DaskExecutor:
     """The tasks as futures on the Dask cluster whose scheduler is at ``address``.
 
@@ -229,10 +233,12 @@ class DaskExecutor:
         token = uuid.uuid4().hex[:8]
         try:
             on_note(f"Dask cluster at {self.address}: {len(client.scheduler_info().get('workers', {}))} worker(s)")
-            futures = [
-                client.submit(self.fn, t, deadline, key=f"verify-{token}-{t.id}", pure=False, retries=0) for t in tasks
-            ]
-            pending = set(futures)
+            task_of = {}
+            for t in tasks:
+                f = client.submit(self.fn, t, deadline, key=f"verify-{token}-{t.id}", pure=False, retries=0)
+                task_of[f] = (t, 0)
+            order = {t.id: k for k, t in enumerate(tasks)}
+            pending = set(task_of)
             while pending:
                 if should_stop():
                     client.cancel(list(pending))
@@ -241,10 +247,22 @@ class DaskExecutor:
                     done, pending = distributed.wait(pending, timeout=POLL, return_when="FIRST_COMPLETED")
                 except TimeoutError:
                     continue
-                for f in sorted(done, key=futures.index):
-                    if f.status != "finished":
-                        raise TaskFailed(f"task {f.key} failed on the cluster: {f.exception()!r}")
-                    on_result(f.result())
+                for f in sorted(done, key=lambda f: order[task_of[f][0].id]):
+                    task, tries = task_of.pop(f)
+                    if f.status == "finished":
+                        on_result(f.result())
+                        continue
+                    error = f.exception() if f.status == "error" else None
+                    if error is None and tries < LOST_RETRIES:
+                        # lost with its worker (killed, or the connection to it dropped): a task
+                        # is fixed by its seed and its work, so running it again gives the same result
+                        again = client.submit(
+                            self.fn, task, deadline, key=f"verify-{token}-{task.id}-again{tries + 1}", pure=False
+                        )
+                        task_of[again] = (task, tries + 1)
+                        pending.add(again)
+                        continue
+                    raise TaskFailed(f"task {f.key} failed on the cluster ({f.status}): {error!r}")
         finally:
             with contextlib.suppress(Exception):
                 client.close(timeout=5)
