@@ -140,8 +140,9 @@ def test_a_busy_machine_gives_the_same_report_as_an_idle_one(tmp_path):
     cmd = [sys.executable, "-m", "verify", "all", "-q"]
     reports = []
     for name, busy in (("idle", False), ("busy", True)):
-        folder = tmp_path / name
+        folder = tmp_path / name  # a project folder as the checkout is: findings and the reproduced sweep
         shutil.copytree(ROOT / "counterexamples", folder / "counterexamples")
+        shutil.copytree(ROOT / "reproduction", folder / "reproduction")
         hog = subprocess.Popen([sys.executable, "-c", "while True: pass"]) if busy else None
         try:
             done = subprocess.run(cmd, cwd=folder, capture_output=True, text=True, timeout=1800)
