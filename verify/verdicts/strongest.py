@@ -64,8 +64,11 @@ def reread(path: str, variant: str | None, reading: str) -> Reread | None:
 
 @functools.lru_cache(maxsize=8192)
 def _reread(path: str, size: int, mtime_ns: int, variant: str | None, reading: str) -> Reread | None:
+    own = _read(path, size, mtime_ns)
+    if own is None:
+        return None
     try:
-        trace = as_reading(read_trace(path), variant, reading)
+        trace = as_reading(own, variant, reading)
     except ToolkitError:
         return None
     if trace is None:
@@ -82,6 +85,13 @@ def _reread(path: str, size: int, mtime_ns: int, variant: str | None, reading: s
 
 
 def _trace(path: str) -> Trace | None:
+    """The file's trace (read once while the file is unchanged), or None if it is none."""
+    st = os.stat(path)
+    return _read(path, st.st_size, st.st_mtime_ns)
+
+
+@functools.lru_cache(maxsize=4096)
+def _read(path: str, size: int, mtime_ns: int) -> Trace | None:
     try:
         return read_trace(path)
     except ToolkitError:
