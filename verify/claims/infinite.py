@@ -111,16 +111,17 @@ def _leaves_lines(trace: Trace, run: Run, lasso: Lasso) -> tuple[bool, Violation
         return False, None
     step = 1 if t == lasso.similarity else 2
     c1, c2 = extremal_lines(trace.initial)
+    lines = ((lambda z: z.y - SQRT3 * z.x, c1), (lambda z: z.y + SQRT3 * z.x, c2))
+    origin = t.apply(Point(exact(0), exact(0)))  # f(T(p)) = s f(p) + f(T(0)) for each line's f
+    shifts = [f(origin) for f, _ in lines]
     best: tuple[int, int, int] | None = None  # (state index, robot in the recorded pass, pass)
     for j in range(1, lasso.period + 1):
         for q in range(step):  # the passes q+1, q+1+step, ... read one affine recurrence
             s_q, _ = lasso.power(q)
             for i, p in enumerate(run.positions[lasso.to + j]):
                 image = s_q.apply(p)
-                for f, c in ((lambda z: z.y - SQRT3 * z.x, c1), (lambda z: z.y + SQRT3 * z.x, c2)):
-                    g0 = f(image)
-                    b = f(t.apply(Point(exact(0), exact(0))))
-                    r = first_pass_above(g0, t.ma, b, c)
+                for (f, c), b in zip(lines, shifts, strict=True):
+                    r = first_pass_above(f(image), t.ma, b, c)
                     if r is None:
                         continue
                     pass_no = 1 + q + step * r

@@ -32,7 +32,7 @@ def committed(claim: Claim, variant: str | None, folder: Path, model: str = "sta
         Verdict.REFUTED,
         method,
         f"{found.detail} ({where}); {found.reasons}",
-        replay_command(found.path, claim, found, relative(found.path)),
+        replay_command(claim, found),
         relative(found.path),
         model=model,
         refutes=found.refutes,

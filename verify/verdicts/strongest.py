@@ -30,6 +30,7 @@ from verify.files import trace_files
 from verify.model.execution import run_steps
 from verify.model.trace import Trace
 from verify.model.trace_reader import read_trace
+from verify.project import relative
 
 __all__ = ["Cell", "Reread", "Strongest", "reread", "refuted_readings", "strongest", "replay_command"]
 
@@ -161,11 +162,12 @@ def strongest(claim: Claim, variant: str | None, reading: str, folder: Path) -> 
     return Strongest(path, cell, step, here.unit, detail, refutes, reasons, own, len(ranked))
 
 
-def replay_command(path: str, claim: Claim, found: Strongest, relative_path: str) -> str:
+def replay_command(claim: Claim, found: Strongest) -> str:
     """The command that replays the cited file under the cell's reading."""
+    relative_path = relative(found.path)
     if found.own:
         return f"verify replay {relative_path}"
-    trace = _trace(path)
+    trace = _trace(found.path)
     flags = ""
     if trace is not None:
         variant, reading = found.cell
