@@ -19,6 +19,7 @@ from __future__ import annotations
 import decimal
 import math
 import re
+import sys
 from fractions import Fraction
 from typing import Union
 
@@ -34,6 +35,7 @@ __all__ = [
     "exact",
     "brief",
     "format_number",
+    "integer_sign",
     "parse_number",
 ]
 
@@ -88,7 +90,7 @@ def _make(p: int, q: int, d: int) -> QSqrt3:
     return r
 
 
-def _sign(p: int, q: int) -> int:
+def integer_sign(p: int, q: int) -> int:
     """Sign of p + q*sqrt3 for integers p, q.
 
     When p and q have opposite signs the answer is the sign of the larger magnitude,
@@ -104,6 +106,23 @@ def _sign(p: int, q: int) -> int:
     if sp == sq:
         return sp
     return sp if p * p > 3 * q * q else sq
+
+
+_sign = integer_sign
+
+_HASH_MODULUS = sys.hash_info.modulus
+
+
+def _rational_hash(p: int, d: int) -> int:
+    """hash(Fraction(p, d)) for d > 0, without building the Fraction: Python hashes a
+    rational as p * d^-1 modulo a prime, which does not depend on the representation."""
+    if d == 1:
+        return hash(p)
+    if not d % _HASH_MODULUS:
+        return hash(Fraction(p, d))
+    h = hash(hash(abs(p)) * pow(d, -1, _HASH_MODULUS))
+    h = h if p >= 0 else -h
+    return -2 if h == -1 else h
 
 
 class QSqrt3:
@@ -145,6 +164,11 @@ class QSqrt3:
         """An upper bound on the size, in bits, of the numerators and denominators of a and b
         (the largest of the integers stored for the number)."""
         return max(abs(self._p).bit_length(), abs(self._q).bit_length(), self._d.bit_length())
+
+    def integers(self) -> tuple[int, int, int]:
+        """Integers (p, q, d), d > 0, with self = (p + q*sqrt3) / d; not necessarily in lowest
+        terms (for code that works over a common denominator, such as canonical forms)."""
+        return self._p, self._q, self._d
 
     def is_rational(self) -> bool:
         """True when the sqrt3 part is zero."""
@@ -374,7 +398,7 @@ class QSqrt3:
 
     def __hash__(self) -> int:
         if not self._q:
-            return hash(Fraction(self._p, self._d))
+            return _rational_hash(self._p, self._d)
         g = _gcd(self._p, self._q, self._d)
         return hash((self._p // g, self._q // g, self._d // g))
 

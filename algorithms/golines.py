@@ -143,9 +143,7 @@ def destinations(
     right_between = xmin <= g_right <= xmax
     # the perpendicular rule from the corners of L1, then Nearest; intended: a corner on
     # the robot's vertical axis is reached straight up it (proofs of Lemmas 7 and 9)
-    corners = _nearest(
-        own, [_corner_target(own, xc, top_y, intended, numbers) for xc in (xmin, xmax)]
-    )
+    corners = _nearest(own, [_corner_target(own, xc, top_y, intended, numbers) for xc in (xmin, xmax)])
     if prose or intended:  # B(2.2.a), (b), (c); intended: Lemma 8's proof prescribes (c)
         if left_between and right_between:
             return _ordered([at_left, at_right])

@@ -128,7 +128,7 @@ def _initial(draw_points):
 def test_async_simulation_replays_exactly(tmp_path_factory, pts, seed, variant):
     n = len(pts)
     model = Model("async", n, (1, n - 2), False, exact(1) / 4, "y-axis")
-    trace = simulate_async(GO, variant, model, _initial(pts), events=60, seed=seed)
+    trace, _ = simulate_async(GO, variant, model, _initial(pts), events=60, seed=seed)
     path = tmp_path_factory.mktemp("async") / "run.json"
     write_json_atomic(path, encode_trace(trace))
     r = replay_file(path)

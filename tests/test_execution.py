@@ -90,7 +90,7 @@ def test_frames_do_not_change_the_global_destination():
 @given(configurations(), st.integers(0, 10**6), st.sampled_from(["fsync", "ssync"]))
 def test_simulation_replays_to_identical_states(tmp_path_factory, config, seed, scheduler):
     model = Model(scheduler, 4, (2, 2), False, exact(1) / 10)
-    trace = simulate(ALG, None, model, config, rounds=6, seed=seed)
+    trace, _ = simulate(ALG, None, model, config, rounds=6, seed=seed)
     path = tmp_path_factory.mktemp("sim") / "run.json"
     write_json_atomic(path, encode_trace(trace))
     result = replay_file(path)
@@ -100,7 +100,7 @@ def test_simulation_replays_to_identical_states(tmp_path_factory, config, seed, 
 
 
 def test_replay_names_the_first_state_mismatch(tmp_path):
-    trace = simulate(ALG, None, M42, SQUARE, rounds=2, seed=1)
+    trace, _ = simulate(ALG, None, M42, SQUARE, rounds=2, seed=1)
     data = encode_trace(trace)
     data["states"][0][2] = ["99", "0"]
     path = tmp_path / "bad.json"

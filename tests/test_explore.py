@@ -129,9 +129,10 @@ def test_stop_fractions_are_offered_only_where_they_travel_at_least_delta():
     alg = get_algorithm("gather42")
     for config, expect_partial in ((big, True), (small, False)):
         moves = _move_options(config, 0, model, alg, None, (half,))
-        partial = [m for m in moves if m.stop != 1]
+        partial = [(end, m) for end, m in moves if m.stop != 1]
         assert bool(partial) is expect_partial
-        for m in partial:  # each is a legal move of the model: the round applies
-            apply_step(config, Step((m,)), alg, None, dataclasses.replace(model, scheduler="ssync"))
+        for end, m in moves:  # each is a legal move of the model: the round applies, and ends there
+            after = apply_step(config, Step((m,)), alg, None, dataclasses.replace(model, scheduler="ssync"))
+            assert after.config[0] == end and after.config[1:] == config[1:]
     rigid = dataclasses.replace(model, rigid=True, delta=None)
-    assert all(m.stop == 1 for m in _move_options(big, 0, rigid, alg, None, (half,)))
+    assert all(m.stop == 1 for _, m in _move_options(big, 0, rigid, alg, None, (half,)))

@@ -9,7 +9,7 @@ from fractions import Fraction
 from algorithms.field import SQRT3, exact
 from algorithms.geometry import Point, Similarity, point
 from verify.model.asynchrony import Cycle
-from verify.model.loops import LoopCheck, _cycles_match, _never_acting, check_loop, find_similarity
+from verify.model.loops import LoopCheck, _cycles_match, check_loop, find_similarity, never_acting
 from verify.model.model import Model
 
 FREE = Model("ssync", 3, (1, 2), False, exact(1) / 10)
@@ -71,15 +71,15 @@ def test_find_similarity_of_a_gathered_configuration_is_a_translation():
     assert find_similarity(TRI, base, (0, 1, 2), FREE) is None
 
 
-def test_never_acting_robots_follow_the_cycles_of_the_relabelling():
-    assert _never_acting({0, 1, 2, 3}, (0, 1, 2, 3)) == []
-    assert _never_acting({3}, (0, 1, 2, 3)) == [0, 1, 2]
-    assert _never_acting({3}, (1, 2, 0, 3)) == [0, 1, 2]
-    assert _never_acting({0}, (1, 2, 0, 3)) == [3]
-    assert _never_acting({2}, (1, 0, 3, 2)) == [0, 1]
-    assert _never_acting({1, 3}, (1, 0, 3, 2)) == []
-    assert _never_acting(set(), (2, 3, 0, 1)) == [0, 1, 2, 3]
-    assert _never_acting({4}, (1, 2, 3, 4, 0)) == []  # one cycle of five
+def testnever_acting_robots_follow_the_cycles_of_the_relabelling():
+    assert never_acting({0, 1, 2, 3}, (0, 1, 2, 3)) == []
+    assert never_acting({3}, (0, 1, 2, 3)) == [0, 1, 2]
+    assert never_acting({3}, (1, 2, 0, 3)) == [0, 1, 2]
+    assert never_acting({0}, (1, 2, 0, 3)) == [3]
+    assert never_acting({2}, (1, 0, 3, 2)) == [0, 1]
+    assert never_acting({1, 3}, (1, 0, 3, 2)) == []
+    assert never_acting(set(), (2, 3, 0, 1)) == [0, 1, 2, 3]
+    assert never_acting({4}, (1, 2, 3, 4, 0)) == []  # one cycle of five
 
 
 def test_open_cycles_must_correspond():

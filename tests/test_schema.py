@@ -43,7 +43,7 @@ def test_committed_files_match_the_schema(path):
 @given(configurations(), st.integers(0, 1000))
 def test_simulated_traces_match_the_schema(config, seed):
     model = Model("ssync", 4, (1, 2), False, exact(1) / 7)
-    VALIDATOR.validate(encode_trace(simulate(get_algorithm("gather42"), None, model, config, 3, seed)))
+    VALIDATOR.validate(encode_trace(simulate(get_algorithm("gather42"), None, model, config, 3, seed)[0]))
 
 
 @pytest.mark.parametrize("text", ACCEPTED + REJECTED)

@@ -6,7 +6,7 @@ from collections.abc import Callable
 
 from verify.claims.properties import violations
 from verify.claims.replay import replay_trace
-from verify.model.execution import run_steps
+from verify.model.execution import Run
 from verify.model.trace import Trace
 
 EVENTUAL = {
@@ -21,13 +21,14 @@ EVENTUAL = {
 }
 
 
-def step_breaks(claim: str) -> Callable[[Trace], bool] | None:
-    """For a claim about each step (not an eventual one): does an execution break it?"""
+def step_breaks(claim: str) -> Callable[[Trace, Run], bool] | None:
+    """For a claim about each step (not an eventual one): does an execution, with its run,
+    break it?"""
     if claim in EVENTUAL:
         return None
 
-    def breaks(execution: Trace) -> bool:
-        return bool(violations(execution, run_steps(execution), None, [claim]))
+    def breaks(execution: Trace, run: Run) -> bool:
+        return bool(violations(execution, run, None, [claim]))
 
     return breaks
 

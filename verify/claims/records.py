@@ -10,11 +10,9 @@ from dataclasses import dataclass
 
 from algorithms.field import SQRT3, QSqrt3
 from algorithms.geometry import Point
-from algorithms.registry import get_algorithm
 from verify.model.asynchrony import End, Look
 from verify.model.execution import Run
 from verify.model.loops import LoopCheck
-from verify.model.semantics import compute
 from verify.model.trace import Trace
 
 __all__ = ["Checker", "MoveRecord", "Violation", "extremal_apex", "extremal_lines", "horizontal_width", "move_records"]
@@ -52,15 +50,18 @@ class MoveRecord:
 
 def move_records(trace: Trace, run: Run) -> list[MoveRecord]:
     """Every completed cycle of the run, with what the robot saw and where it went."""
-    alg = get_algorithm(trace.algorithm)
     out: list[MoveRecord] = []
     if trace.events is None:
         for k, step in enumerate(trace.steps):
             config = run.positions[k]
             for m in step.moves:
-                dest = compute(config, m, alg, trace.variant, trace.model)
+                start, end = config[m.robot], run.positions[k + 1][m.robot]
+                if m.stop == 1:
+                    dest = end
+                else:  # the move stopped at m.stop of its way: end = start + stop * (dest - start)
+                    dest = Point(start.x + (end.x - start.x) / m.stop, start.y + (end.y - start.y) / m.stop)
                 seen = tuple(config[j] for j in m.view)
-                out.append(MoveRecord(m.robot, k + 1, config[m.robot], seen, dest, run.positions[k + 1][m.robot]))
+                out.append(MoveRecord(m.robot, k + 1, start, seen, dest, end))
         return out
     assert run.cycles is not None
     looked: dict[int, tuple[Point, tuple[Point, ...]]] = {}

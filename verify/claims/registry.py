@@ -139,8 +139,7 @@ CLAIMS: tuple[Claim, ...] = (
     Claim(
         "lemma-6/three-longest",
         "Section 4.3, proof of Lemma 6",
-        "If there are three longest lines: ... In all these scenarios, gathering will be achieved in at most 2 "
-        "rounds.",
+        "If there are three longest lines: ... In all these scenarios, gathering will be achieved in at most 2 rounds.",
         "4 single robots within delta of each other whose four triangles have exactly three distinct longest "
         "sides (tied longest sides all counted) are gathered at most 2 rounds later",
         "gather42",

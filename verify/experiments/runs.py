@@ -108,7 +108,7 @@ def run_events(setup: Setup, events: int, seed: int) -> Trace:
     """ASYNC events of the random adversary (exact)."""
     if events < 0:
         raise UsageError(f"--steps must be at least 0, got {events}")
-    return simulate_async(setup.algorithm, setup.variant, setup.model, setup.initial, events, seed)
+    return simulate_async(setup.algorithm, setup.variant, setup.model, setup.initial, events, seed)[0]
 
 
 def simulate(

@@ -10,16 +10,37 @@ import random
 from fractions import Fraction
 
 from algorithms.field import QSqrt3, exact
+from algorithms.geometry.point import Point
 from algorithms.geometry.similarity import Similarity
 from algorithms.registry import AlgorithmSpec
-from verify.model.asynchrony import AsyncState, End, Event, Look, MoveTo, apply_event, initial_state, may_end
+from verify.model.asynchrony import (
+    ZERO,
+    AsyncState,
+    Cycle,
+    End,
+    Event,
+    Look,
+    MoveTo,
+    apply_event,
+    initial_state,
+    may_end,
+)
+from verify.model.execution import Run
 from verify.model.gathering import stays_gathered
 from verify.model.model import Model
-from verify.model.semantics import ONE, Configuration, Move, Step, apply_step, compute, observe
+from verify.model.semantics import ONE, ORIGIN, Configuration, Move, Step, look, to_global
 from verify.model.trace import Trace
 from verify.model.views import random_view
 
-__all__ = ["random_event", "random_frame", "random_step", "random_y_frame", "simulate", "simulate_async"]
+__all__ = [
+    "random_event",
+    "random_frame",
+    "random_round",
+    "random_step",
+    "random_y_frame",
+    "simulate",
+    "simulate_async",
+]
 
 _PYTHAGOREAN = [(3, 4, 5), (5, 12, 13), (8, 15, 17), (7, 24, 25)]
 
@@ -49,30 +70,41 @@ def _random_stop(rng: random.Random, travel2: QSqrt3, model: Model) -> QSqrt3:
     return ONE
 
 
-def random_step(
+def random_round(
     config: Configuration, model: Model, alg: AlgorithmSpec, variant: str | None, rng: random.Random
-) -> Step:
-    """Legal random choices for one round under ``model``."""
+) -> tuple[Step, Configuration]:
+    """Legal random choices for one round under ``model``, and the configuration they lead
+    to. The choices are legal by construction (views drawn from the legal ones, frames of
+    the model's group, stops that keep the delta rule), so each robot's robogram runs once;
+    replay checks every choice again."""
     n = len(config)
     if model.scheduler == "fsync":
         active = list(range(n))
     else:
         active = [i for i in range(n) if rng.random() < 0.5] or [rng.randrange(n)]
     moves = []
+    new = list(config)
     for i in active:
         view = random_view(config, i, model, rng)
         frame = None
         if rng.random() < 0.5:
             frame = random_y_frame(rng) if model.agreement == "y-axis" else random_frame(rng)
-        _, own, others = observe(config, i, view, frame, model)
-        options = alg.destinations(own, others, variant)
+        options = alg.destinations(ORIGIN, look(config, i, view, frame), variant)
         choice = rng.randrange(len(options)) if len(options) > 1 else None
-        probe = Move(i, view, ONE, frame, choice)
-        dest = compute(config, probe, alg, variant, model)
-        dx, dy = dest.x - config[i].x, dest.y - config[i].y
+        own = config[i]
+        dest = to_global(own, options[choice or 0], frame)
+        dx, dy = dest.x - own.x, dest.y - own.y
         stop = _random_stop(rng, dx * dx + dy * dy, model)
         moves.append(Move(i, view, stop, frame, choice))
-    return Step(tuple(moves))
+        new[i] = dest if stop == 1 else Point(own.x + stop * dx, own.y + stop * dy)
+    return Step(tuple(moves)), tuple(new)
+
+
+def random_step(
+    config: Configuration, model: Model, alg: AlgorithmSpec, variant: str | None, rng: random.Random
+) -> Step:
+    """Legal random choices for one round under ``model``."""
+    return random_round(config, model, alg, variant, rng)[0]
 
 
 def simulate(
@@ -82,19 +114,22 @@ def simulate(
     initial: Configuration,
     rounds: int,
     seed: int,
-) -> Trace:
-    """A random execution of ``rounds`` rounds (fewer if it gathers), states recorded."""
+) -> tuple[Trace, Run]:
+    """A random execution of ``rounds`` rounds (fewer if it gathers), states recorded; and
+    its run (what replaying it gives: the choices are legal by construction, and replay
+    checks them again)."""
     rng = random.Random(seed)
     config = initial
     steps, states = [], []
+    lasting = [stays_gathered(initial, alg, variant)]
     for _ in range(rounds):
-        step = random_step(config, model, alg, variant, rng)
-        config = apply_step(config, step, alg, variant, model).config
+        step, config = random_round(config, model, alg, variant, rng)
         steps.append(step)
         states.append(config)
-        if stays_gathered(config, alg, variant):  # for good: a meeting the robots may leave goes on
+        lasting.append(stays_gathered(config, alg, variant))
+        if lasting[-1]:  # for good: a meeting the robots may leave goes on
             break
-    return Trace(
+    trace = Trace(
         alg.id,
         variant,
         model,
@@ -103,6 +138,7 @@ def simulate(
         tuple(states),
         meta={"generator": "verify.model.adversary.simulate", "seed": seed},
     )
+    return trace, Run((initial, *states), None, tuple(lasting))
 
 
 #: Stop fractions the random ASYNC adversary advances to: a small set keeps the size of
@@ -119,6 +155,13 @@ def random_y_frame(rng: random.Random) -> Similarity:
 
 def random_event(state: AsyncState, model: Model, alg: AlgorithmSpec, variant: str | None, rng: random.Random) -> Event:
     """One legal ASYNC event: a random robot looks, advances, or ends its cycle."""
+    return _random_event(state, model, alg, variant, rng)[0]
+
+
+def _random_event(
+    state: AsyncState, model: Model, alg: AlgorithmSpec, variant: str | None, rng: random.Random
+) -> tuple[Event, Point | None]:
+    """A random legal event, and for a Look the destination it computes (global)."""
     i = rng.randrange(len(state.positions))
     cycle = state.cycles[i]
     if cycle is None:
@@ -126,13 +169,13 @@ def random_event(state: AsyncState, model: Model, alg: AlgorithmSpec, variant: s
         frame = None
         if rng.random() < 0.3:
             frame = random_y_frame(rng) if model.agreement == "y-axis" else random_frame(rng)
-        _, own, others = observe(state.positions, i, view, frame, model)
-        options = alg.destinations(own, others, variant)
-        return Look(i, view, frame, rng.randrange(len(options)) if len(options) > 1 else None)
+        options = alg.destinations(ORIGIN, look(state.positions, i, view, frame), variant)
+        choice = rng.randrange(len(options)) if len(options) > 1 else None
+        return Look(i, view, frame, choice), to_global(state.positions[i], options[choice or 0], frame)
     if cycle.lam == 1 or (may_end(cycle, model) and rng.random() < 0.5):
-        return End(i)
+        return End(i), None
     ahead = [s for s in ASYNC_STOPS if s > cycle.lam]
-    return MoveTo(i, rng.choice(ahead))
+    return MoveTo(i, rng.choice(ahead)), None
 
 
 def simulate_async(
@@ -143,18 +186,28 @@ def simulate_async(
     events: int,
     seed: int,
     record_states: bool = True,
-) -> Trace:
-    """A random ASYNC execution of ``events`` events, states recorded."""
+) -> tuple[Trace, Run]:
+    """A random ASYNC execution of ``events`` events, states recorded; and its run (what
+    replaying it gives). A Look's robogram runs once: its choices are legal by
+    construction, and replay checks them again."""
     rng = random.Random(seed)
     state = initial_state(initial)
     chosen, states = [], []
+    positions, cycles = [state.positions], [state.cycles]
     for _ in range(events):
-        event = random_event(state, model, alg, variant, rng)
-        state = apply_event(state, event, alg, variant, model)
+        event, dest = _random_event(state, model, alg, variant, rng)
+        if dest is not None:
+            opened = list(state.cycles)
+            opened[event.robot] = Cycle(state.positions[event.robot], dest, ZERO)
+            state = AsyncState(state.positions, tuple(opened))
+        else:
+            state = apply_event(state, event, alg, variant, model)
         chosen.append(event)
         if record_states:
             states.append(state.positions)
-    return Trace(
+        positions.append(state.positions)
+        cycles.append(state.cycles)
+    trace = Trace(
         alg.id,
         variant,
         model,
@@ -164,3 +217,5 @@ def simulate_async(
         meta={"generator": "verify.model.adversary.simulate_async", "seed": seed},
         events=tuple(chosen),
     )
+    lasting = tuple(stays_gathered(p, alg, variant, c) for p, c in zip(positions, cycles, strict=True))
+    return trace, Run(tuple(positions), tuple(cycles), lasting)

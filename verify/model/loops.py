@@ -22,7 +22,7 @@ from verify.model.asynchrony import Cycle
 from verify.model.model import Model
 from verify.model.semantics import Configuration
 
-__all__ = ["LoopCheck", "check_loop", "find_similarity"]
+__all__ = ["LoopCheck", "check_loop", "find_similarity", "never_acting"]
 
 
 @dataclass(frozen=True, slots=True)
@@ -61,7 +61,7 @@ def find_similarity(
     return None
 
 
-def _never_acting(acting: set[int], robot_map: Sequence[int]) -> list[int]:
+def never_acting(acting: set[int], robot_map: Sequence[int]) -> list[int]:
     """Robots that never act, however often the repeated part is repeated.
 
     In repetition r the role of robot i is played by robot robot_map^r(i), so robot j acts
@@ -142,7 +142,7 @@ def check_loop(
             "would eventually travel less than delta",
             s,
         )
-    idle = _never_acting(acting, robot_map)
+    idle = never_acting(acting, robot_map)
     if idle:
         return LoopCheck(
             False,

@@ -28,8 +28,11 @@ __all__ = [
     "apply_step",
     "compute",
     "is_gathered",
+    "choose",
     "local_frame",
+    "look",
     "observe",
+    "to_global",
 ]
 
 Configuration = tuple[Point, ...]
@@ -90,9 +93,54 @@ def observe(
         raise IllegalChoice(f"the frame of robot {robot} breaks the {model.agreement!r} agreement")
     own = config[robot]
     local = local_frame(frame, own)
-    # A robot on the observer's own point (shown under the "own-point" reading) adds
-    # nothing to what it perceives: multiplicities are invisible.
-    return local, local.apply(own), tuple(local.apply(config[j]) for j in view if config[j] != own)
+    return local, local.apply(own), look(config, robot, view, frame)
+
+
+def look(config: Configuration, robot: int, view: tuple[int, ...], frame: Similarity | None) -> tuple[Point, ...]:
+    """What the robot sees, in its frame (origin at its own position), for a view and a
+    frame already known to be legal (:func:`observe` checks them first).
+
+    A robot on the observer's own point (shown under the "own-point" reading) adds nothing
+    to what it perceives: multiplicities are invisible."""
+    own = config[robot]
+    ox, oy = own.x, own.y
+    offsets = [(q.x - ox, q.y - oy) for q in (config[j] for j in view) if q != own]
+    if frame is None:
+        return tuple(Point(x, y) for x, y in offsets)
+    ma, mb = frame.ma, frame.mb
+    if frame.mirror:
+        return tuple(Point(ma * x + mb * y, mb * x - ma * y) for x, y in offsets)
+    return tuple(Point(ma * x - mb * y, mb * x + ma * y) for x, y in offsets)
+
+
+def to_global(own: Point, local: Point, frame: Similarity | None) -> Point:
+    """A point of the robot's frame (origin at ``own``) in global coordinates."""
+    if frame is None:
+        return Point(local.x + own.x, local.y + own.y)
+    # w = m * z (z conjugated when mirrored), so z = w * conj(m) / |m|^2, conjugated back
+    ma, mb = frame.ma, frame.mb
+    n = ma * ma + mb * mb
+    x = (local.x * ma + local.y * mb) / n
+    y = (local.y * ma - local.x * mb) / n
+    if frame.mirror:
+        y = -y
+    return Point(x + own.x, y + own.y)
+
+
+ORIGIN = Point(exact(0), exact(0))
+
+
+def choose(options: Sequence[Point], move: Move) -> Point:
+    """The allowed destination the move's ``choice`` names."""
+    if move.choice is None:
+        if len(options) != 1:
+            raise IllegalChoice(f"robot {move.robot} may go to {len(options)} destinations; the move needs a choice")
+        return options[0]
+    if not 0 <= move.choice < len(options):
+        raise IllegalChoice(
+            f"choice {move.choice} is out of range: robot {move.robot} has {len(options)} allowed destination(s)"
+        )
+    return options[move.choice]
 
 
 def compute(
@@ -103,24 +151,9 @@ def compute(
     model: Model,
 ) -> Point:
     """Look and Compute for one robot: its destination in global coordinates."""
-    i = move.robot
-    frame, local_own, local_others = observe(config, i, move.view, move.frame, model)
-    options = algorithm.destinations(local_own, local_others, variant)
-    if move.choice is None:
-        if len(options) != 1:
-            raise IllegalChoice(f"robot {i} may go to {len(options)} destinations; the move needs a choice")
-        local_dest = options[0]
-    else:
-        if not 0 <= move.choice < len(options):
-            raise IllegalChoice(
-                f"choice {move.choice} is out of range: robot {i} has {len(options)} allowed destination(s)"
-            )
-        local_dest = options[move.choice]
-    if move.frame is None:
-        # Identity axes: the frame is a translation, undone without building an inverse.
-        own = config[i]
-        return Point(local_dest.x + own.x, local_dest.y + own.y)
-    return frame.inverse().apply(local_dest)
+    _, local_own, local_others = observe(config, move.robot, move.view, move.frame, model)
+    local_dest = choose(algorithm.destinations(local_own, local_others, variant), move)
+    return to_global(config[move.robot], local_dest, move.frame)
 
 
 def check_stop(own: Point, dest: Point, stop: QSqrt3, model: Model, robot: int) -> None:

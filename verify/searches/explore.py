@@ -20,16 +20,18 @@ import time
 from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass
 
+from algorithms.errors import GeometryError
 from algorithms.field import QSqrt3, exact
-from algorithms.geometry import Point, diameter2, dist2
+from algorithms.geometry import Point, Similarity, dist2
+from algorithms.geometry.canonical import IntKey, similarity_key, sized_key
 from algorithms.registry import AlgorithmSpec, get_algorithm
-from verify.claims.replay import replay_trace
+from verify.model.execution import Run, loop_check
 from verify.model.gathering import stays_gathered
-from verify.model.loops import find_similarity
+from verify.model.loops import never_acting
 from verify.model.model import Model
-from verify.model.semantics import Configuration, Move, Step, apply_step, observe
+from verify.model.semantics import Configuration, Move, Step
 from verify.model.trace import Loop, Trace
-from verify.model.views import legal_views
+from verify.model.views import check_view, legal_views
 
 __all__ = ["ExploreOutcome", "canonical_key", "explore", "robot_maps"]
 
@@ -96,52 +98,140 @@ class ExploreOutcome:
     distinct: int  # canonical configurations seen
     depth: int  # deepest level reached
     complete: bool  # the whole space up to the depth bound was explored
+    computed: int = 0  # configurations computed (one per set of rounds leading to the same one)
+
+
+ORIGIN = Point(ZERO, ZERO)
 
 
 def _move_options(
-    config: Configuration, i: int, model: Model, alg: AlgorithmSpec, variant: str | None, stops: Sequence[QSqrt3]
-) -> list[Move]:
-    """Every choice of the adversary for robot i in a round: its view, which allowed
-    destination (when several), and where the move stops: at the destination, or at a
-    fraction of the way from ``stops`` when the model is non-rigid and that fraction
-    travels at least delta. Frames are the global axes."""
+    config: Configuration,
+    i: int,
+    model: Model,
+    alg: AlgorithmSpec,
+    variant: str | None,
+    stops: Sequence[QSqrt3],
+    check: bool = False,
+) -> list[tuple[Point, Move]]:
+    """Every choice of the adversary for robot i in a round, with the point where the
+    robot ends: its view, which allowed destination (when several), and where the move
+    stops: at the destination, or at a fraction of the way from ``stops`` when the model
+    is non-rigid and that fraction travels at least delta. Frames are the global axes, so
+    the robot's frame is the translation to its position, and the local destination plus
+    the position is the global one. The views are the model's own; ``check`` has the
+    model's independent check (:func:`~verify.model.views.check_view`) confirm each."""
     out = []
+    own = config[i]
+    ox, oy = own.x, own.y
+    delta2 = model.delta * model.delta if model.delta is not None else ZERO
     for view in legal_views(config, i, model):
-        _, local_own, local_others = observe(config, i, view, None, model)
-        options = alg.destinations(local_own, local_others, variant)
+        if check:
+            check_view(config, i, view, model)
+        seen = tuple(Point(q.x - ox, q.y - oy) for q in (config[j] for j in view) if q != own)
+        options = alg.destinations(ORIGIN, seen, variant)
         for c, d in enumerate(options):
             choice = None if len(options) == 1 else c
-            out.append(Move(i, view, ONE, None, choice))
-            dx, dy = d.x - local_own.x, d.y - local_own.y  # global axes: local and global lengths agree
-            travel2 = dx * dx + dy * dy
+            out.append((Point(d.x + ox, d.y + oy), Move(i, view, ONE, None, choice)))
+            travel2 = d.x * d.x + d.y * d.y
             if model.rigid or not travel2:
                 continue
-            delta2 = model.delta * model.delta if model.delta is not None else ZERO
             for f in stops:
                 if ZERO < f < ONE and f * f * travel2 >= delta2:  # type: ignore[operator]
-                    out.append(Move(i, view, f, None, choice))
+                    out.append((Point(ox + f * d.x, oy + f * d.y), Move(i, view, f, None, choice)))
     return out
 
 
-def _steps(
-    config: Configuration, model: Model, alg: AlgorithmSpec, variant: str | None, stops: Sequence[QSqrt3]
-) -> Iterator[Step]:
-    n = len(config)
-    options = [_move_options(config, i, model, alg, variant, stops) for i in range(n)]
+def _actives(n: int, model: Model) -> list[tuple[int, ...]]:
     if model.scheduler == "fsync":
-        actives: list[tuple[int, ...]] = [tuple(range(n))]
-    else:
-        actives = [s for k in range(1, n + 1) for s in itertools.combinations(range(n), k)]
-    for active in actives:
+        return [tuple(range(n))]
+    return [s for k in range(1, n + 1) for s in itertools.combinations(range(n), k)]
+
+
+def _options(
+    config: Configuration,
+    model: Model,
+    alg: AlgorithmSpec,
+    variant: str | None,
+    stops: Sequence[QSqrt3],
+    check: bool = False,
+) -> list[list[tuple[Point, Move]]]:
+    return [_move_options(config, i, model, alg, variant, stops, check) for i in range(len(config))]
+
+
+def _steps(
+    config: Configuration, options: list[list[tuple[Point, Move]]], model: Model
+) -> Iterator[tuple[Configuration, Iterator[Step], int]]:
+    """The rounds from ``config`` in the adversary's order, as (next configuration, the
+    rounds that lead there, how many they are). Rounds of one set of active robots that end
+    every robot at the same point lead to the same configuration: they come once, with
+    their alternatives (in the adversary's order) and their number."""
+    grouped: list[list[tuple[Point, list[Move]]]] = []
+    for opts in options:
+        ends: dict[Point, list[Move]] = {}
+        for end, move in opts:
+            ends.setdefault(end, []).append(move)
+        grouped.append(list(ends.items()))
+    for active in _actives(len(config), model):
+        for choice in itertools.product(*(grouped[i] for i in active)):
+            new = list(config)
+            count = 1
+            for i, (end, moves) in zip(active, choice, strict=True):
+                new[i] = end
+                count *= len(moves)
+            alternatives = (Step(ms) for ms in itertools.product(*(moves for _, moves in choice)))
+            yield tuple(new), alternatives, count
+
+
+def _every_step(
+    config: Configuration, options: list[list[tuple[Point, Move]]], model: Model
+) -> Iterator[tuple[Configuration, Step]]:
+    """Every round from ``config`` in the adversary's order, with the configuration it leads to."""
+    for active in _actives(len(config), model):
         for choice in itertools.product(*(options[i] for i in active)):
-            yield Step(tuple(choice))
+            new = list(config)
+            for i, (end, _) in zip(active, choice, strict=True):
+                new[i] = end
+            yield tuple(new), Step(tuple(move for _, move in choice))
 
 
 def robot_maps(base: Configuration, final: Configuration, model: Model) -> Iterator[tuple[int, ...]]:
-    """Relabellings under which ``final`` is a similar copy of ``base``."""
-    for perm in itertools.permutations(range(len(base))):
-        if find_similarity(base, final, perm, model) is not None:
-            yield perm
+    """Relabellings under which ``final`` is a similar copy of ``base``, in lexicographic
+    order: final[perm[i]] = S(base[i]) for a similarity S of the model's frame group.
+
+    S sends a pair of base points at the largest distance to such a pair of ``final``, so
+    only those pairs (and both handednesses) are tried; each S that maps the points onto
+    ``final`` gives every relabelling that matches them, multiplicities included."""
+    n = len(base)
+    if n != len(final):
+        return
+    if all(p == base[0] for p in base):
+        if all(q == final[0] for q in final):
+            yield from itertools.permutations(range(n))
+        return
+    a, b = _farthest(base)[0]
+    found: set[tuple[int, ...]] = set()
+    for c, d in _farthest(final):
+        for mirror in (False, True):
+            try:
+                s = Similarity.mapping(base[a], base[b], final[c], final[d], mirror)
+            except GeometryError:
+                continue
+            if not model.admits_frame(s):
+                continue
+            images = [s.apply(p) for p in base]
+            where = [[j for j in range(n) if final[j] == q] for q in images]
+            for perm in itertools.product(*where):
+                if len(set(perm)) == n:
+                    found.add(perm)
+    yield from sorted(found)
+
+
+def _farthest(config: Configuration) -> list[tuple[int, int]]:
+    """The ordered pairs of robots at the largest distance."""
+    pairs = list(itertools.permutations(range(len(config)), 2))
+    d2 = {(i, j): dist2(config[i], config[j]) for i, j in pairs if i < j}
+    best = max(d2.values())
+    return [(i, j) for i, j in pairs if d2[min(i, j), max(i, j)] == best]
 
 
 def explore(
@@ -152,22 +242,35 @@ def explore(
     depth: int,
     deadline: float,
     claim: str | None = None,
-    breaks: Callable[[Trace], bool] | None = None,
+    breaks: Callable[[Trace, Run], bool] | None = None,
     max_states: int | None = None,
     stops: Sequence[QSqrt3] = (),
     accept: Callable[[Trace], bool] | None = None,
     prune: bool = True,
+    visit: Callable[[Configuration], None] | None = None,
+    max_work: int | None = None,
 ) -> ExploreOutcome:
     """Depth-first search for a reachable cycle of configurations that avoids gathering.
 
     ``breaks``, if given, is asked about every explored round (as the execution from
-    ``initial`` through that round) instead: the first round it accepts ends the search,
+    ``initial`` through that round, with its run) instead: the first round it accepts ends the search,
     and that execution is returned. ``stops``: fractions of the way where a non-rigid
     model's moves may also stop (each checked against delta). ``accept``, if given, is asked
     about each valid lasso: one it refuses (one that does not break the claim searched for)
-    does not end the search. ``prune=False`` explores a configuration again each time it is
+    does not end the search. ``max_states`` bounds the rounds applied, ``max_work`` the
+    configurations computed. ``prune=False`` explores a configuration again each time it is
     reached (for claims measured against the initial configuration, where two similar
-    configurations are not alike).
+    configurations are not alike). ``visit``, if given, is called with the first
+    configuration of each class it reaches (the initial one first).
+
+    The search builds each round itself, from the model's own views, frames and stops:
+    the views of the initial configuration are confirmed by the model's independent check,
+    and replay checks every choice of an execution the search returns.
+
+    When no claim is asked about each round, the rounds of one set of active robots that
+    lead to the same configuration are explored once (they count as rounds applied all
+    the same): their subtrees are the same, and a lasso closing there is tried with each
+    of them in turn.
 
     Under a non-rigid model the rounds a configuration allows depend on its size (a stop
     short of the destination must travel at least delta), so a configuration's subtree
@@ -177,69 +280,105 @@ def explore(
     alg = get_algorithm(algorithm)
     sized = not model.rigid and any(ZERO < f < ONE for f in stops)
 
-    def done_key(config: Configuration, key: Key) -> object:
-        return (key, diameter2(config)) if sized else key
+    def keys(config: Configuration) -> tuple[IntKey, object]:
+        """The configuration's class, and the key of its explored subtree (with its size,
+        when the rounds it allows depend on it)."""
+        if sized:
+            key, size = sized_key(config, model.agreement)
+            return key, (key, size)
+        key = similarity_key(config, model.agreement)
+        return key, key
 
     # configurations whose subtree was explored, with the number of rounds it was explored to:
     # one reached again with more rounds left is explored again
     done: dict[object, int] = {}
-    path_keys: list[Key] = [canonical_key(initial, model.agreement)]
+    first, first_full = keys(initial)
+    path_keys: list[IntKey] = [first]
     path_configs: list[Configuration] = [initial]
     path_steps: list[Step] = []
-    stats = {"states": 0, "depth": 0, "complete": True}
-    seen: set[object] = {done_key(initial, path_keys[0])}
+    path_gathered = [stays_gathered(initial, alg, variant)]  # then only configurations not gathered
+    stats = {"states": 0, "computed": 0, "depth": 0, "complete": True}
+    seen: set[object] = {first_full}
+    if visit is not None:
+        visit(initial)
+
+    def rounds(config: Configuration) -> Iterator[tuple[Configuration, Iterator[Step], int]]:
+        options = _options(config, model, alg, variant, stops, check=config is initial)
+        if breaks is None:  # rounds to the same configuration are alike for a lasso search
+            yield from _steps(config, options, model)
+        else:  # a claim about each round is asked about every one
+            for nxt, step in _every_step(config, options, model):
+                yield nxt, iter((step,)), 1
 
     def dfs() -> Trace | None:
         config = path_configs[-1]
         if len(path_steps) >= depth:
             stats["complete"] = False
             return None
-        for step in _steps(config, model, alg, variant, stops):
-            if time.monotonic() > deadline or (max_states is not None and stats["states"] >= max_states):
+        for nxt, alternatives, count in rounds(config):
+            if (
+                time.monotonic() > deadline
+                or (max_states is not None and stats["states"] >= max_states)
+                or (max_work is not None and stats["computed"] >= max_work)
+            ):
                 stats["complete"] = False
                 return None
-            nxt = apply_step(config, step, alg, variant, model).config
-            stats["states"] += 1
+            stats["states"] += count
+            stats["computed"] += 1
+            step = next(alternatives)
+            gathered = stays_gathered(nxt, alg, variant)
             if breaks is not None:
                 execution = Trace(algorithm, variant, model, initial, tuple(path_steps) + (step,), claim=claim)
-                if breaks(execution):
+                if breaks(execution, Run((*path_configs, nxt), None, (*path_gathered, gathered))):
                     return execution
-            if stays_gathered(nxt, alg, variant):  # a meeting the robots may leave is explored on
+            if gathered:  # a meeting the robots may leave is explored on
                 continue
-            key = canonical_key(nxt, model.agreement)
-            full = done_key(nxt, key)
+            key, full = keys(nxt)
+            if visit is not None and full not in seen:
+                visit(nxt)
             seen.add(full)
             if key in path_keys and breaks is None:  # looking for lassos
-                to = path_keys.index(key)
-                for rmap in robot_maps(path_configs[to], nxt, model):
-                    lasso = Trace(
-                        algorithm,
-                        variant,
-                        model,
-                        initial,
-                        tuple(path_steps) + (step,),
-                        loop=Loop(to, rmap),
-                        claim=claim,
-                    )
-                    check = replay_trace(lasso).loop  # fairness and the delta rule, exactly
-                    if check is not None and check.valid and (accept is None or accept(lasso)):
-                        return lasso
+                lasso = _lasso(path_keys.index(key), nxt, itertools.chain((step,), alternatives))
+                if lasso is not None:
+                    return lasso
             left = depth - len(path_steps) - 1
             if done.get(full, -1) >= left or key in path_keys:
                 continue
             path_keys.append(key)
             path_configs.append(nxt)
             path_steps.append(step)
+            path_gathered.append(False)
             stats["depth"] = max(stats["depth"], len(path_steps))
             found = dfs()
             path_keys.pop()
             path_configs.pop()
             path_steps.pop()
+            path_gathered.pop()
             if found is not None:
                 return found
             if prune:
                 done[full] = max(done.get(full, -1), left)
         return None
 
+    def _lasso(to: int, nxt: Configuration, steps: Iterator[Step]) -> Trace | None:
+        """A valid lasso back to path position ``to`` through one of the rounds ``steps``:
+        its loop checked exactly (fairness, the delta rule) on the path's configurations,
+        then ``accept`` asked; replay checks the whole execution again when it is saved."""
+        maps = list(robot_maps(path_configs[to], nxt, model))
+        run = Run((*path_configs, nxt), None, (*path_gathered, False))
+        for step in steps:
+            acting = {m.robot for s in (*path_steps[to:], step) for m in s.moves}
+            for rmap in maps:
+                if never_acting(acting, rmap):  # unfair for ever
+                    continue
+                lasso = Trace(
+                    algorithm, variant, model, initial, tuple(path_steps) + (step,), loop=Loop(to, rmap), claim=claim
+                )
+                if loop_check(lasso, run).valid and (accept is None or accept(lasso)):
+                    return lasso
+        return None
+
     found = dfs()
-    return ExploreOutcome(found, int(stats["states"]), len(seen), int(stats["depth"]), bool(stats["complete"]))
+    return ExploreOutcome(
+        found, int(stats["states"]), len(seen), int(stats["depth"]), bool(stats["complete"]), int(stats["computed"])
+    )

@@ -149,13 +149,12 @@ def random_search(
             model_used = run_model
             if model_used.rigid and model is None:
                 model_used = dataclasses.replace(model_used, delta=None)
-            trace = simulate(alg, variant, model_used, config, ROUNDS, run_seed)
+            trace, run = simulate(alg, variant, model_used, config, ROUNDS, run_seed)
             steps += len(trace.steps)
         else:
-            trace = simulate_async(alg, variant, run_model, config, EVENTS, run_seed)
+            trace, run = simulate_async(alg, variant, run_model, config, EVENTS, run_seed)
             steps += len(trace.events or ())
         runs += 1
-        run = run_steps(trace)
         if run.gathered_at() is not None:  # for good, not a meeting the robots leave
             gathered += 1
         lasso = _lasso(trace, run, claim) if claim in EVENTUAL or claim in LASSO_CLAIMS else None

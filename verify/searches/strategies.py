@@ -24,9 +24,9 @@ from hypothesis import strategies as st
 from algorithms.field import SQRT3, QSqrt3, exact
 from algorithms.geometry import Point, Similarity
 from algorithms.registry import get_algorithm
-from verify.model.asynchrony import End, Look, MoveTo, apply_event, initial_state, may_end
+from verify.model.asynchrony import ZERO, AsyncState, Cycle, End, Look, MoveTo, apply_event, initial_state, may_end
 from verify.model.model import Model
-from verify.model.semantics import ONE, Move, Step, apply_step, compute, observe
+from verify.model.semantics import ONE, ORIGIN, Move, Step, look, to_global
 from verify.model.trace import Trace
 from verify.model.views import legal_views
 
@@ -165,16 +165,18 @@ def executions(
             else draw(st.lists(st.integers(0, n - 1), min_size=1, max_size=n, unique=True).map(sorted))
         )
         moves = []
+        new = list(config)
         for i in active:
             view = draw(st.sampled_from(list(legal_views(config, i, model))))
-            _, own, others = observe(config, i, view, None, model)
-            options = alg.destinations(own, others, variant)
+            options = alg.destinations(ORIGIN, look(config, i, view, None), variant)
             choice = draw(st.integers(0, len(options) - 1)) if len(options) > 1 else None
-            dest = compute(config, Move(i, view, ONE, None, choice), alg, variant, model)
-            moves.append(Move(i, view, _stop(draw, config[i], dest, model), None, choice))
-        step = Step(tuple(moves))
-        steps.append(step)
-        config = apply_step(config, step, alg, variant, model).config
+            own = config[i]
+            dest = to_global(own, options[choice or 0], None)
+            stop = _stop(draw, own, dest, model)
+            moves.append(Move(i, view, stop, None, choice))
+            new[i] = dest if stop == 1 else Point(own.x + stop * (dest.x - own.x), own.y + stop * (dest.y - own.y))
+        steps.append(Step(tuple(moves)))
+        config = tuple(new)  # the choices are legal by construction; replay checks them again
     return Trace(algorithm, variant, model, start, tuple(steps))
 
 
@@ -191,18 +193,21 @@ def async_executions(
     alg = get_algorithm(algorithm)
     config = draw(initial if initial is not None else configurations(model.n, model.agreement == "y-axis"))
     state = initial_state(config)
-    events = []
+    events: list[Look | MoveTo | End] = []
     for _ in range(draw(st.integers(max(1, max_events // 2), max_events))):
         i = draw(st.integers(0, model.n - 1))
         cycle = state.cycles[i]
         if cycle is None:
             view = draw(st.sampled_from(list(legal_views(state.positions, i, model))))
-            _, own, others = observe(state.positions, i, view, None, model)
-            options = alg.destinations(own, others, variant)
-            event: Look | MoveTo | End = Look(
-                i, view, None, draw(st.integers(0, len(options) - 1)) if len(options) > 1 else None
-            )
-        elif cycle.lam == 1 or (may_end(cycle, model) and draw(st.booleans())):
+            options = alg.destinations(ORIGIN, look(state.positions, i, view, None), variant)
+            choice = draw(st.integers(0, len(options) - 1)) if len(options) > 1 else None
+            events.append(Look(i, view, None, choice))
+            opened = list(state.cycles)  # legal by construction; replay checks it again
+            opened[i] = Cycle(state.positions[i], to_global(state.positions[i], options[choice or 0], None), ZERO)
+            state = AsyncState(state.positions, tuple(opened))
+            continue
+        event: MoveTo | End
+        if cycle.lam == 1 or (may_end(cycle, model) and draw(st.booleans())):
             event = End(i)
         else:
             ahead = [exact(Fraction(k, 4)) for k in (1, 2, 3, 4) if exact(Fraction(k, 4)) > cycle.lam]

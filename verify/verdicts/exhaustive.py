@@ -22,20 +22,22 @@ from verify.verdicts.bounded import work_bound
 from verify.verdicts.evidence import confirm
 
 #: Exhaustive exploration: initial configurations per claim, and the depth bound.
-EXPLORE_STARTS = 40
+EXPLORE_STARTS = 240
 
 
-EXPLORE_DEPTH = 4
+EXPLORE_DEPTH = 6
 
 
-EXPLORE_ROUNDS = 8000  # rounds applied at most per claim (the time budget is only a guard)
+#: Configurations computed at most per claim (the time budget is only a guard): the rounds
+#: of one set of active robots that lead to the same configuration compute it once.
+EXPLORE_WORK = 30_000
 
 
 #: Where a non-rigid move may stop short of its destination, besides reaching it.
 EXPLORE_STOPS: tuple[QSqrt3, ...] = (exact(Fraction(1, 2)),)
 
 
-EXPLORE_STOPS_DEPTH = 2  # the stops multiply the choices of a round: a shallower search
+EXPLORE_STOPS_DEPTH = 3  # the stops multiply the choices of a round: a shallower search
 
 
 def explore_both(
@@ -115,10 +117,10 @@ def explore_verdict(
         model = explore_model(algorithm, reading, stops)
     shapes = shapes_for(claim.id) or SHAPES
     t_end = time.monotonic() + budget
-    states = distinct = starts = 0
+    states = distinct = starts = computed = 0
     complete = True
     for _ in range(EXPLORE_STARTS):
-        if time.monotonic() > t_end or states >= EXPLORE_ROUNDS:
+        if time.monotonic() > t_end or computed >= EXPLORE_WORK:
             complete = False
             break
         start = configuration(rng, 4, shapes) if user is None else configuration(rng, model.n, shapes)
@@ -131,13 +133,14 @@ def explore_verdict(
             t_end,
             claim.id,
             step_breaks(claim.id),
-            max_states=EXPLORE_ROUNDS - states,
+            max_work=EXPLORE_WORK - computed,
             stops=stops,
             accept=lasso_breaks(claim.id),
             prune=claim.id not in RELATIVE_TO_START,
         )
         starts += 1
         states += out.states
+        computed += out.computed
         distinct += out.distinct
         complete = complete and out.complete
         if out.found is not None:
@@ -165,7 +168,13 @@ def explore_verdict(
                 cmd,
                 algorithm if user is not None else None,
             )
-    stats = {"starts": starts, "rounds_applied": states, "canonical_states": distinct, "depth": depth}
+    stats = {
+        "starts": starts,
+        "rounds_applied": states,
+        "configurations_computed": computed,
+        "canonical_states": distinct,
+        "depth": depth,
+    }
     moves = (
         "rigid moves"
         if model.rigid
@@ -182,8 +191,8 @@ def explore_verdict(
         + f"within {depth} rounds of {starts} generated configurations: "
         f"every view assignment and destination, {moves}, global axes; configurations identified modulo "
         f"{'y-preserving similarities' if model.agreement == 'y-axis' else 'similarity'} and relabelling "
-        f"({states} rounds applied, {distinct} distinct configurations"
-        + ("" if complete else "; cut short by the bound on rounds or time")
+        f"({states} rounds applied, {computed} configurations computed, {distinct} distinct configurations"
+        + ("" if complete else f"; cut short by the bound of {EXPLORE_WORK} configurations computed, or by time")
         + ")"
         + (" (SSYNC rounds, which are ASYNC executions)" if as_events else ""),
         cmd,
