@@ -6,8 +6,8 @@ from collections.abc import Callable
 
 from verify.claims.properties import violations
 from verify.claims.replay import replay_trace
-from verify.model.execution import Run
-from verify.model.trace import Trace
+from verify.model.execution import Run, run_steps
+from verify.model.trace import Trace, rounds_as_events
 
 EVENTUAL = {
     "lemma-1/gathers",
@@ -38,10 +38,32 @@ def step_breaks(claim: str) -> Callable[[Trace, Run], bool] | None:
 RELATIVE_TO_START = {"no-cross-T", "lemma-9", "lemma-9/formula", "lemma-9/extremal-apex"}
 
 
-def lasso_breaks(claim: str) -> Callable[[Trace], bool]:
-    """For an eventual claim: does a lasso break it (not every lasso breaks Lemma 6)?"""
+def lasso_breaks(claim: str, as_events: str | None = None) -> Callable[[Trace], bool]:
+    """For an eventual claim: does a lasso break it (not every lasso breaks Lemma 6)?
+
+    ``as_events``: the view rule of an ASYNC reading whose executions the search plays as
+    SSYNC rounds; the lasso is then judged as the ASYNC execution it is saved as (a claim
+    may read a round and its events differently)."""
 
     def breaks(lasso: Trace) -> bool:
-        return any(v.claim == claim for v in replay_trace(lasso).violations)
+        played = rounds_as_events(lasso, as_events) if as_events is not None else lasso
+        return any(v.claim == claim for v in replay_trace(played).violations)
+
+    return breaks
+
+
+def step_breaks_as(claim: str, as_events: str | None) -> Callable[[Trace, Run], bool] | None:
+    """:func:`step_breaks`, and under an ASYNC reading played as SSYNC rounds (its view
+    rule ``as_events``), confirmed on the ASYNC execution the finding is saved as."""
+    fast = step_breaks(claim)
+    if fast is None or as_events is None:
+        return fast
+    rule = as_events
+
+    def breaks(execution: Trace, run: Run) -> bool:
+        if not fast(execution, run):
+            return False
+        events = rounds_as_events(execution, rule)
+        return bool(violations(events, run_steps(events), None, [claim]))
 
     return breaks

@@ -22,7 +22,7 @@ from typing import Any
 
 from algorithms.field import parse_number
 from algorithms.geometry.point import Point, parse_point
-from verify.claims.breaks import RELATIVE_TO_START, lasso_breaks, step_breaks
+from verify.claims.breaks import RELATIVE_TO_START, lasso_breaks, step_breaks_as
 from verify.claims.readings import MODEL_VARIANTS
 from verify.claims.registry import Claim
 from verify.claims.replay import replay_trace
@@ -179,7 +179,8 @@ def _explore_task(task: Task, deadline: float | None) -> TaskResult:
     model = explore_model(g.algorithm, reading, stops)
     start = _decode_start(task.start)
     t_end = time.monotonic() + _left(deadline)
-    breaks = step_breaks(g.claim)
+    rule = reading[1] if as_events else None
+    breaks = step_breaks_as(g.claim, rule)
     out = explore(
         g.algorithm,
         g.variant,
@@ -191,7 +192,7 @@ def _explore_task(task: Task, deadline: float | None) -> TaskResult:
         breaks,
         b.rounds,
         stops,
-        lasso_breaks(g.claim),
+        lasso_breaks(g.claim, rule),
         g.claim not in RELATIVE_TO_START,
     )
     findings = []

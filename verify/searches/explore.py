@@ -258,9 +258,10 @@ def explore(
     model's moves may also stop (each checked against delta). ``accept``, if given, is asked
     about each valid lasso: one it refuses (one that does not break the claim searched for)
     does not end the search. ``max_states`` bounds the rounds applied, ``max_work`` the
-    configurations computed. ``prune=False`` explores a configuration again each time it is
-    reached (for claims measured against the initial configuration, where two similar
-    configurations are not alike). ``visit``, if given, is called with the first
+    configurations computed. ``prune=False`` explores a configuration again when it is reached
+    in another form, similar but not equal (for claims measured against the initial
+    configuration, where two similar configurations are not alike), and the very same
+    configuration again only with more rounds left. ``visit``, if given, is called with the first
     configuration of each class it reaches (the initial one first).
 
     The search builds each round itself, from the model's own views, frames and stops:
@@ -342,7 +343,8 @@ def explore(
                 if lasso is not None:
                     return lasso
             left = depth - len(path_steps) - 1
-            if done.get(full, -1) >= left or key in path_keys:
+            mark = full if prune else nxt
+            if done.get(mark, -1) >= left or key in path_keys:
                 continue
             path_keys.append(key)
             path_configs.append(nxt)
@@ -356,8 +358,7 @@ def explore(
             path_gathered.pop()
             if found is not None:
                 return found
-            if prune:
-                done[full] = max(done.get(full, -1), left)
+            done[mark] = max(done.get(mark, -1), left)
         return None
 
     def _lasso(to: int, nxt: Configuration, steps: Iterator[Step]) -> Trace | None:

@@ -9,7 +9,7 @@ from fractions import Fraction
 from pathlib import Path
 
 from algorithms.field import QSqrt3, exact, format_number
-from verify.claims.breaks import EVENTUAL, RELATIVE_TO_START, lasso_breaks, step_breaks
+from verify.claims.breaks import EVENTUAL, RELATIVE_TO_START, lasso_breaks, step_breaks_as
 from verify.claims.registry import Claim
 from verify.claims.replay import replay_trace
 from verify.claims.verdict import CheckResult, Verdict, combined
@@ -30,7 +30,7 @@ EXPLORE_DEPTH = 6
 
 #: Configurations computed at most per claim (the time budget is only a guard): the rounds
 #: of one set of active robots that lead to the same configuration compute it once.
-EXPLORE_WORK = 30_000
+EXPLORE_WORK = 60_000
 
 
 #: Where a non-rigid move may stop short of its destination, besides reaching it.
@@ -132,10 +132,10 @@ def explore_verdict(
             depth,
             t_end,
             claim.id,
-            step_breaks(claim.id),
+            step_breaks_as(claim.id, reading[1] if as_events else None),
             max_work=EXPLORE_WORK - computed,
             stops=stops,
-            accept=lasso_breaks(claim.id),
+            accept=lasso_breaks(claim.id, reading[1] if as_events else None),
             prune=claim.id not in RELATIVE_TO_START,
         )
         starts += 1
