@@ -14,10 +14,10 @@ from algorithms.field import SQRT3, exact
 from algorithms.geometry import Point, Similarity, point
 from algorithms.geometry.canonical import similarity_key, sized_key
 from algorithms.geometry.measurement import diameter2
-from verify.searches.strategies import configurations, points, similarities
 from verify.model.loops import find_similarity
 from verify.model.model import Model
 from verify.searches.explore import canonical_key, robot_maps
+from verify.searches.strategies import configurations, points, similarities
 
 FREE = Model("fsync", 4, (2, 2), True, None)
 UPRIGHT = Model("ssync", 4, (1, 2), True, None, "y-axis")

@@ -186,7 +186,8 @@ def test_kill_9_of_a_worker_mid_search_loses_no_finding(cli_reference, tmp_path)
     assert p.returncode == 0, err
     assert "died (exit code -9) during task" in err
     assert _found(tmp_path) == _found(folder)
-    assert out == expected_out
+    # the lines that name the files name each folder
+    assert out.replace(str(tmp_path), "DIR") == expected_out.replace(str(folder), "DIR")
 
 
 def test_sigint_leaves_valid_files_and_a_checkpoint_that_resume_finishes(cli_reference, tmp_path):
@@ -219,7 +220,7 @@ def test_sigint_leaves_valid_files_and_a_checkpoint_that_resume_finishes(cli_ref
     out, err = p.communicate(timeout=120)
     assert p.returncode == 0, err
     assert "resuming from" in err
-    assert out == expected_out
+    assert out.replace(str(tmp_path), "DIR") == expected_out.replace(str(folder), "DIR")
     assert _found(tmp_path) == _found(folder)
     assert not list(tmp_path.glob(".verify-search-*"))  # a finished search removes its checkpoint
 

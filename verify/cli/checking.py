@@ -48,7 +48,10 @@ def result_line(r: CheckResult, colour: bool = False) -> str:
     if colour:
         verdict = f"\033[{COLOURS[r.verdict]}m{r.verdict.value}\033[0m" + " " * (12 - len(r.verdict.value))
     found = f" [found now by {r.found_by}]" if r.found_by else ""
-    return f"{r.claim:<24} {variant:<11} {verdict} {model}{r.method}: {r.evidence}{found}"
+    line = f"{r.claim:<24} {variant:<11} {verdict} {model}{r.method}: {r.evidence}{found}"
+    if r.counterexample:  # where the finding is, and how to see it again
+        line += f"\n    file {r.counterexample}: {r.command}"
+    return line
 
 
 def run_checks(
