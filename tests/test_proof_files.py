@@ -9,7 +9,7 @@ from pathlib import Path
 
 from verify.cli.main import main
 from verify.proofs.artefacts import recheck
-from verify.proofs.solvers import decide
+from verify.proofs.solvers import SOLVERS, decide, decide_within
 
 ROOT = Path(__file__).resolve().parent.parent
 PROOFS = ROOT / "proofs"
@@ -69,3 +69,15 @@ def test_recheck_usage():
     assert code == 2 and "--recheck DIR" in err
     code, _, err = run("check", "--recheck", str(ROOT / "docs"))
     assert code == 2 and "no manifest.json" in err
+
+
+NONLINEAR_UNSAT = "(set-logic QF_NRA)\n(declare-fun x () Real)\n(assert (< (* x x) 0.0))\n(check-sat)\n"
+NONLINEAR_SAT = "(set-logic QF_NRA)\n(declare-fun x () Real)\n(assert (= (* x x) 2.0))\n(check-sat)\n"
+
+
+def test_a_solver_in_a_child_answers_or_is_killed_at_its_deadline():
+    for solver in SOLVERS:
+        assert decide_within(NONLINEAR_UNSAT, solver, 30.0, 100_000) == "unsat"
+        assert decide_within(NONLINEAR_SAT, solver, 30.0) == "sat"
+        # no answer can come within a microsecond: the child is killed, the answer is unknown
+        assert decide_within(NONLINEAR_UNSAT, solver, 1e-6) == "unknown"

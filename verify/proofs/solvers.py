@@ -10,13 +10,16 @@ run any SMT solver on them (``verify check CLAIM --proof-dir DIR`` writes them).
 
 from __future__ import annotations
 
+import os
+import select
+import signal
 from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
 
 from verify.errors import ToolkitError
 
-__all__ = ["SOLVERS", "Decision", "decide", "decide_all", "summary"]
+__all__ = ["SOLVERS", "Decision", "decide", "decide_all", "decide_within", "summary"]
 
 SOLVERS = ("z3", "cvc5")
 
@@ -70,6 +73,34 @@ def decide(text: str, solver: str, seconds: float = 60.0, rlimit: int | None = N
     if solver == "cvc5":
         return _cvc5(text, seconds, rlimit)
     raise ToolkitError(f"no solver {solver!r} (solvers: {', '.join(SOLVERS)})")
+
+
+def decide_within(text: str, solver: str, seconds: float, rlimit: int | None = None) -> str:
+    """:func:`decide` in a forked child process killed after ``seconds``: a solver may run
+    past its own limits (cvc5's nonlinear procedure can ignore its resource limit), and an
+    answer not given in time is ``unknown``. Without ``os.fork``, in this process."""
+    if not hasattr(os, "fork"):  # pragma: no cover - depends on the platform
+        return decide(text, solver, seconds, rlimit)
+    read, write = os.pipe()
+    pid = os.fork()
+    if pid == 0:  # the child: answer, then leave without running any cleanup of the parent's
+        try:
+            os.close(read)
+            os.write(write, decide(text, solver, seconds, rlimit).encode())
+        finally:
+            os._exit(0)
+    os.close(write)
+    answer = ""
+    try:
+        ready, _, _ = select.select([read], [], [], seconds)
+        if ready:
+            answer = os.read(read, 16).decode()
+    finally:
+        os.close(read)
+        if not answer:
+            os.kill(pid, signal.SIGKILL)
+        os.waitpid(pid, 0)
+    return answer if answer in ("sat", "unsat") else "unknown"
 
 
 @dataclass(frozen=True, slots=True)

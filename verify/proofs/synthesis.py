@@ -36,6 +36,7 @@ from verify.model.model import Model
 from verify.model.semantics import Move, Step
 from verify.model.trace import Trace
 from verify.model.views import legal_views
+from verify.proofs.solvers import decide_within
 from verify.proofs.symbolic import Path, Poly, robogram_paths
 
 __all__ = ["SYNTHESIZERS", "SynthesisOutcome", "set_partitions", "synthesize"]
@@ -50,6 +51,10 @@ SYNTHESIZERS = {
 # the same query gets the same answer on any machine; the child process has the deadline.
 FAST_RLIMIT = int(os.environ.get("VERIFY_Z3_FAST_RLIMIT", 400_000))
 QUERY_RLIMIT = int(os.environ.get("VERIFY_Z3_RLIMIT", 300_000))
+#: cvc5 on a query z3 leaves unknown: its resource limit (deterministic units; the queries
+#: it decides here take about 0.06 s), and the seconds after which its process is killed.
+CVC5_RLIMIT = int(os.environ.get("VERIFY_CVC5_RLIMIT", 100_000))
+CVC5_SECONDS = 1.0
 
 
 @dataclass(frozen=True, slots=True)
@@ -144,7 +149,7 @@ def _span_strict_search(algorithm: str, variant: str | None, model: Model, claim
     spec = get_algorithm(algorithm)
     n = model.n
     paths = {s: robogram_paths(spec, variant, s) for s in range(n)}
-    stats = {"families": 0, "queries": 0, "unsat": 0, "unknown": 0, "skipped_irrational": 0}
+    stats = {"families": 0, "queries": 0, "unsat": 0, "cvc5_unsat": 0, "unknown": 0, "skipped_irrational": 0}
     zero = z3.RealVal(0)
     # the generic family (all points distinct) first: most violations live there
     for blocks in sorted(set_partitions(n), key=lambda b: -max(b)):
@@ -179,6 +184,11 @@ def _span_strict_search(algorithm: str, variant: str | None, model: Model, claim
                 solver = fast
                 if answer == z3.unknown:
                     solver, answer = _relaxed(z3, distinct + query)
+                if answer == z3.unknown and _cvc5_unsat(z3, distinct + query):
+                    stats["unsat"] += 1
+                    stats["cvc5_unsat"] += 1
+                    fast.pop()
+                    continue
                 if answer == z3.sat:
                     trace = _trace(solver.model(), blocks, xs, ys, (v0, v1), algorithm, variant, model, claim)
                     if trace is not None:
@@ -204,6 +214,17 @@ def _possible(z3: Any, solver: Any, conditions: list[Any], stats: dict[str, int]
     if answer == z3.unsat:
         stats["unsat"] += 1
     return bool(answer != z3.unsat)
+
+
+def _cvc5_unsat(z3: Any, query: list[Any]) -> bool:
+    """Whether cvc5 (its complete nonlinear procedure, ``nl-cov``) decides unsat a query
+    z3 left unknown: a fresh solver on the query as SMT-LIB 2 text, within its
+    deterministic resource limit, in a child killed after CVC5_SECONDS (cvc5 can run past
+    its resource limit on a hard query; such a query stays unknown)."""
+    solver = z3.Solver()
+    solver.add(*query)
+    text = "(set-logic QF_NRA)\n" + solver.to_smt2()
+    return decide_within(text, "cvc5", CVC5_SECONDS, CVC5_RLIMIT) == "unsat"
 
 
 def _relaxed(z3: Any, query: list[Any]) -> tuple[Any, Any]:

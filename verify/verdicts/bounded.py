@@ -152,7 +152,10 @@ def synthesis_verdict(
     else:
         detail = (
             f"{s['queries']} queries over {s['families']} patterns of shared points, every view of the two robots "
-            f"and every path of the robogram for each: {s['unsat']} unsat, {s['unknown']} unknown"
+            f"and every path of the robogram for each: {s['unsat']} unsat"
+            + (f" ({s['cvc5_unsat']} of them decided by cvc5 where z3 gave up)" if s.get("cvc5_unsat") else "")
+            + f", {s['unknown']} unknown"
+            + (" to both z3 and cvc5" if "cvc5_unsat" in s and s["unknown"] else "")
             + (f", {s['skipped_irrational']} models outside Q(sqrt3) skipped" if s["skipped_irrational"] else "")
         )
     return CheckResult(
