@@ -29,7 +29,7 @@ from verify.model.execution import Run, loop_check
 from verify.model.gathering import stays_gathered
 from verify.model.loops import never_acting
 from verify.model.model import Model
-from verify.model.semantics import Configuration, Move, Step
+from verify.model.semantics import ORIGIN, Configuration, Move, Step
 from verify.model.trace import Loop, Trace
 from verify.model.views import check_view, legal_views
 
@@ -99,9 +99,6 @@ class ExploreOutcome:
     depth: int  # deepest level reached
     complete: bool  # the whole space up to the depth bound was explored
     computed: int = 0  # configurations computed (one per set of rounds leading to the same one)
-
-
-ORIGIN = Point(ZERO, ZERO)
 
 
 def _move_options(
@@ -367,8 +364,9 @@ def explore(
         then ``accept`` asked; replay checks the whole execution again when it is saved."""
         maps = list(robot_maps(path_configs[to], nxt, model))
         run = Run((*path_configs, nxt), None, (*path_gathered, False))
-        for step in steps:
-            acting = {m.robot for s in (*path_steps[to:], step) for m in s.moves}
+        before = {m.robot for s in path_steps[to:] for m in s.moves}
+        for step in steps:  # each moves the same robots: they differ in views and stops
+            acting = before | {m.robot for m in step.moves}
             for rmap in maps:
                 if never_acting(acting, rmap):  # unfair for ever
                     continue
