@@ -88,12 +88,18 @@ def observe(
     config: Configuration, robot: int, view: tuple[int, ...], frame: Similarity | None, model: Model
 ) -> tuple[Similarity, Point, tuple[Point, ...]]:
     """Look: check the view and frame, and express what the robot sees in its frame."""
-    check_view(config, robot, view, model)
-    if frame is not None and not model.admits_frame(frame):
-        raise IllegalChoice(f"the frame of robot {robot} breaks the {model.agreement!r} agreement")
+    _check_look(config, robot, view, frame, model)
     own = config[robot]
     local = local_frame(frame, own)
     return local, local.apply(own), look(config, robot, view, frame)
+
+
+def _check_look(
+    config: Configuration, robot: int, view: tuple[int, ...], frame: Similarity | None, model: Model
+) -> None:
+    check_view(config, robot, view, model)
+    if frame is not None and not model.admits_frame(frame):
+        raise IllegalChoice(f"the frame of robot {robot} breaks the {model.agreement!r} agreement")
 
 
 def look(config: Configuration, robot: int, view: tuple[int, ...], frame: Similarity | None) -> tuple[Point, ...]:
@@ -151,8 +157,9 @@ def compute(
     model: Model,
 ) -> Point:
     """Look and Compute for one robot: its destination in global coordinates."""
-    _, local_own, local_others = observe(config, move.robot, move.view, move.frame, model)
-    local_dest = choose(algorithm.destinations(local_own, local_others, variant), move)
+    _check_look(config, move.robot, move.view, move.frame, model)
+    seen = look(config, move.robot, move.view, move.frame)
+    local_dest = choose(algorithm.destinations(ORIGIN, seen, variant), move)
     return to_global(config[move.robot], local_dest, move.frame)
 
 
