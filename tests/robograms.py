@@ -38,3 +38,18 @@ def counting(own: Point, others: Sequence[Point], variant: str | None = None) ->
     """Wrong on purpose: it keeps state (every other call it stays)."""
     _calls[0] += 1
     return (own,) if _calls[0] % 2 else to_the_midpoint(own, others)
+
+
+def _d2(p: Point, q: Point):  # type: ignore[no-untyped-def]
+    return (p.x - q.x) ** 2 + (p.y - q.y) ** 2
+
+
+def away_when_isosceles(own: Point, others: Sequence[Point], variant: str | None = None) -> tuple[Point, ...]:
+    """Wrong on purpose, in one measure-zero case: a robot equidistant from the two robots it
+    sees steps away from them (past its own position, by its distance to their midpoint), so
+    the span grows; otherwise it goes to the centroid of what it sees."""
+    if len(others) == 2 and _d2(own, others[0]) == _d2(own, others[1]):
+        mx, my = (others[0].x + others[1].x) / 2, (others[0].y + others[1].y) / 2
+        return (Point(own.x + (own.x - mx), own.y + (own.y - my)),)
+    n = len(others) + 1
+    return (Point((own.x + sum(p.x for p in others)) / n, (own.y + sum(p.y for p in others)) / n),)

@@ -121,9 +121,18 @@ def test_search_takes_your_robogram_and_its_model(tmp_path, monkeypatch):
     hull = ["search", "generic/hull", *args[2:], "--method", "random", "--delta", "1/4", "--dir", str(more), "--json"]
     r = json.loads(run(*hull)[1])
     assert r["verdict"] == "not-refuted" and "--n 3 --k 1 1 --agreement none --delta 1/4" in r["command"]
+    # Hypothesis takes your robogram too, and turns a run that repeats itself into a lasso
+    hyp = tmp_path / "hyp"
+    code, out, _ = run(*args, "--method", "hypothesis", "--rigid", "--dir", str(hyp), "--json")
+    r = json.loads(out)
+    assert r["verdict"] == "refuted" and r["method"] == "Hypothesis search, shrunk, replayed"
+    [found] = list(hyp.iterdir())
+    assert json.loads(found.read_text())["loop"] is not None
+    code, out, _ = run("replay", "--algorithm", "tests.robograms:stay", str(found))
+    assert code == 0 and "loop to step" in out and "breaks generic/gathers" in out
     # a method that has no search for a robogram of yours says so
-    code, out, _ = run(*args, "--method", "hypothesis", "--dir", str(tmp_path))
-    assert code == 0 and "no hypothesis search applies" in out
+    code, out, _ = run(*args, "--method", "smt", "--dir", str(tmp_path))
+    assert code == 0 and "no smt search applies" in out
     # a bad delta is one line, exit 2
     code, _, err = run(*args, "--method", "random", "--delta", "0.1", "--dir", str(tmp_path))
     assert code == 2 and err.startswith("verify: error: --delta") and err.count("\n") == 1
@@ -184,3 +193,57 @@ def test_an_order_dependent_or_stateful_robogram_is_one_line_with_the_observatio
         "check", "generic/hull", "--algorithm", f"tests.robograms:{robogram}", "--n", "3", "--dir", str(tmp_path)
     )
     assert code == 2 and says in err and " shown [" in err and err.count("\n") == 1, err
+
+
+def test_the_bounds_of_a_check_of_yours_are_options_and_show_in_its_evidence(tmp_path, monkeypatch):
+    monkeypatch.chdir(ROOT)
+    base = ["check", "generic/gathers", "--algorithm", "tests.robograms:to_the_midpoint", "--n", "2", "--k", "1", "1"]
+    bounds = ["--runs", "7", "--rounds", "3", "--max-depth", "2", "--stops", "none"]
+    code, out, _ = run(*base, *bounds, "--dir", str(tmp_path), "--json")
+    r = json.loads(out)
+    assert code == 0 and r["verdict"] == "not-refuted", r
+    assert "no violation in 7 random executions (" in r["evidence"] and ", 3 rounds each" in r["evidence"]
+    assert "within 2 rounds" in r["evidence"] and "stops at" not in r["evidence"]
+    assert "Hypothesis" in r["method"]
+    assert "--runs 7 --rounds 3 --max-depth 2 --stops none" in r["command"]
+    # the defaults: 200 runs of 10 rounds, 6 rigid rounds, then stops at 1/2
+    r = json.loads(run(*base, "--dir", str(tmp_path), "--json")[1])
+    assert "200 random executions" in r["evidence"] and "stops at 1/2" in r["method"]
+    # the same robogram under SSYNC: one robot moves at a time and the pair never meets
+    r = json.loads(run(*base, "--scheduler", "ssync", "--rigid", "--dir", str(tmp_path), "--json")[1])
+    assert r["verdict"] == "refuted" and r["counterexample"]
+
+
+@pytest.mark.parametrize(
+    "argv",
+    [
+        ["check", "lemma-3", "--n", "5"],
+        ["check", "lemma-3", "--runs", "5"],
+        ["check", "theorem-2", "--max-depth", "3"],
+        ["search", "lemma-3", "--scheduler", "ssync"],
+        ["search", "lemma-3", "--rounds", "4"],
+    ],
+)
+def test_model_options_without_a_robogram_of_yours_are_refused(argv):
+    code, _, err = run(*argv)
+    assert code == 2 and err.count("\n") == 1
+    assert f"{argv[2]} sets the model or the bounds for a robogram of yours" in err
+
+
+def test_z3_synthesizes_a_round_that_breaks_the_span_of_a_robogram_of_yours(tmp_path, monkeypatch):
+    """The span grows only when a robot is equidistant from the two it sees: z3 finds such a
+    round over the robogram's symbolic paths (FSYNC, and SSYNC with one robot idle)."""
+    monkeypatch.chdir(ROOT)
+    for scheduler in ("fsync", "ssync"):
+        folder = tmp_path / scheduler
+        args = ["search", "generic/span", "--method", "smt", "--algorithm", "tests.robograms:away_when_isosceles"]
+        code, out, _ = run(*args, "--n", "3", "--k", "1", "2", "--scheduler", scheduler, "--dir", str(folder), "--json")
+        r = json.loads(out)
+        assert code == 0 and r["verdict"] == "refuted" and r["method"] == "z3 synthesis, replayed", r
+        [found] = list(folder.iterdir())
+        code, out, _ = run("replay", "--algorithm", "tests.robograms:away_when_isosceles", str(found))
+        assert code == 0 and "breaks generic/span at step 1" in out
+    # under ASYNC there is no round to synthesize: said, not guessed
+    code, out, _ = run(*args, "--n", "3", "--k", "1", "1", "--scheduler", "async", "--dir", str(tmp_path), "--json")
+    r = json.loads(out)
+    assert r["verdict"] == "unknown" and "not ASYNC" in r["evidence"]

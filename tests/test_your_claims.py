@@ -96,21 +96,34 @@ def test_a_claim_that_raises_is_one_line_exit_2(tmp_path):
     assert code == 2 and "--claim takes module:function" in err
 
 
-def test_a_paper_claim_written_as_a_claim_of_yours_agrees_with_the_built_in_one():
-    """Lemma 8 and Theorem 2's gathering, imported the way a user would, on every committed file."""
+def test_the_paper_claims_are_claims_of_the_api_and_import_like_yours():
+    """Every built-in trace claim is a function of verify.claims.paper written with the claims
+    API; imported the way a user would (``--claim verify.claims.paper:NAME``), each reports
+    the very violations (where and what) of the built-in claim on every committed file."""
+    from verify.claims import paper
+    from verify.claims.proof_claims import PROOF_PROPERTIES
+    from verify.claims.properties import PROPERTIES, checked_claims
     from verify.claims.user_claims import load_user_claim
 
-    width = load_user_claim("examples.paper_claims:width_never_grows")
-    gathers = load_user_claim("examples.paper_claims:gathers")
-    checked = 0
+    built_in: dict[str, str] = {}  # claim id -> the id of the same function loaded as yours
+    for cid, (alg, check) in list(PROPERTIES.items()):
+        fn = getattr(check, "__wrapped__", None)
+        if alg in ("gather42", "golines", "*") and cid not in PROOF_PROPERTIES:  # every claim of the paper
+            assert fn is not None and getattr(paper, fn.__name__) is fn, cid
+        if fn is not None and fn.__module__ == "verify.claims.paper":
+            built_in[cid] = load_user_claim(f"verify.claims.paper:{fn.__name__}")
+    assert {"lemma-8", "theorem-1", "theorem-2", "lemma-5/strict", "hull", "generic/gathers"} <= set(built_in)
+    compared = set()
     for path in sorted((ROOT / "counterexamples").glob("*.json")):
         result = verify.replay(path)
-        if result.trace is None or result.trace.algorithm != "golines":
+        if result.trace is None:
             continue
-        built_in = [v.step for v in result.violations if v.claim == "lemma-8"]
-        yours = [v.step for v in result.violations if v.claim == width]
-        assert yours == built_in, path.name
-        never = result.loop is not None and result.loop.valid and result.loop.never_gathers
-        assert any(v.claim == gathers for v in result.violations) == never, path.name
-        checked += bool(built_in) + never
-    assert checked >= 20
+        for cid in checked_claims(result.trace):
+            if cid not in built_in:
+                continue
+            theirs = [(v.step, v.detail, v.cycle) for v in result.violations if v.claim == cid]
+            yours = [(v.step, v.detail, v.cycle) for v in result.violations if v.claim == built_in[cid]]
+            assert yours == theirs, (path.name, cid)
+            if theirs:
+                compared.add(cid)
+    assert len(compared) >= 10, compared

@@ -1,17 +1,9 @@
 """Claims of yours: a property of executions, checked by replay and by every search.
 
-A claim is a function that returns a violation message, or None when the claim holds. It
-says what it speaks of (``about``):
-
-- ``"configuration"``: ``claim(config)`` for every state of the execution (the initial
-  one, and the one after every step or event): a tuple of exact points, robot by robot;
-- ``"step"``: ``claim(step)`` for every step or event, a :class:`StepInfo` (the states
-  before and after, and the Look-Compute-Move cycles completed in it);
-- ``"execution"``: ``claim(execution)`` once, an :class:`ExecutionInfo` (every state,
-  every completed cycle, where the robots gathered for good, the loop if there is one);
-- ``"eventually"``: ``claim(config)`` returns True for a configuration that reaches the
-  goal (for this kind a truth value, not a message); broken by a valid loop in which no
-  state from the loop's start on reaches it: an infinite execution that never does.
+A claim is a function that returns a violation message, or None when the claim holds,
+and says what it speaks of: each configuration, each step or event, the whole execution,
+or a goal reached "eventually" (:mod:`verify.claims.api` has the details). The paper's own
+claims are written the same way (:mod:`verify.claims.paper`).
 
 For a valid loop the states and cycles go on past the recorded ones, as many passes of the
 cycle as the built-in claims are read on (verify/claims/infinite.py); a property that is
@@ -24,115 +16,18 @@ from __future__ import annotations
 
 import re
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
-from typing import Any, TypeVar
 
-from algorithms.geometry.point import Point
+from verify.claims.api import ABOUT, ExecutionInfo, StepInfo, checker, claim
 from verify.claims.breaks import EVENTUAL
 from verify.claims.claim import Claim
 from verify.claims.properties import PROPERTIES
-from verify.claims.records import MoveRecord, Violation
 from verify.claims.registry import USER_CLAIMS
 from verify.errors import UsageError
-from verify.model.execution import Run
-from verify.model.loops import LoopCheck
-from verify.model.trace import Trace
 from verify.model.user_robograms import import_function
 
 __all__ = ["ABOUT", "USER_CLAIMS", "ExecutionInfo", "StepInfo", "claim", "load_user_claim", "register_claim"]
 
-ABOUT = ("configuration", "step", "execution", "eventually")
-
 _NAME = re.compile(r"[A-Za-z_][A-Za-z0-9_./-]*(:[A-Za-z_][A-Za-z0-9_./-]*)?")
-
-F = TypeVar("F", bound=Callable[..., Any])
-
-
-@dataclass(frozen=True, slots=True)
-class StepInfo:
-    """One step (a round) or event of an execution."""
-
-    index: int  # counted from 1: the state after it is state ``index``
-    before: tuple[Point, ...]
-    after: tuple[Point, ...]
-    moves: tuple[MoveRecord, ...]  # the cycles completed in it (robot, start, seen, dest, end)
-
-
-@dataclass(frozen=True, slots=True)
-class ExecutionInfo:
-    """A whole execution: every state, every completed cycle, gathering, the loop."""
-
-    positions: tuple[tuple[Point, ...], ...]
-    moves: tuple[MoveRecord, ...]
-    gathered_at: int | None  # the first state gathered for good, or None
-    loop: LoopCheck | None  # a valid loop: the execution repeats for ever from ``loop.to``
-    algorithm: str
-    model: object  # the trace's Model
-
-
-def claim(about: str) -> Callable[[F], F]:
-    """Mark a function as a claim about ``about`` (one of ABOUT), for ``--claim MODULE:FUNCTION``.
-
-    >>> @claim("configuration")
-    ... def two_places_at_least(config):
-    ...     return None if len(set(config)) >= 2 else "every robot on one point"
-    >>> two_places_at_least.__verify_about__
-    'configuration'
-    """
-    if about not in ABOUT:
-        raise UsageError(f"a claim is about one of {', '.join(ABOUT)}, not {about!r}")
-
-    def mark(fn: F) -> F:
-        fn.__verify_about__ = about  # type: ignore[attr-defined]
-        return fn
-
-    return mark
-
-
-def _message(name: str, out: object) -> str | None:
-    if out is None or out is False:
-        return None
-    if isinstance(out, str):
-        return out or None
-    raise UsageError(f"claim {name} must return a message (str) or None, got {type(out).__name__}")
-
-
-def _call(name: str, fn: Callable[..., object], arg: object) -> object:
-    try:
-        return fn(arg)
-    except UsageError:
-        raise
-    except Exception as e:  # the user's code: report it, do not crash the tool
-        raise UsageError(f"claim {name} raised {type(e).__name__}: {e}") from None
-
-
-def _checker(name: str, about: str, fn: Callable[..., object]):  # type: ignore[no-untyped-def]
-    def check(trace: Trace, run: Run, records: list[MoveRecord], loop: LoopCheck | None) -> list[Violation]:
-        out: list[Violation] = []
-        if about == "configuration":
-            for k, config in enumerate(run.positions):
-                msg = _message(name, _call(name, fn, config))
-                if msg:
-                    out.append(Violation(name, k, msg))
-        elif about == "step":
-            for k in range(1, len(run.positions)):
-                moves = tuple(r for r in records if r.step == k)
-                step = StepInfo(k, run.positions[k - 1], run.positions[k], moves)
-                msg = _message(name, _call(name, fn, step))
-                if msg:
-                    out.append(Violation(name, k, msg))
-        elif about == "execution":
-            whole = ExecutionInfo(run.positions, tuple(records), run.gathered_at(), loop, trace.algorithm, trace.model)
-            msg = _message(name, _call(name, fn, whole))
-            if msg:
-                out.append(Violation(name, None, msg))
-        elif loop is not None and loop.valid:  # eventually: a loop that never reaches the goal
-            reached = [bool(_call(name, fn, config)) for config in run.positions[loop.to :]]
-            if not any(reached):
-                out.append(Violation(name, loop.to, "a valid loop: the execution never reaches the goal"))
-        return out
-
-    return check
 
 
 def register_claim(fn: Callable[..., object] | str, about: str | None = None, name: str | None = None) -> str:
@@ -167,7 +62,7 @@ def register_claim(fn: Callable[..., object] | str, about: str | None = None, na
     doc = (getattr(fn, "__doc__", None) or "").strip().splitlines()
     words = doc[0] if doc else f"your claim {name}"
     USER_CLAIMS[name] = Claim(name, "your claim", words, words, "*", (), "the model you give", "search")
-    PROPERTIES[name] = ("**", _checker(name, about, fn))
+    PROPERTIES[name] = ("**", checker(name, about, fn))
     if about in ("eventually", "execution"):
         EVENTUAL.add(name)
     else:

@@ -24,7 +24,9 @@ from verify.installation import name_clashes
 from verify.model.model import Model
 from verify.model.user_robograms import load_user_algorithm
 from verify.project import counterexamples_dir, project_root, seed_counterexamples
-from verify.verdicts.check import check_claim
+from verify.searches.random_search import EVENTS, ROUNDS, RUNS
+from verify.verdicts.bounds import DEFAULT_BOUNDS, EXPLORE_DEPTH, EXPLORE_STOPS, Bounds
+from verify.verdicts.check import check_claim, stop_fractions
 from verify.verdicts.every_reading import check_under, only_generic, user_model
 from verify.verdicts.report import load_results, write_report
 
@@ -54,6 +56,13 @@ def result_line(r: CheckResult, colour: bool = False) -> str:
     return line
 
 
+def user_bounds(args: argparse.Namespace) -> Bounds:
+    """The search bounds asked for on the command line (verify check --algorithm)."""
+    stops = getattr(args, "stops", None)
+    fractions = EXPLORE_STOPS if stops is None else () if stops == "none" else stop_fractions(stops.split(","))
+    return Bounds(args.runs, args.rounds, args.events, args.max_depth, fractions)
+
+
 def run_checks(
     claims: Sequence[Claim],
     args: argparse.Namespace,
@@ -73,9 +82,11 @@ def run_checks(
             args.scheduler, args.n, tuple(args.k) if args.k else None, args.agreement, args.rigid, args.delta
         )
         folder = Path(args.dir) if args.dir else Path("findings")
+        bounds = user_bounds(args)
     else:
         model = None
         folder = Path(args.dir) if args.dir else counterexamples_dir()
+        bounds = DEFAULT_BOUNDS
     every_reading = getattr(args, "every_reading", False)
     reading = getattr(args, "model", None)
     if reading == "stated":  # the paper's own model: the plain check
@@ -104,7 +115,9 @@ def run_checks(
                     found = []
                 else:
                     report(f"checking {c.id}", done, units)
-                    found = check_claim(c, args.budget, args.seed, folder, algorithm=algorithm, model=model)
+                    found = check_claim(
+                        c, args.budget, args.seed, folder, algorithm=algorithm, model=model, bounds=bounds
+                    )
                     done += 1
                 variants = [r.variant for r in found] if found else list(c.variants or (None,))
                 extra = []
@@ -161,7 +174,38 @@ def named_and_yours(args: argparse.Namespace) -> list[Claim]:
     return named + user_claims([load_user_claim(spec) for spec in getattr(args, "claim", [])])
 
 
+#: Options that set the model or the bounds of a robogram of yours, and their defaults.
+YOURS_ONLY = {
+    "scheduler": "fsync",
+    "n": 4,
+    "k": None,
+    "agreement": "none",
+    "rigid": False,
+    "delta": "1/10",
+    "runs": RUNS,
+    "rounds": ROUNDS,
+    "events": EVENTS,
+    "max_depth": EXPLORE_DEPTH,
+    "stops": None,
+}
+
+
+def refuse_model_options(args: argparse.Namespace, names: Sequence[str]) -> None:
+    """Without --algorithm, an option of ``names`` that was given is an error: the paper's
+    claims are checked under the paper's model (or a named reading, --model)."""
+    if getattr(args, "algorithm", None):
+        return
+    for name in names:
+        if getattr(args, name, YOURS_ONLY[name]) != YOURS_ONLY[name]:
+            flag = "--" + name.replace("_", "-")
+            raise UsageError(
+                f"{flag} sets the model or the bounds for a robogram of yours (--algorithm MODULE:FUNCTION); "
+                "the paper's claims are checked under the paper's model, or a reading of it (--model)"
+            )
+
+
 def cmd_check(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
+    refuse_model_options(args, list(YOURS_ONLY))
     if args.recheck:
         if args.claims:
             raise UsageError("--recheck DIR re-runs the proof files in DIR: name no claim with it")

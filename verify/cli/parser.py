@@ -13,16 +13,18 @@ from verify.cli.replay import cmd_replay
 from verify.cli.search import cmd_search
 from verify.cli.show import cmd_show
 from verify.cli.simulate import cmd_reproduce, cmd_simulate
-from verify.cli.split_options import add_split_arguments
+from verify.cli.split_options import add_split_arguments, positive
 from verify.model.model import VIEW_RULES
+from verify.searches.random_search import EVENTS, ROUNDS, RUNS
 from verify.verdicts.bounded import DEFAULT_BUDGET
+from verify.verdicts.bounds import EXPLORE_DEPTH, EXPLORE_STOPS_DEPTH
 from verify.verdicts.check import METHODS
-from verify.verdicts.exhaustive import EXPLORE_DEPTH
 from verify.version import __version__
 
 
-def add_robogram_options(p: argparse.ArgumentParser) -> None:
-    """--algorithm and the model of a robogram of yours (check and search)."""
+def add_robogram_options(p: argparse.ArgumentParser, runs: bool) -> None:
+    """--algorithm, the model of a robogram of yours and the random search's bounds (check and
+    search); ``runs``: with --runs (check)."""
     user = p.add_argument_group(
         "your own robogram",
         "the generic claims (generic/gathers, generic/span, generic/hull) for a function of yours, under "
@@ -49,6 +51,45 @@ def add_robogram_options(p: argparse.ArgumentParser) -> None:
     motion = user.add_mutually_exclusive_group()
     motion.add_argument("--rigid", action="store_true", help="robots always reach their destination")
     motion.add_argument("--delta", default="1/10", metavar="D", help="the non-rigid move length (default 1/10)")
+    if runs:  # verify search has its own (its split searches share it)
+        user.add_argument(
+            "--runs", type=positive, default=RUNS, metavar="R", help=f"random executions (default {RUNS})"
+        )
+    user.add_argument(
+        "--rounds",
+        type=positive,
+        default=ROUNDS,
+        metavar="T",
+        help=f"rounds of each random FSYNC or SSYNC execution (default {ROUNDS})",
+    )
+    user.add_argument(
+        "--events",
+        type=positive,
+        default=EVENTS,
+        metavar="E",
+        help=f"events of each random ASYNC execution (default {EVENTS})",
+    )
+
+
+def add_depth_options(p: argparse.ArgumentParser, check: bool) -> None:
+    """--max-depth and --stops: how deep the exhaustive search goes, and where moves may stop."""
+    p.add_argument(
+        "--max-depth",
+        type=positive,
+        default=EXPLORE_DEPTH,
+        metavar="D",
+        help=f"rounds explored by the exhaustive search (default {EXPLORE_DEPTH})",
+    )
+    p.add_argument(
+        "--stops",
+        metavar="F,F",
+        help="exhaustive search: fractions of the way where a non-rigid move may also stop, e.g. 1/2,1/3 "
+        + (
+            f"(with --algorithm; default 1/2, searched to at most {EXPLORE_STOPS_DEPTH} rounds; none: rigid only)"
+            if check
+            else "(default: rigid moves only)"
+        ),
+    )
 
 
 def seconds(text: str) -> float:
@@ -180,7 +221,8 @@ def build_parser() -> argparse.ArgumentParser:
         metavar="READING",
         help="check under this reading of the model instead of the paper's (docs/model.md): " + readings_help(),
     )
-    add_robogram_options(p)
+    add_robogram_options(p, runs=True)
+    add_depth_options(p, check=True)
     p.set_defaults(func=cmd_check)
     p = command(
         "all",
@@ -209,19 +251,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     p.add_argument("--time-budget", type=seconds, dest="budget", help=argparse.SUPPRESS)  # its former name
     p.add_argument("--seed", type=int, default=0)
-    p.add_argument(
-        "--max-depth",
-        type=int,
-        default=EXPLORE_DEPTH,
-        metavar="D",
-        help=f"rounds explored by the exhaustive search (default {EXPLORE_DEPTH})",
-    )
-    p.add_argument(
-        "--stops",
-        metavar="F,F",
-        help="exhaustive search: fractions of the way where a non-rigid move may also stop, e.g. 1/2,1/3 "
-        "(default: rigid moves only)",
-    )
+    add_depth_options(p, check=False)
     p.add_argument("--json", action="store_true")
     p.add_argument("--strict", action="store_true", help="exit 1 when a claim is refuted")
     p.add_argument("--dir", help="folder for findings (default: counterexamples/ of the project folder)")
@@ -231,7 +261,7 @@ def build_parser() -> argparse.ArgumentParser:
         metavar="READING",
         help="search under this reading of the model (default: the paper's, stated; docs/model.md): " + readings_help(),
     )
-    add_robogram_options(p)
+    add_robogram_options(p, runs=False)
     add_split_arguments(p)
     p.set_defaults(func=cmd_search)
     p = command(

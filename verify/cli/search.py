@@ -11,7 +11,7 @@ from typing import Any, TextIO
 from verify.claims.readings import require_reading
 from verify.claims.registry import Claim
 from verify.claims.verdict import CheckResult, Verdict
-from verify.cli.checking import named_and_yours, result_line, verdict_code
+from verify.cli.checking import named_and_yours, refuse_model_options, result_line, verdict_code
 from verify.cli.split_options import split_results
 from verify.errors import UsageError
 from verify.model.user_robograms import load_user_algorithm
@@ -59,7 +59,10 @@ def _search_yours(claims: list[Claim], methods: Sequence[str], args: argparse.Na
         if not usable:
             print(f"{c.id:<24} {'-':<11} {'-':<12} no {args.method} search applies to this claim", file=stdout)
         for m in usable:
-            r = search_yours(c, m, algorithm, model, args.budget, args.seed, folder, args.max_depth, args.stops_parsed)
+            runs = (args.runs, args.rounds, args.events)
+            r = search_yours(
+                c, m, algorithm, model, args.budget, args.seed, folder, args.max_depth, args.stops_parsed, runs
+            )
             results.append(r)
             print(json.dumps(r.to_json()) if args.json else result_line(r), file=stdout)
     return verdict_code(results, args.strict)
@@ -68,6 +71,7 @@ def _search_yours(claims: list[Claim], methods: Sequence[str], args: argparse.Na
 def cmd_search(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
     from verify.cli.progress import progress, wanted
 
+    refuse_model_options(args, ["scheduler", "n", "k", "agreement", "rigid", "delta", "rounds", "events"])
     claims = named_and_yours(args)
     if not claims:
         raise UsageError("name at least one claim (`verify list` shows them), or --claim MODULE:FUNCTION")

@@ -21,7 +21,8 @@ __all__ = ["EXIT_INTERRUPTED", "Interrupted", "add_split_arguments", "split_resu
 EXIT_INTERRUPTED = 130
 
 
-def _positive(text: str) -> int:
+def positive(text: str) -> int:
+    """A count: a positive integer."""
     try:
         v = int(text)
     except ValueError:
@@ -40,7 +41,7 @@ def add_split_arguments(p: argparse.ArgumentParser) -> None:
     )
     g.add_argument(
         "--workers",
-        type=_positive,
+        type=positive,
         metavar="N",
         help=f"local worker processes (default: all cores, {default_workers()})",
     )
@@ -50,17 +51,17 @@ def add_split_arguments(p: argparse.ArgumentParser) -> None:
         "--checkpoint", metavar="FILE", help="checkpoint file (default: .verify-search-HASH.checkpoint in --dir)"
     )
     d = Budget()
-    g.add_argument("--runs", type=_positive, default=d.runs, help=f"random executions per claim (default {d.runs})")
-    g.add_argument("--batch", type=_positive, default=d.batch, help=f"random executions per task (default {d.batch})")
+    g.add_argument("--runs", type=positive, default=d.runs, help=f"random executions per claim (default {d.runs})")
+    g.add_argument("--batch", type=positive, default=d.batch, help=f"random executions per task (default {d.batch})")
     g.add_argument(
         "--starts",
-        type=_positive,
+        type=positive,
         default=d.starts,
         help=f"exhaustive search: start configurations (default {d.starts})",
     )
     g.add_argument(
         "--max-rounds",
-        type=_positive,
+        type=positive,
         default=d.rounds,
         metavar="R",
         help=f"exhaustive search: rounds applied at most from each start (default {d.rounds})",

@@ -44,6 +44,7 @@ __all__ = ["SYNTHESIZERS", "SynthesisOutcome", "set_partitions", "synthesize"]
 #: Claims with a one-round violation z3 can be asked for, and what the violation is.
 SYNTHESIZERS = {
     "lemma-5/strict": "robots 0 and 1 end a round at least as far apart as the span it started with",
+    "generic/span": "robots 0 and 1 end a round farther apart than the span it started with",
 }
 
 
@@ -144,7 +145,12 @@ def _rational_sqrt(q: Fraction) -> Fraction | None:
 
 
 def _span_strict_search(algorithm: str, variant: str | None, model: Model, claim: str, queue: Any) -> None:
+    """Robots 0 and 1 (any two robots, up to relabelling) ending a round at least as far apart
+    (``generic/span``: farther apart) as every pair of the round's start. Robot 0 acts; under
+    SSYNC robot 1 may also stay where it is (any one robot's move, up to relabelling)."""
     import z3
+
+    grows = claim == "generic/span"
 
     spec = get_algorithm(algorithm)
     n = model.n
@@ -173,11 +179,18 @@ def _span_strict_search(algorithm: str, variant: str | None, model: Model, claim
             for r in (0, 1)
             for view in legal_views(rep, r, model)
         }
-        for v0, v1 in itertools.product(legal_views(rep, 0, model), legal_views(rep, 1, model)):
-            for (c0, d0, _), (c1, d1, _) in itertools.product(feasible[(0, v0)], feasible[(1, v1)]):
+        idle: list[tuple[list[Any], tuple[Any, Any], Path | None]] = [([], (xs[blocks[1]], ys[blocks[1]]), None)]
+        views1: list[tuple[int, ...] | None] = list(legal_views(rep, 1, model))
+        if model.scheduler == "ssync":
+            views1.append(None)
+        for v0, v1 in itertools.product(legal_views(rep, 0, model), views1):
+            for (c0, d0, _), (c1, d1, _) in itertools.product(
+                feasible[(0, v0)], feasible[(1, v1)] if v1 is not None else idle
+            ):
                 stats["queries"] += 1
                 dx, dy = d0[0] - d1[0], d0[1] - d1[1]
-                query = [*c0, *c1, *[dx * dx + dy * dy >= s for s in span]]
+                far = [dx * dx + dy * dy > s if grows else dx * dx + dy * dy >= s for s in span]
+                query = [*c0, *c1, *far]
                 fast.push()
                 fast.add(*query)
                 answer = fast.check()
@@ -278,7 +291,7 @@ def _trace(
     blocks: Sequence[int],
     xs: Sequence[Any],
     ys: Sequence[Any],
-    views: tuple[tuple[int, ...], tuple[int, ...]],
+    views: tuple[tuple[int, ...], tuple[int, ...] | None],
     algorithm: str,
     variant: str | None,
     model: Model,
@@ -294,8 +307,10 @@ def _trace(
     config = tuple(spots[b] for b in blocks)
     moves = []
     for r in range(model.n):
+        if r == 1 and views[1] is None:
+            continue  # not activated in this SSYNC round
         view = views[r] if r < 2 else next(iter(legal_views(config, r, model)))
-        moves.append(Move(r, tuple(view)))
+        moves.append(Move(r, tuple(view)))  # type: ignore[arg-type]
     meta = {"title": f"z3 synthesized a round that breaks {claim}", "found_by": "verify.proofs.synthesis"}
     return Trace(algorithm, variant, model, config, (Step(tuple(moves)),), claim=claim, meta=meta)
 

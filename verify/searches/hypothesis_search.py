@@ -25,10 +25,12 @@ from hypothesis import HealthCheck, Phase, Verbosity, find, settings
 from hypothesis.errors import NoSuchExample, Unsatisfiable
 
 from algorithms.field import exact
+from verify.claims.breaks import EVENTUAL
 from verify.claims.properties import violations
 from verify.model.execution import run_steps
 from verify.model.model import Model
 from verify.model.trace import Trace
+from verify.searches.random_search import LASSO_CLAIMS, run_lasso
 from verify.searches.strategies import async_executions, configurations, executions
 
 __all__ = ["HypothesisOutcome", "hypothesis_model", "hypothesis_search"]
@@ -94,6 +96,13 @@ def hypothesis_search(
         strategy = executions(algorithm, m, variant, initial=initial)
 
     memo: dict[object, bool] = {}
+    # an eventual claim is broken only by a loop: an execution that comes back to a
+    # configuration similar to an earlier one of its own is made a lasso and replayed
+    loops = claim in EVENTUAL or claim in LASSO_CLAIMS
+
+    def broken(trace: Trace) -> bool:
+        run = run_steps(trace)
+        return bool(violations(trace, run, None, [claim])) or (loops and run_lasso(trace, run, claim) is not None)
 
     def breaks(trace: Trace) -> bool:
         # Past the budget new inputs count as passing, and Hypothesis stops soon after;
@@ -101,7 +110,7 @@ def hypothesis_search(
         key = (trace.initial, trace.steps, trace.events)
         if key not in memo:
             tried["examples"] += 1
-            memo[key] = time.monotonic() <= deadline and bool(violations(trace, run_steps(trace), None, [claim]))
+            memo[key] = time.monotonic() <= deadline and broken(trace)
         return memo[key]
 
     config = settings(
@@ -119,6 +128,8 @@ def hypothesis_search(
             found = find(strategy, breaks, settings=config, random=random.Random(seed))
     except (NoSuchExample, Unsatisfiable):
         found = None
+    if found is not None and loops:
+        found = run_lasso(found, run_steps(found), claim) or found
     stats: dict[str, object] = {
         "examples": tried["examples"],
         "seed": seed,

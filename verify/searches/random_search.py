@@ -28,9 +28,10 @@ from verify.model.model import Model
 from verify.model.trace import Loop, Trace
 from verify.searches.explore import canonical_key, robot_maps
 
-__all__ = ["SearchOutcome", "random_search", "shapes_for"]
+__all__ = ["EVENTS", "LASSO_CLAIMS", "ROUNDS", "RUNS", "SearchOutcome", "random_search", "run_lasso", "shapes_for"]
 
 DELTA = exact(Fraction(1, 10))
+RUNS = 200
 ROUNDS = 10
 EVENTS = 120
 #: Claims a run can also break through a loop, besides the eventual ones (verify.claims.breaks.EVENTUAL).
@@ -90,7 +91,7 @@ def _shortest(trace: Trace, claim: str) -> Trace:
 LOOP_ROBOTS = 6
 
 
-def _lasso(trace: Trace, run: Run, claim: str) -> Trace | None:
+def run_lasso(trace: Trace, run: Run, claim: str) -> Trace | None:
     """A loop in the run itself: a state similar to an earlier one (ASYNC: with every robot
     idle in both), made a lasso and kept if replay finds it valid and breaking the claim."""
     if trace.model.n > LOOP_ROBOTS:
@@ -120,11 +121,14 @@ def random_search(
     variant: str | None,
     budget: float,
     seed: int,
-    max_runs: int = 200,
+    max_runs: int = RUNS,
     model: Model | None = None,
     reading: tuple[str, str, bool] | None = None,
+    rounds_per_run: int = ROUNDS,
+    events_per_run: int = EVENTS,
 ) -> SearchOutcome:
-    """``max_runs`` random executions, or fewer if ``budget`` seconds run out first.
+    """``max_runs`` random executions (of ``rounds_per_run`` rounds, or ``events_per_run``
+    ASYNC events), or fewer if ``budget`` seconds run out first.
 
     ``model`` replaces the generated model and configurations (a user's robogram);
     ``reading`` keeps them but plays by another (scheduler, view rule, rigid) of docs/model.md.
@@ -149,15 +153,15 @@ def random_search(
             model_used = run_model
             if model_used.rigid and model is None:
                 model_used = dataclasses.replace(model_used, delta=None)
-            trace, run = simulate(alg, variant, model_used, config, ROUNDS, run_seed)
+            trace, run = simulate(alg, variant, model_used, config, rounds_per_run, run_seed)
             steps += len(trace.steps)
         else:
-            trace, run = simulate_async(alg, variant, run_model, config, EVENTS, run_seed)
+            trace, run = simulate_async(alg, variant, run_model, config, events_per_run, run_seed)
             steps += len(trace.events or ())
         runs += 1
         if run.gathered_at() is not None:  # for good, not a meeting the robots leave
             gathered += 1
-        lasso = _lasso(trace, run, claim) if claim in EVENTUAL or claim in LASSO_CLAIMS else None
+        lasso = run_lasso(trace, run, claim) if claim in EVENTUAL or claim in LASSO_CLAIMS else None
         if lasso is not None:
             found, expect, how = lasso, {"loop_valid": True}, f"lasso that breaks {claim}"
         elif violations(trace, run, None, [claim]):
@@ -185,7 +189,7 @@ def random_search(
             "gathered_runs": gathered,
             "budget_exhausted": runs < max_runs,
             "seed": seed,
-            "per_run": (f"{ROUNDS} rounds" if rounds else f"{EVENTS} events")
+            "per_run": (f"{rounds_per_run} rounds" if rounds else f"{events_per_run} events")
             + ("" if model is not None or alg_id == "gather42" else ", N in 3..6"),
         },
     )

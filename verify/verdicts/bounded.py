@@ -13,7 +13,7 @@ from verify.claims.verdict import CheckResult, Verdict
 from verify.model.model import Model
 from verify.proofs.synthesis import SYNTHESIZERS, synthesize
 from verify.searches.hypothesis_search import hypothesis_model, hypothesis_search
-from verify.searches.random_search import random_search
+from verify.searches.random_search import EVENTS, ROUNDS, RUNS, random_search
 from verify.verdicts.evidence import confirm
 from verify.verdicts.proved import default_model
 
@@ -48,8 +48,10 @@ def random_verdict(
     model: Model | None,
     cmd: str,
     reading: tuple[str, str, bool] | None = None,
+    runs: tuple[int, int, int] = (RUNS, ROUNDS, EVENTS),
 ) -> CheckResult:
-    found = random_search(claim.id, alg, variant, budget, seed, model=model, reading=reading)
+    """``runs``: how many random executions, and their rounds (or ASYNC events) each."""
+    found = random_search(claim.id, alg, variant, budget, seed, runs[0], model, reading, runs[1], runs[2])
     if found.found is not None:
         return confirm(
             claim,
@@ -93,12 +95,15 @@ def hypothesis_verdict(
     save: bool,
     cmd: str,
     reading: tuple[str, str, bool] | None = None,
+    user: tuple[str, Model] | None = None,
 ) -> CheckResult:
-    model = None
+    """``user``: a robogram of yours (its module:function) and the model it is searched under."""
+    model = user[1] if user is not None else None
+    alg = user[0] if user is not None else claim.algorithm or ""
     if reading is not None:
         base = hypothesis_model(claim.algorithm or "")
         model = reading_model(base, reading)
-    out = hypothesis_search(claim.id, claim.algorithm or "", variant, budget, seed, model=model)
+    out = hypothesis_search(claim.id, alg, variant, budget, seed, model=model)
     if out.found is not None:
         trace = dataclasses.replace(
             out.found,
@@ -108,9 +113,13 @@ def hypothesis_verdict(
                 "found_by": f"verify.searches.hypothesis_search, seed {seed}",
             },
         )
-        ever = replay_trace(trace).gathered_at is not None
-        trace = dataclasses.replace(trace, expect={"gathered": ever})
-        return confirm(claim, variant, trace, folder, save, "Hypothesis search, shrunk, replayed", out.stats, cmd)
+        if trace.loop is not None:
+            expect: dict[str, object] = {"loop_valid": True}
+        else:
+            expect = {"gathered": replay_trace(trace).gathered_at is not None}
+        trace = dataclasses.replace(trace, expect=expect)
+        how = "Hypothesis search, shrunk, replayed"
+        return confirm(claim, variant, trace, folder, save, how, out.stats, cmd, user[0] if user else None)
     s = out.stats
     return CheckResult(
         claim.id,
@@ -134,17 +143,22 @@ def synthesis_verdict(
     save: bool,
     cmd: str,
     reading: tuple[str, str, bool],
+    user: tuple[str, Model] | None = None,
 ) -> CheckResult:
-    """z3 asked for a one-round violation over the robogram's symbolic paths."""
+    """z3 asked for a one-round violation over the robogram's symbolic paths; ``user``: a
+    robogram of yours and its model (FSYNC or SSYNC rounds)."""
     if reading[1] == "distance":  # views that depend on the distances, not only on coincidences
         return CheckResult(
             claim.id, variant, Verdict.UNKNOWN, "z3 synthesis", "not available for distance-based views", cmd
         )
-    model = reading_model(default_model(), ("fsync", reading[1], reading[2]))
-    out = synthesize(claim.id, claim.algorithm or "", variant, model, budget)
+    if user is not None and user[1].scheduler == "async":
+        why = "the one-round synthesis covers FSYNC and SSYNC rounds, not ASYNC executions"
+        return CheckResult(claim.id, variant, Verdict.UNKNOWN, "z3 synthesis", why, cmd)
+    model = user[1] if user is not None else reading_model(default_model(), ("fsync", reading[1], reading[2]))
+    out = synthesize(claim.id, user[0] if user else claim.algorithm or "", variant, model, budget)
     s = out.stats
     if out.found is not None:
-        return confirm(claim, variant, out.found, folder, save, "z3 synthesis, replayed", s, cmd)
+        return confirm(claim, variant, out.found, folder, save, "z3 synthesis, replayed", s, cmd, user and user[0])
     if out.status == "error":
         return CheckResult(claim.id, variant, Verdict.UNKNOWN, "z3 synthesis", str(s.get("error")), cmd, None, s)
     if out.status == "timeout":
@@ -164,7 +178,7 @@ def synthesis_verdict(
         Verdict.NOT_REFUTED,
         "z3 synthesis (bounded)",
         f"no one-round violation with rigid moves and global axes ({SYNTHESIZERS[claim.id]}): {detail}"
-        + ("" if reading[0] == "fsync" else "; FSYNC rounds only, a part of the SSYNC adversary"),
+        + ("" if reading[0] == "fsync" or user else "; FSYNC rounds only, a part of the SSYNC adversary"),
         cmd,
         None,
         s,

@@ -23,6 +23,7 @@ from verify.errors import UsageError
 from verify.model.model import Model
 from verify.project import counterexamples_dir
 from verify.proofs.synthesis import SYNTHESIZERS
+from verify.searches.random_search import EVENTS, ROUNDS, RUNS
 from verify.verdicts.bounded import (
     DEFAULT_BUDGET,
     GUARD,
@@ -33,6 +34,7 @@ from verify.verdicts.bounded import (
     synthesis_verdict,
     work_bound,
 )
+from verify.verdicts.bounds import DEFAULT_BOUNDS, Bounds
 from verify.verdicts.evidence import committed
 from verify.verdicts.exhaustive import EXPLORE_DEPTH, explore_both, explore_verdict
 from verify.verdicts.proved import CONVEXITY_PROOFS, collinear_check, convexity_proof, default_model, smt_check
@@ -47,28 +49,39 @@ def check_claim(
     save: bool = True,
     algorithm: str | None = None,
     model: Model | None = None,
+    bounds: Bounds = DEFAULT_BOUNDS,
 ) -> list[CheckResult]:
     """Check ``claim`` under each variant it names (once if it names none).
 
     ``folder``: where findings are read and saved (default: the project's counterexamples/).
 
-    ``algorithm`` and ``model``: a user's robogram, checked against a generic claim under
-    that model: its convexity proof when one applies, else random search, then (under
-    rounds, or ASYNC played as SSYNC rounds) the exhaustive search modulo similarity.
+    ``algorithm`` and ``model``: a user's robogram, checked against a generic claim (or a
+    claim of yours) under that model: its convexity proof when one applies, else random
+    search, then (under rounds, or ASYNC played as SSYNC rounds) the exhaustive search
+    modulo similarity, then Hypothesis, each within ``bounds``.
     """
     folder = folder if folder is not None else counterexamples_dir()
     if claim.algorithm == "*":
         if algorithm is None or model is None:
             raise UsageError(f"{claim.id} is checked for your own robogram: pass --algorithm module:function")
-        cmd = f"verify check {claim.id} --algorithm {algorithm} {_model_flags(model)} --seed {seed}"
+        flags = f"{_model_flags(model)} {bounds.flags()}".rstrip()
+        cmd = f"verify check {claim.id} --algorithm {algorithm} {flags} --seed {seed}"
         proof = convexity_proof(claim, None, model, cmd, algorithm) if claim.id in CONVEXITY_PROOFS else None
         if proof is not None:
             return [proof]
-        first = random_verdict(claim, algorithm, None, work_bound(budget), seed, folder, save, model, cmd)
+        runs = (bounds.runs, bounds.rounds, bounds.events)
+        first = random_verdict(claim, algorithm, None, work_bound(budget), seed, folder, save, model, cmd, None, runs)
         if first.verdict is not Verdict.NOT_REFUTED or budget <= QUICK:
             return [first]
-        deep = explore_both(claim, None, budget, seed, folder, save, cmd, user=(algorithm, model))
-        return [combined([first, deep])]
+        user = (algorithm, model)
+        results = [first, explore_both(claim, None, budget, seed, folder, save, cmd, user=user, bounds=bounds)]
+        if results[-1].verdict is Verdict.NOT_REFUTED:
+            guard = max(budget, GUARD)
+            results.append(hypothesis_verdict(claim, None, guard, seed, folder, save, cmd, user=user))
+        if results[-1].verdict is Verdict.NOT_REFUTED and claim.id in SYNTHESIZERS and model.scheduler != "async":
+            guard = max(budget, SYNTHESIS_GUARD)
+            results.append(synthesis_verdict(claim, None, guard, folder, save, cmd, _STATED, user))
+        return [combined(results)]
     return [_check_variant(claim, v, budget, seed, folder, save) for v in (claim.variants or (None,))]
 
 
@@ -110,6 +123,8 @@ def _check_variant(
     return combined(results)
 
 
+_STATED = ("fsync", "others", False)  # the view rule and rigidity of the stated model
+
 #: The methods of ``verify search`` and the claims each applies to.
 METHODS = ("random", "hypothesis", "exhaustive", "smt")
 
@@ -127,8 +142,8 @@ def applicable_to_yours(claim: Claim, method: str) -> bool:
     if claim.algorithm != "*":
         return False
     if method == "smt":
-        return claim.id in CONVEXITY_PROOFS
-    return method in ("random", "exhaustive")
+        return claim.id in CONVEXITY_PROOFS or claim.id in SYNTHESIZERS
+    return method in ("random", "exhaustive", "hypothesis")
 
 
 def search_yours(
@@ -141,13 +156,17 @@ def search_yours(
     folder: Path,
     max_depth: int = EXPLORE_DEPTH,
     stops: tuple[QSqrt3, ...] = (),
+    runs: tuple[int, int, int] = (RUNS, ROUNDS, EVENTS),
 ) -> CheckResult:
-    """A fresh search by one method for a robogram of yours (its id) under ``model``."""
+    """A fresh search by one method for a robogram of yours (its id) under ``model``;
+    ``runs``: the random search's executions, and their rounds (or ASYNC events) each."""
     cmd = f"verify search {claim.id} --method {method} --algorithm {algorithm} {_model_flags(model)} --seed {seed}"
     if method == "smt":
-        proof = convexity_proof(claim, None, model, cmd, algorithm)
+        proof = convexity_proof(claim, None, model, cmd, algorithm) if claim.id in CONVEXITY_PROOFS else None
         if proof is not None:
             return proof
+        if claim.id in SYNTHESIZERS:
+            return synthesis_verdict(claim, None, budget, folder, True, cmd, _STATED, (algorithm, model))
         return CheckResult(
             claim.id, None, Verdict.UNKNOWN, "symbolic execution, convexity", "no convexity proof applies", cmd
         )
@@ -156,7 +175,11 @@ def search_yours(
         return explore_verdict(
             claim, None, budget, seed, folder, True, cmd, max_depth, stops=stops, user=(algorithm, model)
         )
-    return random_verdict(claim, algorithm, None, budget, seed, folder, True, model, cmd)
+    if method == "hypothesis":
+        return hypothesis_verdict(claim, None, budget, seed, folder, True, cmd, user=(algorithm, model))
+    bounds = Bounds(*runs).flags()
+    cmd += f" {bounds}" * bool(bounds)
+    return random_verdict(claim, algorithm, None, budget, seed, folder, True, model, cmd, None, runs)
 
 
 def search_claim(

@@ -7,7 +7,7 @@ from pathlib import Path
 from typing import Any
 
 from verify.claims.readings import MODEL_VARIANTS, model_variant
-from verify.claims.registry import Claim
+from verify.claims.registry import USER_CLAIMS, Claim
 from verify.claims.replay import replay_file, replay_trace
 from verify.claims.verdict import CheckResult, Verdict
 from verify.model.trace import Trace
@@ -90,6 +90,8 @@ def confirm(
         if best is not None:
             return dataclasses.replace(best, found_by=method)
     flag = f"--algorithm {user_algorithm} " if user_algorithm else ""
+    if claim.id in USER_CLAIMS:  # a claim of yours: replay imports it only when asked to
+        flag += f"--claim {claim.id} "
     where = f" ({'event' if trace.events is not None else 'step'} {again[0].step})"
     return CheckResult(
         claim.id,

@@ -19,25 +19,16 @@ from verify.model.trace import rounds_as_events
 from verify.searches.explore import explore
 from verify.searches.random_search import shapes_for
 from verify.verdicts.bounded import work_bound
+from verify.verdicts.bounds import (
+    DEFAULT_BOUNDS,
+    EXPLORE_DEPTH,
+    EXPLORE_STARTS,
+    EXPLORE_STOPS,
+    EXPLORE_STOPS_DEPTH,
+    EXPLORE_WORK,
+    Bounds,
+)
 from verify.verdicts.evidence import confirm
-
-#: Exhaustive exploration: initial configurations per claim, and the depth bound.
-EXPLORE_STARTS = 240
-
-
-EXPLORE_DEPTH = 6
-
-
-#: Configurations computed at most per claim (the time budget is only a guard): the rounds
-#: of one set of active robots that lead to the same configuration compute it once.
-EXPLORE_WORK = 60_000
-
-
-#: Where a non-rigid move may stop short of its destination, besides reaching it.
-EXPLORE_STOPS: tuple[QSqrt3, ...] = (exact(Fraction(1, 2)),)
-
-
-EXPLORE_STOPS_DEPTH = 3  # the stops multiply the choices of a round: a shallower search
 
 
 def explore_both(
@@ -50,20 +41,25 @@ def explore_both(
     cmd: str,
     reading: tuple[str, str, bool] = ("fsync", "others", False),
     user: tuple[str, Model] | None = None,
+    bounds: Bounds = DEFAULT_BOUNDS,
 ) -> CheckResult:
     """The exhaustive search of ``verify check``: rigid moves to EXPLORE_DEPTH rounds, then
-    moves that may also stop at EXPLORE_STOPS to EXPLORE_STOPS_DEPTH rounds. ``user``: a
-    robogram of yours (its id) and its model, instead of the claim's algorithm."""
+    moves that may also stop at EXPLORE_STOPS to EXPLORE_STOPS_DEPTH rounds (``bounds``: a
+    robogram of yours may have others). ``user``: a robogram of yours (its id) and its
+    model, instead of the claim's algorithm."""
     guard = work_bound(budget)  # the rounds bound, not the clock, ends these searches (but a quick look)
-    rigid = explore_verdict(claim, variant, guard, seed, folder, save, cmd, EXPLORE_DEPTH, reading, (), user)
+    depth = bounds.max_depth
+    rigid = explore_verdict(claim, variant, guard, seed, folder, save, cmd, depth, reading, (), user)
     if rigid.verdict is not Verdict.NOT_REFUTED or reading[2] or (user is not None and user[1].rigid):
         return rigid  # a rigid model has no stops
+    if not bounds.stops:
+        return rigid
     stops = explore_verdict(
-        claim, variant, guard, seed, folder, save, cmd, EXPLORE_STOPS_DEPTH, reading, EXPLORE_STOPS, user
+        claim, variant, guard, seed, folder, save, cmd, min(depth, EXPLORE_STOPS_DEPTH), reading, bounds.stops, user
     )
     if stops.verdict is not Verdict.NOT_REFUTED:
         return stops
-    fractions = ", ".join(map(format_number, EXPLORE_STOPS))
+    fractions = ", ".join(map(format_number, bounds.stops))
     return combined(
         [
             dataclasses.replace(rigid, method="exhaustive search, rigid moves (bounded)"),
