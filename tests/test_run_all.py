@@ -44,7 +44,7 @@ def _fake_checks(monkeypatch, interrupt_at=None, sig=signal.SIGINT):
             os.kill(os.getpid(), sig)
             time.sleep(1)  # the handler interrupts the sleep
 
-    def fake_check(claim, budget, seed, folder, algorithm=None, model=None):
+    def fake_check(claim, budget, seed, folder, algorithm=None, model=None, bounds=None):
         tick()
         variants = claim.variants or (None,)
         return [CheckResult(claim.id, v, Verdict.NOT_REFUTED, "fake", f"seed {seed}", "cmd") for v in variants]
