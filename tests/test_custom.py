@@ -5,6 +5,8 @@ from __future__ import annotations
 import io
 import json
 import os
+import subprocess
+import sys
 from pathlib import Path
 
 import pytest
@@ -247,3 +249,22 @@ def test_z3_synthesizes_a_round_that_breaks_the_span_of_a_robogram_of_yours(tmp_
     code, out, _ = run(*args, "--n", "3", "--k", "1", "1", "--scheduler", "async", "--dir", str(tmp_path), "--json")
     r = json.loads(out)
     assert r["verdict"] == "unknown" and "not ASYNC" in r["evidence"]
+
+
+def test_show_draws_a_trace_of_your_robogram(tmp_path, monkeypatch):
+    monkeypatch.chdir(ROOT)
+    trace = tmp_path / "run.json"
+    args = ["--algorithm", "tests.robograms:to_the_midpoint", "--n", "3", "--k", "1", "1", "--steps", "4"]
+    code, _, err = run("simulate", *args, "--out", str(trace))
+    assert code == 0, err
+    picture = tmp_path / "run.svg"
+    code, out, err = run("show", "--algorithm", "tests.robograms:to_the_midpoint", str(trace), "--out", str(picture))
+    assert code == 0, err
+    assert picture.read_text().lstrip().startswith(("<?xml", "<svg")) and "<path" in picture.read_text()
+    # without the robogram the trace cannot be re-executed: one line, exit 2, nothing written
+    other = tmp_path / "other.svg"
+    done = subprocess.run(
+        [sys.executable, "-m", "verify", "show", str(trace), "--out", str(other)], capture_output=True, text=True
+    )
+    err = done.stderr
+    assert done.returncode == 2 and err.count("\n") == 1 and "--algorithm" in err and not other.exists()
