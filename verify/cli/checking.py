@@ -24,8 +24,7 @@ from verify.installation import name_clashes
 from verify.model.model import Model
 from verify.model.user_robograms import load_user_algorithm
 from verify.project import counterexamples_dir, project_root, seed_counterexamples
-from verify.searches.random_search import EVENTS, ROUNDS, RUNS
-from verify.verdicts.bounds import DEFAULT_BOUNDS, EXPLORE_DEPTH, EXPLORE_STOPS, Bounds
+from verify.verdicts.bounds import DEFAULT_BOUNDS, EXPLORE_STOPS, Bounds
 from verify.verdicts.check import check_claim, stop_fractions
 from verify.verdicts.every_reading import check_under, only_generic, user_model
 from verify.verdicts.report import load_results, write_report
@@ -174,29 +173,14 @@ def named_and_yours(args: argparse.Namespace) -> list[Claim]:
     return named + user_claims([load_user_claim(spec) for spec in getattr(args, "claim", [])])
 
 
-#: Options that set the model or the bounds of a robogram of yours, and their defaults.
-YOURS_ONLY = {
-    "scheduler": "fsync",
-    "n": 4,
-    "k": None,
-    "agreement": "none",
-    "rigid": False,
-    "delta": "1/10",
-    "runs": RUNS,
-    "rounds": ROUNDS,
-    "events": EVENTS,
-    "max_depth": EXPLORE_DEPTH,
-    "stops": None,
-}
-
-
-def refuse_model_options(args: argparse.Namespace, names: Sequence[str]) -> None:
-    """Without --algorithm, an option of ``names`` that was given is an error: the paper's
-    claims are checked under the paper's model (or a named reading, --model)."""
+def refuse_model_options(args: argparse.Namespace) -> None:
+    """Without --algorithm, a model or bound option that was changed from its default
+    (``args.robogram_defaults``, kept by the parser) is an error: the paper's claims are
+    checked under the paper's model (or a named reading, --model)."""
     if getattr(args, "algorithm", None):
         return
-    for name in names:
-        if getattr(args, name, YOURS_ONLY[name]) != YOURS_ONLY[name]:
+    for name, default in getattr(args, "robogram_defaults", {}).items():
+        if getattr(args, name) != default:
             flag = "--" + name.replace("_", "-")
             raise UsageError(
                 f"{flag} sets the model or the bounds for a robogram of yours (--algorithm MODULE:FUNCTION); "
@@ -205,7 +189,7 @@ def refuse_model_options(args: argparse.Namespace, names: Sequence[str]) -> None
 
 
 def cmd_check(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
-    refuse_model_options(args, list(YOURS_ONLY))
+    refuse_model_options(args)
     if args.recheck:
         if args.claims:
             raise UsageError("--recheck DIR re-runs the proof files in DIR: name no claim with it")

@@ -71,6 +71,16 @@ def add_robogram_options(p: argparse.ArgumentParser, runs: bool) -> None:
     )
 
 
+#: The options of the model of a robogram of yours, and of its random runs' length.
+_MODEL = ("scheduler", "n", "k", "agreement", "rigid", "delta", "rounds", "events")
+
+
+def record_robogram_defaults(p: argparse.ArgumentParser, *dests: str) -> None:
+    """Keep the defaults of the model and bound options (``args.robogram_defaults``): without
+    --algorithm, one that was changed is refused (verify.cli.checking.refuse_model_options)."""
+    p.set_defaults(robogram_defaults={d: p.get_default(d) for d in dests})
+
+
 def add_depth_options(p: argparse.ArgumentParser, check: bool) -> None:
     """--max-depth and --stops: how deep the exhaustive search goes, and where moves may stop."""
     p.add_argument(
@@ -223,6 +233,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     add_robogram_options(p, runs=True)
     add_depth_options(p, check=True)
+    record_robogram_defaults(p, *_MODEL, "runs", "max_depth", "stops")
     p.set_defaults(func=cmd_check)
     p = command(
         "all",
@@ -263,6 +274,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     add_robogram_options(p, runs=False)
     add_split_arguments(p)
+    record_robogram_defaults(p, *_MODEL)
     p.set_defaults(func=cmd_search)
     p = command(
         "show",

@@ -71,7 +71,7 @@ def _search_yours(claims: list[Claim], methods: Sequence[str], args: argparse.Na
 def cmd_search(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
     from verify.cli.progress import progress, wanted
 
-    refuse_model_options(args, ["scheduler", "n", "k", "agreement", "rigid", "delta", "rounds", "events"])
+    refuse_model_options(args)
     claims = named_and_yours(args)
     if not claims:
         raise UsageError("name at least one claim (`verify list` shows them), or --claim MODULE:FUNCTION")

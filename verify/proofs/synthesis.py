@@ -144,14 +144,13 @@ def _rational_sqrt(q: Fraction) -> Fraction | None:
     return Fraction(rn, rd) if rn * rn == n and rd * rd == d else None
 
 
-def _span_strict_search(algorithm: str, variant: str | None, model: Model, claim: str, queue: Any) -> None:
+def _span_search(algorithm: str, variant: str | None, model: Model, claim: str, queue: Any) -> None:
     """Robots 0 and 1 (any two robots, up to relabelling) ending a round at least as far apart
     (``generic/span``: farther apart) as every pair of the round's start. Robot 0 acts; under
     SSYNC robot 1 may also stay where it is (any one robot's move, up to relabelling)."""
     import z3
 
     grows = claim == "generic/span"
-
     spec = get_algorithm(algorithm)
     n = model.n
     paths = {s: robogram_paths(spec, variant, s) for s in range(n)}
@@ -317,7 +316,7 @@ def _trace(
 
 def _child(algorithm: str, variant: str | None, model: Model, claim: str, queue: Any) -> None:
     try:
-        _span_strict_search(algorithm, variant, model, claim, queue)
+        _span_search(algorithm, variant, model, claim, queue)
     except Exception as e:  # reported, not waited for until the deadline
         queue.put(SynthesisOutcome(None, "error", {"error": f"the synthesis failed: {type(e).__name__}: {e}"}))
 

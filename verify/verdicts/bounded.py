@@ -119,7 +119,8 @@ def hypothesis_verdict(
             expect = {"gathered": replay_trace(trace).gathered_at is not None}
         trace = dataclasses.replace(trace, expect=expect)
         how = "Hypothesis search, shrunk, replayed"
-        return confirm(claim, variant, trace, folder, save, how, out.stats, cmd, user[0] if user else None)
+        yours = user[0] if user is not None else None
+        return confirm(claim, variant, trace, folder, save, how, out.stats, cmd, yours)
     s = out.stats
     return CheckResult(
         claim.id,
@@ -158,7 +159,8 @@ def synthesis_verdict(
     out = synthesize(claim.id, user[0] if user else claim.algorithm or "", variant, model, budget)
     s = out.stats
     if out.found is not None:
-        return confirm(claim, variant, out.found, folder, save, "z3 synthesis, replayed", s, cmd, user and user[0])
+        yours = user[0] if user is not None else None
+        return confirm(claim, variant, out.found, folder, save, "z3 synthesis, replayed", s, cmd, yours)
     if out.status == "error":
         return CheckResult(claim.id, variant, Verdict.UNKNOWN, "z3 synthesis", str(s.get("error")), cmd, None, s)
     if out.status == "timeout":
