@@ -110,6 +110,11 @@ def integer_sign(p: int, q: int) -> int:
 
 _sign = integer_sign
 
+#: Operands the arithmetic converts (a float among them, to refuse it with its own message);
+#: with any other kind of value an operation returns NotImplemented, so that Python asks the
+#: other operand (the polynomial coordinates of symbolic execution take a QSqrt3 constant).
+_OPERANDS = (int, Fraction, _MPQ, _MPZ, float)
+
 _HASH_MODULUS = sys.hash_info.modulus
 
 
@@ -210,6 +215,8 @@ class QSqrt3:
             return r
         if type(other) is int:
             return _make(self._p + other * self._d, self._q, self._d)
+        if not isinstance(other, _OPERANDS):
+            return NotImplemented  # another kind of value (a symbolic one) may know how
         n, m = _ratio(other, "operand")
         d = self._d
         return _make(self._p * m + n * d, self._q * m, d * m)
@@ -236,11 +243,15 @@ class QSqrt3:
             return r
         if type(other) is int:
             return _make(self._p - other * self._d, self._q, self._d)
+        if not isinstance(other, _OPERANDS):
+            return NotImplemented  # another kind of value (a symbolic one) may know how
         n, m = _ratio(other, "operand")
         d = self._d
         return _make(self._p * m - n * d, self._q * m, d * m)
 
     def __rsub__(self, other: object) -> QSqrt3:
+        if not isinstance(other, _OPERANDS):
+            return NotImplemented  # another kind of value (a symbolic one) may know how
         n, m = _ratio(other, "operand")
         d = self._d
         return _make(n * d - self._p * m, -self._q * m, d * m)
@@ -268,6 +279,8 @@ class QSqrt3:
             return r
         if type(other) is int:
             return _make(p1 * other, q1 * other, self._d)
+        if not isinstance(other, _OPERANDS):
+            return NotImplemented  # another kind of value (a symbolic one) may know how
         n, m = _ratio(other, "operand")
         return _make(p1 * n, q1 * n, self._d * m)
 
@@ -297,6 +310,8 @@ class QSqrt3:
             r._q = self._q
             r._d = d
             return r
+        if not isinstance(other, _OPERANDS):
+            return NotImplemented
         n, m = (other, 1) if type(other) is int else _ratio(other, "divisor")
         if not n:
             raise ZeroDivisionError("division of a QSqrt3 by zero")
@@ -305,6 +320,8 @@ class QSqrt3:
         return _make(self._p * m, self._q * m, self._d * n)
 
     def __rtruediv__(self, other: object) -> QSqrt3:
+        if not isinstance(other, _OPERANDS):
+            return NotImplemented  # another kind of value (a symbolic one) may know how
         n, m = _ratio(other, "operand")
         return _make(n, 0, m) / self
 

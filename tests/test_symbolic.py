@@ -7,7 +7,7 @@ from fractions import Fraction
 
 import pytest
 
-from algorithms.field import exact
+from algorithms.field import SQRT3
 from algorithms.geometry import Point, point
 from algorithms.registry import AlgorithmSpec, get_algorithm
 from verify.proofs.symbolic import NotSymbolic, Poly, convex_certificate, robogram_paths
@@ -61,6 +61,25 @@ def _spec(fn) -> AlgorithmSpec:
     return AlgorithmSpec("t", "t", "-", {"default": ""}, "default", fn, {})
 
 
+def test_sets_of_points_and_constants_of_the_field_are_followed():
+    """A set of points compares its members by ==, which branches; sqrt3 is a coefficient."""
+
+    def lowest(own, others, variant=None):
+        return (sorted({own, *others})[0],)  # a point it sees: a convex combination
+
+    holds, detail, paths = convex_certificate(_spec(lowest), None, 2)
+    assert holds and paths >= 4, detail
+
+    def turn(own, others, variant=None):
+        if not others:
+            return (own,)
+        q = others[0]
+        return (Point(own.x + SQRT3 * (q.x - own.x), own.y + SQRT3 * (q.y - own.y)),)
+
+    holds, detail, _ = convex_certificate(_spec(turn), None, 1)
+    assert not holds and "destination ((1 - sqrt(3))*x0 + sqrt(3)*x1, (1 - sqrt(3))*y0 + sqrt(3)*y1)" in detail
+
+
 def test_a_destination_outside_the_hull_is_reported_with_its_path():
     def overshoot(own, others, variant=None):
         if not others:
@@ -76,8 +95,7 @@ def test_a_destination_outside_the_hull_is_reported_with_its_path():
 @pytest.mark.parametrize(
     "fn, message",
     [
-        (lambda own, others, v=None: (Point(own.x * exact(3), own.y),), "QSqrt3"),
-        (lambda own, others, v=None: (own,) if own in {own} else (), "hashed"),
+        (lambda own, others, v=None: (Point(own.x.sign(), own.y),), "'sign'"),
         (lambda own, others, v=None: (Point(own.x / (own.x + 1), own.y),), "divided"),
         (lambda own, others, v=None: [own], "not a tuple"),
         (lambda own, others, v=None: (Point(float(own.x), own.y),), "float"),
@@ -86,11 +104,6 @@ def test_a_destination_outside_the_hull_is_reported_with_its_path():
 def test_what_a_polynomial_cannot_follow_is_reported_not_guessed(fn, message):
     with pytest.raises(NotSymbolic, match=message):
         convex_certificate(_spec(fn), None, 1)
-
-
-def test_algorithm_2_is_not_followed_symbolically_yet():
-    with pytest.raises(NotSymbolic):
-        convex_certificate(get_algorithm("golines"), None, 2)
 
 
 def _reflect(own, others):

@@ -16,6 +16,9 @@ from typing import Any
 
 class Verdict(enum.Enum):
     PROVED = "proved"
+    #: Proved for every number of robots up to a bound (``stats["max_n"]``), not beyond:
+    #: shown as "proved for N <= B", never as plain proved.
+    PROVED_FOR_N = "proved-for-n"
     REFUTED = "refuted"
     NOT_REFUTED = "not-refuted"
     UNKNOWN = "unknown"
@@ -41,6 +44,13 @@ class CheckResult:
     #: When this run's search found the file: which search (shown on the command line,
     #: never stored, so a report is the same whether the file was found now or committed).
     found_by: str | None = field(default=None, compare=False)
+
+    @property
+    def verdict_text(self) -> str:
+        """The verdict as a reader sees it ("proved for N <= 4" for a bounded proof)."""
+        if self.verdict is Verdict.PROVED_FOR_N:
+            return f"proved for N <= {self.stats.get('max_n', '?')}"
+        return self.verdict.value
 
     def to_json(self) -> dict[str, Any]:
         return {

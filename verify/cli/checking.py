@@ -39,15 +39,21 @@ def claims_named(names: Sequence[str]) -> list[Claim]:
 
 
 #: ANSI colours of the verdicts on a terminal.
-COLOURS = {Verdict.PROVED: "32", Verdict.REFUTED: "31", Verdict.NOT_REFUTED: "33", Verdict.UNKNOWN: "35"}
+COLOURS = {
+    Verdict.PROVED: "32",
+    Verdict.PROVED_FOR_N: "36",
+    Verdict.REFUTED: "31",
+    Verdict.NOT_REFUTED: "33",
+    Verdict.UNKNOWN: "35",
+}
 
 
 def result_line(r: CheckResult, colour: bool = False) -> str:
     variant = r.variant or "-"
     model = "" if r.model == "stated" else f"[{r.model}] "
-    verdict = f"{r.verdict.value:<12}"
+    verdict = f"{r.verdict_text:<12}"
     if colour:
-        verdict = f"\033[{COLOURS[r.verdict]}m{r.verdict.value}\033[0m" + " " * (12 - len(r.verdict.value))
+        verdict = f"\033[{COLOURS[r.verdict]}m{r.verdict_text}\033[0m" + " " * (12 - len(r.verdict_text))
     found = f" [found now by {r.found_by}]" if r.found_by else ""
     line = f"{r.claim:<24} {variant:<11} {verdict} {model}{r.method}: {r.evidence}{found}"
     if r.counterexample:  # where the finding is, and how to see it again

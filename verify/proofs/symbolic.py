@@ -9,8 +9,10 @@ destinations it returns as polynomials. Infeasible paths are kept (the path set 
 over-approximation); whoever uses the paths either needs no feasibility (a property of
 every path's result) or decides it exactly (z3, :mod:`verify.synthesis`).
 
-A robogram that does something a polynomial cannot (hash it, take a square root, call a
-method of the exact kernel) is reported as not symbolically executable, never guessed.
+Constants of the field (sqrt3) may appear as coefficients, and sets and dicts of
+coordinates work (every polynomial hashes alike, so they compare by ==, which branches). A
+robogram that does something a polynomial cannot (take a square root of a coordinate,
+call a method of the exact kernel) is reported as not symbolically executable, never guessed.
 
 >>> from algorithms.registry import get_algorithm
 >>> paths = robogram_paths(get_algorithm("gather42"), None, 1)
@@ -22,12 +24,12 @@ from __future__ import annotations
 
 import itertools
 import random
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from fractions import Fraction
 from typing import Any
 
-from algorithms.field import exact
+from algorithms.field import QSqrt3, exact
 from algorithms.geometry.point import Point
 from algorithms.registry import AlgorithmSpec
 from verify.errors import ToolkitError
@@ -44,20 +46,28 @@ __all__ = [
 ]
 
 Monomial = tuple[int, ...]  # exponent of each variable
+Coefficient = Fraction | QSqrt3  # rational ones are kept as Fractions
 
 
 class NotSymbolic(ToolkitError):
     """The robogram did something the polynomial executor cannot follow."""
 
 
-class _Decider:
-    """Outcomes of the branches of one run: a prescribed prefix, then False."""
+#: Whether a conjunction of conditions may hold (False only when that is certain).
+Feasible = Callable[[Sequence["Condition"]], bool]
 
-    def __init__(self, prefix: list[bool], limit: int) -> None:
+
+class _Decider:
+    """Outcomes of the branches of one run: a prescribed prefix, then False (or, with a
+    feasibility oracle, the one outcome that may hold when the other cannot: forced)."""
+
+    def __init__(self, prefix: list[bool], forced: list[bool], limit: int, feasible: Feasible | None) -> None:
         self.prefix = prefix
         self.taken: list[bool] = []
+        self.forced: list[bool] = list(forced)
         self.conditions: list[Condition] = []
         self.limit = limit
+        self.feasible = feasible
         #: Why the run left what a polynomial can follow, if it did (even if the robogram
         #: caught the exception and went on).
         self.failure: str | None = None
@@ -70,7 +80,16 @@ class _Decider:
         if len(self.taken) >= self.limit:
             raise self.fail(f"more than {self.limit} branches on one path")
         i = len(self.taken)
-        outcome = self.prefix[i] if i < len(self.prefix) else False
+        if i < len(self.prefix):
+            outcome = self.prefix[i]
+        else:
+            outcome, forced = False, False
+            if self.feasible is not None:
+                # the conditions so far may hold, so one outcome at least may too
+                no = self.feasible([*self.conditions, Condition(poly, relation, False)])
+                yes = not no or self.feasible([*self.conditions, Condition(poly, relation, True)])
+                outcome, forced = not no, not (no and yes)
+            self.forced.append(forced)
         self.taken.append(outcome)
         self.conditions.append(Condition(poly, relation, outcome))
         return outcome
@@ -98,12 +117,15 @@ def _fail(decider: _Decider | None, why: str) -> NotSymbolic:
 
 
 class Poly:
-    """A polynomial with rational coefficients; comparisons branch through the decider."""
+    """A polynomial with coefficients in Q(sqrt3) (rational ones are Fractions; a robogram's
+    constant such as sqrt3 is a QSqrt3); comparisons branch through the decider."""
 
     __slots__ = ("terms", "nvars", "decider")
 
-    def __init__(self, terms: Mapping[Monomial, Fraction], nvars: int, decider: _Decider | None) -> None:
-        self.terms = {m: c for m, c in terms.items() if c}
+    def __init__(self, terms: Mapping[Monomial, Coefficient], nvars: int, decider: _Decider | None) -> None:
+        self.terms: dict[Monomial, Coefficient] = {
+            m: c.a if isinstance(c, QSqrt3) and c.is_rational() else c for m, c in terms.items() if c
+        }
         self.nvars = nvars
         self.decider = decider
 
@@ -116,6 +138,8 @@ class Poly:
     def _lift(self, other: object) -> Poly:
         if isinstance(other, Poly):
             return other
+        if isinstance(other, QSqrt3):  # a constant of the field, such as sqrt3
+            return Poly({(0,) * self.nvars: other.a if other.is_rational() else other}, self.nvars, self.decider)
         if isinstance(other, bool) or not isinstance(other, (int, Fraction)):
             raise _fail(self.decider, f"the robogram combined a coordinate with {type(other).__name__} {other!r:.40}")
         return Poly({(0,) * self.nvars: Fraction(other)}, self.nvars, self.decider)
@@ -141,7 +165,7 @@ class Poly:
 
     def __mul__(self, other: object) -> Poly:
         o = self._lift(other)
-        terms: dict[Monomial, Fraction] = {}
+        terms: dict[Monomial, Coefficient] = {}
         for (m1, c1), (m2, c2) in itertools.product(self.terms.items(), o.terms.items()):
             m = tuple(a + b for a, b in zip(m1, m2, strict=True))
             terms[m] = terms.get(m, Fraction(0)) + c1 * c2
@@ -165,7 +189,7 @@ class Poly:
         return out
 
     # -- comparisons: branches ------------------------------------------------------
-    def constant(self) -> Fraction | None:
+    def constant(self) -> Coefficient | None:
         if not self.terms:
             return Fraction(0)
         if set(self.terms) == {(0,) * self.nvars}:
@@ -202,7 +226,9 @@ class Poly:
         return not self._branch("==")
 
     def __hash__(self) -> int:
-        raise _fail(self.decider, "the robogram hashed a coordinate (a set or dict of points)")
+        # One hash for every polynomial: a set or dict of coordinates (or of points) then
+        # tells them apart by ==, which branches, so it holds what it would hold on numbers.
+        return 0
 
     def __float__(self) -> float:
         raise _fail(self.decider, "the robogram converted a coordinate to float")
@@ -211,11 +237,11 @@ class Poly:
         raise _fail(self.decider, f"the robogram used {name!r}, which a polynomial coordinate does not have")
 
     # -- reading --------------------------------------------------------------------
-    def at(self, values: Sequence[Fraction]) -> Fraction:
+    def at(self, values: Sequence[Fraction]) -> Coefficient:
         """The value at the given values of the variables."""
-        total = Fraction(0)
+        total: Coefficient = Fraction(0)
         for mono, c in self.terms.items():
-            term = c
+            term: Coefficient = c
             for v, e in zip(values, mono, strict=True):
                 if e:
                     term *= v**e
@@ -236,7 +262,8 @@ class Poly:
             elif c == -1:
                 parts.append("-" + names)
             else:
-                parts.append(f"{c}*{names}")
+                text = str(c)  # a coefficient a + b*sqrt(3) in parentheses: (1 - sqrt(3))*x0
+                parts.append(f"({text})*{names}" if " " in text else f"{text}*{names}")
         return " + ".join(parts).replace("+ -", "- ")
 
     __repr__ = __str__
@@ -252,14 +279,23 @@ class Path:
 
 
 def robogram_paths(
-    spec: AlgorithmSpec, variant: str | None, seen: int, max_paths: int = 20000, max_branches: int = 200
+    spec: AlgorithmSpec,
+    variant: str | None,
+    seen: int,
+    max_paths: int = 20000,
+    max_branches: int = 200,
+    feasible: Feasible | None = None,
 ) -> list[Path]:
-    """Every path of ``spec``'s robogram for a robot that observes ``seen`` other points."""
+    """Every path of ``spec``'s robogram for a robot that observes ``seen`` other points.
+
+    ``feasible``: an oracle that rules out branch outcomes no input can take (then only the
+    paths some input may take are returned); without one every outcome is taken."""
     nvars = 2 * (seen + 1)
     out: list[Path] = []
     prefix: list[bool] = []
+    forced: list[bool] = []
     while True:
-        dec = _Decider(prefix, max_branches)
+        dec = _Decider(prefix, forced, max_branches, feasible)
         v = [Poly.variable(j, nvars, dec) for j in range(nvars)]
         pts = [Point(v[2 * j], v[2 * j + 1]) for j in range(seen + 1)]  # type: ignore[arg-type]
         try:
@@ -277,9 +313,10 @@ def robogram_paths(
         out.append(Path(seen, tuple(dec.conditions), result))
         if len(out) > max_paths:
             raise NotSymbolic(f"more than {max_paths} paths")
-        taken = dec.taken
-        while taken and taken[-1]:
+        taken, forced = dec.taken, dec.forced
+        while taken and (taken[-1] or forced[-1]):  # the last outcome with an untried other one
             taken.pop()
+            forced.pop()
         if not taken:
             return out
         taken[-1] = True

@@ -36,6 +36,7 @@ from verify.model.model import Model
 from verify.model.semantics import Move, Step
 from verify.model.trace import Trace
 from verify.model.views import legal_views
+from verify.proofs.paths_z3 import condition_z3, sqrt3_facts, to_z3
 from verify.proofs.solvers import decide_within
 from verify.proofs.symbolic import Path, Poly, robogram_paths
 
@@ -88,29 +89,15 @@ def _representative(blocks: Sequence[int]) -> tuple[Point, ...]:
 
 
 def _to_z3(poly: Poly, values: Sequence[Any]) -> Any:
-    total: Any = 0
-    for mono, c in poly.terms.items():
-        term: Any = _real(c)
-        for v, e in zip(values, mono, strict=True):
-            for _ in range(e):
-                term = term * v
-        total = total + term
-    return total
-
-
-def _real(c: Fraction) -> Any:
     import z3
 
-    return z3.Q(c.numerator, c.denominator)
+    return to_z3(poly, values, sqrt3_facts(z3)[0])
 
 
 def _condition(cond: Any, values: Sequence[Any]) -> Any:
-    e = _to_z3(cond.poly, values)
-    if cond.relation == "==":
-        return e == 0 if cond.holds else e != 0
-    if cond.relation == "<":
-        return e < 0 if cond.holds else e >= 0
-    return e <= 0 if cond.holds else e > 0
+    import z3
+
+    return condition_z3(cond, values, sqrt3_facts(z3)[0])
 
 
 def _exact_value(v: Any) -> QSqrt3 | None:
@@ -164,9 +151,9 @@ def _span_search(algorithm: str, variant: str | None, model: Model, claim: str, 
         stats["families"] += 1
         xs = [zero, z3.RealVal(1)] + [z3.Real(f"x{b}") for b in range(2, m)]
         ys = [zero, zero] + [z3.Real(f"y{b}") for b in range(2, m)]
-        distinct = [  # always true: the blocks are distinct points
+        distinct = [  # always true: the blocks are distinct points (and sqrt3 is sqrt3)
             z3.Or(xs[a] != xs[b], ys[a] != ys[b]) for a, b in itertools.combinations(range(m), 2)
-        ]
+        ] + sqrt3_facts(z3)[1]
         fast = z3.Solver()
         fast.set("rlimit", FAST_RLIMIT)
         fast.add(*distinct)

@@ -37,7 +37,14 @@ from verify.verdicts.bounded import (
 from verify.verdicts.bounds import DEFAULT_BOUNDS, Bounds
 from verify.verdicts.evidence import committed
 from verify.verdicts.exhaustive import EXPLORE_DEPTH, explore_both, explore_verdict
-from verify.verdicts.proved import CONVEXITY_PROOFS, collinear_check, convexity_proof, default_model, smt_check
+from verify.verdicts.proved import (
+    CONVEXITY_PROOFS,
+    collinear_check,
+    convexity_proof,
+    default_model,
+    per_cycle_proof,
+    smt_check,
+)
 from verify.verdicts.simulation_claims import check_simulation_claim
 
 
@@ -107,6 +114,9 @@ def _check_variant(
     known = committed(claim, variant, folder)
     if known is not None:
         return known
+    bounded = per_cycle_proof(claim, variant, cmd)
+    if bounded is not None:
+        return bounded
     cmd += f" --seed {seed}"
     if claim.algorithm == "gather42" and claim.id in EVENTUAL:
         first = explore_both(claim, variant, budget, seed, folder, save, cmd)

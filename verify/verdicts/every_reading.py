@@ -27,7 +27,7 @@ from verify.verdicts.bounded import DEFAULT_BUDGET, random_verdict, work_bound
 from verify.verdicts.check import check_claim
 from verify.verdicts.evidence import committed
 from verify.verdicts.exhaustive import explore_both
-from verify.verdicts.proved import CONVEXITY_PROOFS, collinear_check, convexity_proof
+from verify.verdicts.proved import CONVEXITY_PROOFS, collinear_check, convexity_proof, per_cycle_proof
 
 __all__ = ["check", "check_under"]
 
@@ -80,6 +80,9 @@ def check_under(
     found = committed(claim, variant, folder, reading)
     if found is not None:
         return dataclasses.replace(found, model=reading)
+    bounded = per_cycle_proof(claim, variant, cmd, reading)  # it covers every reading of the model
+    if bounded is not None:
+        return bounded
     if claim.method == "exhaustive:collinear":
         model = reading_model(Model(scheduler, 4, (2, 2), False, exact(1) / 10, "none", rule), target)
         return dataclasses.replace(collinear_check(claim, variant, model, folder, True, cmd), model=reading)

@@ -10,6 +10,7 @@ from algorithms.registry import get_algorithm
 from verify.claims.registry import Claim
 from verify.claims.verdict import CheckResult, Verdict
 from verify.model.model import Model
+from verify.proofs.bounded_n import PER_CYCLE, prove_per_cycle
 from verify.proofs.enumeration import collinear_same_destination
 from verify.proofs.smt import lemma2, lemma4_scalene
 from verify.proofs.symbolic import NotSymbolic, convex_certificate
@@ -117,3 +118,31 @@ def smt_check(claim: Claim, variant: str | None, budget: float, cmd: str) -> Che
         None,
         stats,
     )
+
+
+def per_cycle_proof(claim: Claim, variant: str | None, cmd: str, reading: str = "stated") -> CheckResult | None:
+    """Lemma 7's claims for every N up to N_BOUND (verify/proofs/bounded_n.py), or None when
+    the proof does not go through (a destination breaks the property, or z3 gives up): the
+    searches then look for the execution."""
+    if claim.id not in PER_CYCLE:
+        return None
+    try:
+        out = prove_per_cycle(claim.id, claim.algorithm or "", variant)
+    except NotSymbolic:
+        return None
+    if out.status != "proved":
+        return None
+    seen = ", ".join(f"{k} point{'s' * (k > 1)}: {v} paths" for k, v in out.paths.items())
+    evidence = (
+        f"for every N <= {out.max_n}, under every scheduler, view rule, stop, frame and ASYNC interleaving "
+        f"(pending moves included). The invariant: every cycle of a robot below its topmost observed line "
+        f"moves from its start s along the segment to its destination d, by at least min(delta, |d - s|) "
+        f"(or all of it), and {out.detail}; the frames (translation, positive scale, mirrored x) keep it. "
+        f"Decided for every observation of 1 to {out.max_n - 2} points with one above the robot (K <= N - 2 "
+        f"under every reading): symbolic execution of the robogram with z3 ruling out impossible branch "
+        f"outcomes ({seen}, each path cross-checked against the robogram on exact inputs), then one z3 "
+        f"query per path and destination, {out.queries} in all, each unsat ({out.seconds:g} s)"
+    )
+    stats = {"max_n": out.max_n, "queries": out.queries, "unsat": out.queries, "solver": "z3", "paths": out.paths}
+    method = "symbolic execution and z3, per-cycle invariant"
+    return CheckResult(claim.id, variant, Verdict.PROVED_FOR_N, method, evidence, cmd, None, stats, reading)

@@ -25,6 +25,8 @@ Verdicts: **proved** (an exact decision procedure covered the whole claim),
 several files refute a cell, the strongest is cited: one that also breaks the intended
 reading and the most readings, then one with no degenerate coincidence, then the
 shortest; the evidence says which readings its file refutes, each re-checked by replay),
+**proved for N <= B** (an exact decision procedure covered the claim for every number of
+robots up to B, not beyond; the evidence states the invariant it rests on),
 **not-refuted** (a bounded search found nothing; the evidence says what was searched; this
 is not a proof), **unknown** (no checker yet, or a solver gave up). A claim with several
 readings has one row per reading; a claim about Algorithm 2 has one row per reading of
@@ -61,6 +63,7 @@ AMBIGUITIES = """
 
 _SHOW = {
     Verdict.PROVED: "**proved**",
+    Verdict.PROVED_FOR_N: "**proved for N <= {max_n}**",
     Verdict.REFUTED: "**refuted**",
     Verdict.NOT_REFUTED: "not-refuted",
     Verdict.UNKNOWN: "unknown",
@@ -90,7 +93,7 @@ def render(results: Sequence[CheckResult]) -> str:
             if r.refutes:
                 evidence += f"; the file refutes {refutes_text(r.refutes)}"
             lines.append(
-                f"| `{c.id}` | {r.variant or '-'} | {_cell(c.where)} | {_SHOW[r.verdict]} | {_cell(r.method)} "
+                f"| `{c.id}` | {r.variant or '-'} | {_cell(c.where)} | {_shown(r)} | {_cell(r.method)} "
                 f"| {_cell(evidence)} | `{r.command}` |"
             )
 
@@ -124,8 +127,12 @@ def refutes_text(cells: Sequence[tuple[str | None, str]]) -> str:
     return "; ".join(f"{', '.join(vs)} under {', '.join(ms)}" for ms, vs in groups.items())
 
 
+def _shown(r: CheckResult) -> str:
+    return _SHOW[r.verdict].format(max_n=r.stats.get("max_n", "?"))
+
+
 def _short(r: CheckResult) -> str:
-    text = _SHOW[r.verdict]
+    text = _shown(r)
     if r.counterexample:
         text += f" [file]({r.counterexample})"
     return text

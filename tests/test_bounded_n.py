@@ -1,0 +1,75 @@
+"""Proofs for every N up to a bound (verify/proofs/bounded_n.py): Lemma 7's per-cycle claims."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from algorithms import golines
+from algorithms.geometry import Point
+from algorithms.registry import USER_ALGORITHMS, AlgorithmSpec, get_algorithm, register_user_algorithm
+from verify.claims.registry import claims_named
+from verify.claims.verdict import Verdict
+from verify.cli.main import main
+from verify.proofs.bounded_n import prove_per_cycle
+from verify.proofs.paths_z3 import z3_feasible
+from verify.proofs.symbolic import cross_check, robogram_paths
+from verify.verdicts.proved import per_cycle_proof
+
+
+def test_algorithm_2_is_followed_symbolically_with_z3_ruling_out_impossible_branches():
+    spec = get_algorithm("golines")
+    every = robogram_paths(spec, None, 1)
+    feasible = robogram_paths(spec, None, 1, feasible=z3_feasible(4))
+    assert len(feasible) < len(every)
+    cross_check(spec, None, feasible, 1)  # each exact input takes exactly one of them, to the same places
+    # the paths that remain are those some input takes: each one's conditions are satisfiable
+    assert all(p.conditions or len(feasible) == 1 for p in feasible)
+
+
+@pytest.mark.parametrize("variant", list(golines.VARIANTS))
+def test_go_lines_and_bounded_progress_hold_per_cycle_for_every_reading_of_the_robogram(variant):
+    for claim in ("lemma-7/go-lines", "lemma-7/bounded"):
+        out = prove_per_cycle(claim, "golines", variant)
+        assert out.status == "proved" and out.max_n == 4 and out.queries >= 70, (claim, out)
+
+
+def test_progress_fails_per_cycle_exactly_where_a_committed_file_refutes_it():
+    """The literal readings send a robot below its top line to its own position (no rise):
+    the proof finds that destination; the intended readings rise."""
+    for variant in ("pseudocode", "prose"):
+        out = prove_per_cycle("lemma-7/progress", "golines", variant)
+        assert out.status == "fails" and "breaks it when" in out.detail
+    for variant in ("intended-pseudocode", "intended-prose"):
+        assert prove_per_cycle("lemma-7/progress", "golines", variant).status == "proved"
+
+
+def _off_the_go_line(own, others, variant=None):
+    """A planted bug: Algorithm 2 (intended prose), but a Go-line target moved right by 1."""
+    out = golines.destinations(own, others, "intended-prose")
+    if others and any(p.y > own.y for p in others):
+        return tuple(Point(d.x + 1, d.y) if d.x != own.x else d for d in out)
+    return out
+
+
+def test_a_planted_bug_breaks_the_per_cycle_proof():
+    spec = AlgorithmSpec("tests:off-the-go-line", "planted bug", "-", {"default": ""}, "default", _off_the_go_line, {})
+    register_user_algorithm(spec)
+    try:
+        out = prove_per_cycle("lemma-7/go-lines", spec.id, None)
+        assert out.status == "fails" and "destination (" in out.detail
+        assert prove_per_cycle("lemma-7/bounded", spec.id, None).status == "fails"
+    finally:
+        USER_ALGORITHMS.pop(spec.id, None)
+
+
+def test_the_verdict_says_proved_for_n_up_to_the_bound_never_plain_proved(capsys):
+    [claim] = claims_named("lemma-7/go-lines")
+    r = per_cycle_proof(claim, "intended-prose", "verify check lemma-7/go-lines")
+    assert r is not None and r.verdict is Verdict.PROVED_FOR_N and r.verdict_text == "proved for N <= 4"
+    assert "The invariant: every cycle of a robot below its topmost observed line" in r.evidence
+    code = main(["check", "lemma-7/go-lines", "--json"])
+    rows = [json.loads(line) for line in capsys.readouterr().out.splitlines()]
+    assert code == 0 and {row["verdict"] for row in rows} == {"proved-for-n"}
+    assert all(row["stats"]["max_n"] == 4 and row["stats"]["unsat"] == row["stats"]["queries"] for row in rows)

@@ -1,0 +1,126 @@
+"""Proofs for every N up to a bound: a property of each cycle, over every observation.
+
+Lemma 7's claims speak of one Look-Compute-Move cycle of a robot below its topmost
+observed line: where it goes (vertically or along a Go-line), and how much height it
+gains. Such a claim follows from a property of the destination the robogram computes from
+the observation alone, whatever the rest of the execution:
+
+- a cycle ends on the segment from its start s to its destination d (a non-rigid move
+  stops on the way, an ASYNC robot's pending move advances along it), after at least
+  min(delta, |d - s|) of it, so the move is lambda * (d - s) with lambda * |d - s| >=
+  min(delta, |d - s|), lambda in [0, 1];
+- the robot computes d in its own frame, which differs from the global one by a
+  translation, a positive scale and perhaps a mirrored x axis (agreement on the y axis),
+  and each property below is invariant under those;
+- a robot sees at most K <= N - 2 other positions under every reading of the view rule.
+
+So the claim holds for every execution with N robots, under every scheduler, view rule,
+stop and frame, once the destination property holds for every observation of 1 to N - 2
+points with one of them above the robot: the invariant. That is decided here, for each
+number of observed points up to a bound, on every path of the robogram's symbolic
+execution (:mod:`verify.proofs.symbolic`, with z3 ruling out the branch outcomes no input
+can take), by one z3 query per path and destination: the path's conditions, a point above,
+and the negated property. Unsat for every query proves the claim for N <= bound + 2; a
+model is a destination that breaks the property, and no proof.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Any
+
+from algorithms.registry import get_algorithm
+from verify.proofs.paths_z3 import condition_z3, sqrt3_facts, to_z3, z3_feasible
+from verify.proofs.symbolic import Path, cross_check, robogram_paths, show
+
+__all__ = ["N_BOUND", "PER_CYCLE", "CycleProof", "prove_per_cycle"]
+
+#: Robots up to which the per-cycle proofs are decided (observations of 1 to N_BOUND - 2 points).
+N_BOUND = 4
+
+
+def _go_lines(z3: Any, dx: Any, dy: Any) -> Any:
+    return z3.And(dy >= 0, z3.Or(dx == 0, dy * dy == 3 * dx * dx))
+
+
+def _bounded(z3: Any, dx: Any, dy: Any) -> Any:
+    return z3.And(dy >= 0, 4 * dy * dy >= 3 * (dx * dx + dy * dy))
+
+
+def _progress(z3: Any, dx: Any, dy: Any) -> Any:
+    return dy > 0
+
+
+#: claim -> (the destination property d - s = (dx, dy) must have, in words; as z3).
+PER_CYCLE: dict[str, tuple[str, Callable[[Any, Any, Any], Any]]] = {
+    "lemma-7/go-lines": (
+        "d - s is vertical or along a Go-line, upwards (dy >= 0, and dx = 0 or dy^2 = 3 dx^2)",
+        _go_lines,
+    ),
+    "lemma-7/bounded": ("the rise is at least sqrt(3)/2 of the way (dy >= 0, 4 dy^2 >= 3 |d - s|^2)", _bounded),
+    "lemma-7/progress": ("the robot rises (dy > 0)", _progress),
+}
+
+
+@dataclass(frozen=True, slots=True)
+class CycleProof:
+    """The outcome: "proved" (every query unsat), "fails" (a destination breaks it) or "unknown"."""
+
+    status: str
+    max_n: int
+    queries: int = 0
+    paths: dict[int, int] = field(default_factory=dict)  # observed points -> paths
+    seconds: float = 0.0
+    detail: str = ""
+
+
+_PATHS: dict[tuple[object, str | None, int], tuple[Path, ...]] = {}
+
+
+def _paths(algorithm: str, variant: str | None, seen: int) -> tuple[Path, ...]:
+    """The robogram's feasible paths (cross-checked), once per robogram function in a run:
+    the claims and readings that a proof serves share them."""
+    spec = get_algorithm(algorithm)
+    key = (spec.robogram, variant, seen)
+    if key not in _PATHS:
+        paths = robogram_paths(spec, variant, seen, feasible=z3_feasible(2 * (seen + 1)))
+        cross_check(spec, variant, paths, seen)
+        _PATHS[key] = tuple(paths)
+    return _PATHS[key]
+
+
+def prove_per_cycle(claim: str, algorithm: str, variant: str | None, max_n: int = N_BOUND) -> CycleProof:
+    """Decide ``claim``'s destination property for every observation of 1 to max_n - 2 points
+    with one above the robot (raises NotSymbolic when the robogram cannot be followed)."""
+    import z3
+
+    words, prop = PER_CYCLE[claim]
+    t0 = time.perf_counter()
+    queries, counts = 0, {}
+    for seen in range(1, max_n - 1):
+        paths = _paths(algorithm, variant, seen)
+        counts[seen] = len(paths)
+        values = [z3.Real(f"v{j}") for j in range(2 * (seen + 1))]
+        r3, facts = sqrt3_facts(z3)
+        x0, y0 = values[0], values[1]
+        above = z3.Or(*[values[2 * j + 1] > y0 for j in range(1, seen + 1)])
+        for path in paths:
+            conds = [condition_z3(c, values, r3) for c in path.conditions]
+            for dest in path.destinations:
+                queries += 1
+                dx = to_z3(dest.x, values, r3) - x0  # type: ignore[arg-type]
+                dy = to_z3(dest.y, values, r3) - y0  # type: ignore[arg-type]
+                solver = z3.SolverFor("QF_NRA")
+                solver.set("rlimit", 5_000_000)
+                solver.add(*facts, *conds, above, z3.Not(prop(z3, dx, dy)))
+                answer = solver.check()
+                if answer == z3.unsat:
+                    continue
+                when = " and ".join(map(str, path.conditions)) or "always"
+                kind = "fails" if answer == z3.sat else "unknown"
+                what = "breaks" if answer == z3.sat else "may break (z3: unknown)"
+                detail = f"the destination {show(dest)}, seeing {seen} points, {what} it when {when}"
+                return CycleProof(kind, max_n, queries, counts, round(time.perf_counter() - t0, 1), detail)
+    return CycleProof("proved", max_n, queries, counts, round(time.perf_counter() - t0, 1), words)
