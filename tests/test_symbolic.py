@@ -114,12 +114,12 @@ def _reflect(own, others):
 def test_a_robogram_that_swallows_the_executor_s_exception_is_not_followed():
     def sly(own, others, variant=None):
         try:
-            sorted(set(others))  # hashes a coordinate: the executor cannot follow
+            others[0].x.sign() if others else None  # a method of the exact kernel: not followed
         except Exception:
             return (own,)
         return _reflect(own, others) if others else (own,)
 
-    with pytest.raises(NotSymbolic, match="hashed"):
+    with pytest.raises(NotSymbolic, match="'sign'"):
         convex_certificate(_spec(sly), None, 1)
 
 
