@@ -111,3 +111,20 @@ def _wrong_views(config, i, model, sizes):
     reps = sorted(min(r) for r in where.values())
     for size in sorted(sizes(len(reps), model)):
         yield from combinations(reps, min(size, len(reps) + 1))
+
+
+def test_a_planted_bug_turns_the_per_cycle_proof_into_a_replaying_refutation(monkeypatch, tmp_path):
+    """Lemma 7's Go-line claim is proved for N <= 4 for Algorithm 2; with Go-lines at 45
+    degrees the proof's z3 query has a model, which becomes an execution that replays."""
+    from verify.claims.replay import replay_file
+    from verify.verdicts.check import check_claim
+
+    [target] = resolve("lemma-7/go-lines")
+    [proved] = [r for r in check_claim(target, folder=tmp_path, save=False) if r.variant == "pseudocode"]
+    assert proved.verdict is Verdict.PROVED_FOR_N
+    _plant(monkeypatch, "golines", go_lines_at_45_degrees)
+    results = check_claim(target, folder=tmp_path)
+    assert all(r.verdict is Verdict.REFUTED for r in results), [r.evidence for r in results]
+    assert (results[0].found_by or "").startswith("symbolic execution and z3, per-cycle")
+    replayed = replay_file(tmp_path / results[0].counterexample.split("/")[-1])
+    assert replayed.valid and any(v.claim == "lemma-7/go-lines" for v in replayed.violations)

@@ -26,13 +26,20 @@ model is a destination that breaks the property, and no proof.
 
 from __future__ import annotations
 
+import itertools
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from fractions import Fraction
 from typing import Any
 
+from algorithms.field import exact
+from algorithms.geometry import Point
 from algorithms.registry import get_algorithm
-from verify.proofs.paths_z3 import condition_z3, sqrt3_facts, to_z3, z3_feasible
+from verify.model.asynchrony import End, Look, MoveTo
+from verify.model.model import Model
+from verify.model.trace import Trace
+from verify.proofs.paths_z3 import condition_z3, exact_value, sqrt3_facts, to_z3, z3_feasible
 from verify.proofs.symbolic import Path, cross_check, robogram_paths, show
 
 __all__ = ["N_BOUND", "PER_CYCLE", "CycleProof", "prove_per_cycle"]
@@ -66,7 +73,11 @@ PER_CYCLE: dict[str, tuple[str, Callable[[Any, Any, Any], Any]]] = {
 
 @dataclass(frozen=True, slots=True)
 class CycleProof:
-    """The outcome: "proved" (every query unsat), "fails" (a destination breaks it) or "unknown"."""
+    """The outcome: "proved" (every query unsat), "fails" (a destination breaks it) or "unknown".
+
+    For "fails", ``found`` is the cycle z3's model describes when its numbers lie in
+    Q(sqrt3): an ASYNC execution of the paper's model (robot 0 looks, moves all the way,
+    ends), for whoever replays it; None otherwise."""
 
     status: str
     max_n: int
@@ -74,6 +85,26 @@ class CycleProof:
     paths: dict[int, int] = field(default_factory=dict)  # observed points -> paths
     seconds: float = 0.0
     detail: str = ""
+    found: Trace | None = None
+
+
+def _cycle(
+    model_z3: Any, values: list[Any], seen: int, choice: int, algorithm: str, variant: str | None
+) -> Trace | None:
+    """The one-cycle execution of a z3 model: robot 0 at the observer's point, robots 1..seen
+    at the points it sees, one more robot it is not shown (K = seen <= N - 2), far below."""
+    coords = [exact_value(model_z3.evaluate(v, model_completion=True)) for v in values]
+    if any(c is None for c in coords):
+        return None
+    pts = [Point(coords[2 * j], coords[2 * j + 1]) for j in range(seen + 1)]  # type: ignore[arg-type]
+    low = min(p.y for p in pts) - 1 - max(abs(p.x) for p in pts)
+    config = (*pts, Point(pts[0].x, low))
+    n = seen + 2
+    model = Model("async", n, (1, n - 2), False, exact(Fraction(1, 10)), "y-axis")
+    options = get_algorithm(algorithm).destinations(pts[0], tuple(pts[1:]), variant)
+    look = Look(0, tuple(range(1, seen + 1)), None, choice if len(options) > 1 else None)
+    events = (look, MoveTo(0, exact(1)), End(0))
+    return Trace(algorithm, variant, model, config, (), events=events)
 
 
 _PATHS: dict[tuple[object, str | None, int], tuple[Path, ...]] = {}
@@ -106,15 +137,19 @@ def prove_per_cycle(claim: str, algorithm: str, variant: str | None, max_n: int 
         r3, facts = sqrt3_facts(z3)
         x0, y0 = values[0], values[1]
         above = z3.Or(*[values[2 * j + 1] > y0 for j in range(1, seen + 1)])
+        distinct = [  # an observation shows distinct points
+            z3.Or(values[2 * a] != values[2 * b], values[2 * a + 1] != values[2 * b + 1])
+            for a, b in itertools.combinations(range(seen + 1), 2)
+        ]
         for path in paths:
             conds = [condition_z3(c, values, r3) for c in path.conditions]
-            for dest in path.destinations:
+            for choice, dest in enumerate(path.destinations):
                 queries += 1
                 dx = to_z3(dest.x, values, r3) - x0  # type: ignore[arg-type]
                 dy = to_z3(dest.y, values, r3) - y0  # type: ignore[arg-type]
                 solver = z3.SolverFor("QF_NRA")
                 solver.set("rlimit", 5_000_000)
-                solver.add(*facts, *conds, above, z3.Not(prop(z3, dx, dy)))
+                solver.add(*facts, *distinct, *conds, above, z3.Not(prop(z3, dx, dy)))
                 answer = solver.check()
                 if answer == z3.unsat:
                     continue
@@ -122,5 +157,7 @@ def prove_per_cycle(claim: str, algorithm: str, variant: str | None, max_n: int 
                 kind = "fails" if answer == z3.sat else "unknown"
                 what = "breaks" if answer == z3.sat else "may break (z3: unknown)"
                 detail = f"the destination {show(dest)}, seeing {seen} points, {what} it when {when}"
-                return CycleProof(kind, max_n, queries, counts, round(time.perf_counter() - t0, 1), detail)
+                found = _cycle(solver.model(), values, seen, choice, algorithm, variant) if kind == "fails" else None
+                seconds = round(time.perf_counter() - t0, 1)
+                return CycleProof(kind, max_n, queries, counts, seconds, detail, found)
     return CycleProof("proved", max_n, queries, counts, round(time.perf_counter() - t0, 1), words)

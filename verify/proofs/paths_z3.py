@@ -6,14 +6,15 @@ and ``sqrt3 > 0`` (:func:`sqrt3_facts`), which every query that uses it includes
 
 from __future__ import annotations
 
+import math
 from collections.abc import Sequence
 from fractions import Fraction
 from typing import Any
 
-from algorithms.field import QSqrt3
+from algorithms.field import QSqrt3, exact
 from verify.proofs.symbolic import Condition, Feasible, Poly
 
-__all__ = ["condition_z3", "sqrt3_facts", "to_z3", "z3_feasible"]
+__all__ = ["condition_z3", "exact_value", "sqrt3_facts", "to_z3", "z3_feasible"]
 
 
 def sqrt3_facts(z3: Any) -> tuple[Any, list[Any]]:
@@ -68,3 +69,34 @@ def z3_feasible(nvars: int, rlimit: int = 2_000_000) -> Feasible:
         return bool(solver.check() != z3.unsat)
 
     return feasible
+
+
+def exact_value(v: Any) -> QSqrt3 | None:
+    """A z3 model value as an exact number: rational, or a quadratic irrational in Q(sqrt3)."""
+    import z3
+
+    if z3.is_rational_value(v):
+        return exact(Fraction(v.numerator_as_long(), v.denominator_as_long()))
+    if not z3.is_algebraic_value(v):
+        return None
+    coeffs = [Fraction(int(str(c))) for c in v.poly()]  # integers, constant term first
+    if len(coeffs) != 3:
+        return None
+    c0, c1, c2 = coeffs  # c2 x^2 + c1 x + c0 = 0
+    q = _rational_sqrt((c1 * c1 - 4 * c2 * c0) / 3)  # the discriminant is 3 q^2 in Q(sqrt3)
+    if q is None:
+        return None
+    approx = exact(v.approx(30).as_fraction())
+    for sign in (1, -1):
+        x = QSqrt3(Fraction(-c1, 2 * c2), Fraction(sign, 2 * c2) * q)
+        if abs(x - approx) < exact(Fraction(1, 10**6)):  # type: ignore[operator]
+            return x
+    return None
+
+
+def _rational_sqrt(q: Fraction) -> Fraction | None:
+    if q < 0:
+        return None
+    n, d = q.numerator, q.denominator
+    rn, rd = math.isqrt(n), math.isqrt(d)
+    return Fraction(rn, rd) if rn * rn == n and rd * rd == d else None

@@ -20,23 +20,21 @@ own timeout), with a fresh solver per family of choices.
 from __future__ import annotations
 
 import itertools
-import math
 import multiprocessing as mp
 import os
 import time
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass, field
-from fractions import Fraction
 from typing import Any
 
-from algorithms.field import QSqrt3, exact
+from algorithms.field import exact
 from algorithms.geometry import Point
 from algorithms.registry import get_algorithm
 from verify.model.model import Model
 from verify.model.semantics import Move, Step
 from verify.model.trace import Trace
 from verify.model.views import legal_views
-from verify.proofs.paths_z3 import condition_z3, sqrt3_facts, to_z3
+from verify.proofs.paths_z3 import condition_z3, exact_value, sqrt3_facts, to_z3
 from verify.proofs.solvers import decide_within
 from verify.proofs.symbolic import Path, Poly, robogram_paths
 
@@ -98,37 +96,6 @@ def _condition(cond: Any, values: Sequence[Any]) -> Any:
     import z3
 
     return condition_z3(cond, values, sqrt3_facts(z3)[0])
-
-
-def _exact_value(v: Any) -> QSqrt3 | None:
-    """A z3 model value as an exact number: rational, or a quadratic irrational in Q(sqrt3)."""
-    import z3
-
-    if z3.is_rational_value(v):
-        return exact(Fraction(v.numerator_as_long(), v.denominator_as_long()))
-    if not z3.is_algebraic_value(v):
-        return None
-    coeffs = [Fraction(int(str(c))) for c in v.poly()]  # integers, constant term first
-    if len(coeffs) != 3:
-        return None
-    c0, c1, c2 = coeffs  # c2 x^2 + c1 x + c0 = 0
-    q = _rational_sqrt((c1 * c1 - 4 * c2 * c0) / 3)  # the discriminant is 3 q^2 in Q(sqrt3)
-    if q is None:
-        return None
-    approx = exact(v.approx(30).as_fraction())
-    for sign in (1, -1):
-        x = QSqrt3(Fraction(-c1, 2 * c2), Fraction(sign, 2 * c2) * q)
-        if abs(x - approx) < exact(Fraction(1, 10**6)):  # type: ignore[operator]
-            return x
-    return None
-
-
-def _rational_sqrt(q: Fraction) -> Fraction | None:
-    if q < 0:
-        return None
-    n, d = q.numerator, q.denominator
-    rn, rd = math.isqrt(n), math.isqrt(d)
-    return Fraction(rn, rd) if rn * rn == n and rd * rd == d else None
 
 
 def _span_search(algorithm: str, variant: str | None, model: Model, claim: str, queue: Any) -> None:
@@ -285,8 +252,8 @@ def _trace(
 ) -> Trace | None:
     spots = []
     for x, y in zip(xs, ys, strict=True):
-        ex = _exact_value(z3model.evaluate(x, model_completion=True))
-        ey = _exact_value(z3model.evaluate(y, model_completion=True))
+        ex = exact_value(z3model.evaluate(x, model_completion=True))
+        ey = exact_value(z3model.evaluate(y, model_completion=True))
         if ex is None or ey is None:
             return None
         spots.append(Point(ex, ey))

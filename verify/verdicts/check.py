@@ -114,7 +114,7 @@ def _check_variant(
     known = committed(claim, variant, folder)
     if known is not None:
         return known
-    bounded = per_cycle_proof(claim, variant, cmd)
+    bounded = per_cycle_proof(claim, variant, cmd, folder=folder, save=save)
     if bounded is not None:
         return bounded
     cmd += f" --seed {seed}"

@@ -120,16 +120,34 @@ def smt_check(claim: Claim, variant: str | None, budget: float, cmd: str) -> Che
     )
 
 
-def per_cycle_proof(claim: Claim, variant: str | None, cmd: str, reading: str = "stated") -> CheckResult | None:
-    """Lemma 7's claims for every N up to N_BOUND (verify/proofs/bounded_n.py), or None when
-    the proof does not go through (a destination breaks the property, or z3 gives up): the
-    searches then look for the execution."""
+def per_cycle_proof(
+    claim: Claim,
+    variant: str | None,
+    cmd: str,
+    reading: str = "stated",
+    folder: Path | None = None,
+    save: bool = True,
+) -> CheckResult | None:
+    """Lemma 7's claims for every N up to N_BOUND (verify/proofs/bounded_n.py). When a
+    destination breaks the property, the cycle z3 found is replayed and (with ``folder``)
+    saved as the refutation; None when the proof does not apply or z3 gives up (the
+    searches then look for an execution)."""
     if claim.id not in PER_CYCLE:
         return None
     try:
         out = prove_per_cycle(claim.id, claim.algorithm or "", variant)
     except NotSymbolic:
         return None
+    if out.status == "fails" and out.found is not None and folder is not None and reading == "stated":
+        trace = dataclasses.replace(
+            out.found,
+            claim=claim.id,
+            expect={"gathered": False},
+            meta={"title": f"z3 found a cycle that breaks {claim.id}", "found_by": "verify.proofs.bounded_n"},
+        )
+        stats = {"queries": out.queries, "paths": out.paths}
+        method = "symbolic execution and z3, per-cycle: a model of the negated property, replayed"
+        return confirm(claim, variant, trace, folder, save, method, stats, cmd)
     if out.status != "proved":
         return None
     seen = ", ".join(f"{k} point{'s' * (k > 1)}: {v} paths" for k, v in out.paths.items())
@@ -141,7 +159,7 @@ def per_cycle_proof(claim: Claim, variant: str | None, cmd: str, reading: str = 
         f"Decided for every observation of 1 to {out.max_n - 2} points with one above the robot (K <= N - 2 "
         f"under every reading): symbolic execution of the robogram with z3 ruling out impossible branch "
         f"outcomes ({seen}, each path cross-checked against the robogram on exact inputs), then one z3 "
-        f"query per path and destination, {out.queries} in all, each unsat ({out.seconds:g} s)"
+        f"query per path and destination, {out.queries} in all, each unsat"
     )
     stats = {"max_n": out.max_n, "queries": out.queries, "unsat": out.queries, "solver": "z3", "paths": out.paths}
     method = "symbolic execution and z3, per-cycle invariant"
