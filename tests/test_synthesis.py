@@ -7,7 +7,8 @@ import pytest
 from algorithms.field import QSqrt3, exact
 from verify.claims.registry import resolve
 from verify.claims.verdict import Verdict
-from verify.proofs.synthesis import _exact_value, set_partitions
+from verify.proofs.paths_z3 import exact_value
+from verify.proofs.synthesis import set_partitions
 from verify.verdicts.check import search_claim
 
 z3 = pytest.importorskip("z3")
@@ -36,14 +37,14 @@ def test_set_partitions_are_the_bell_numbers_and_label_blocks_in_order():
     ],
 )
 def test_model_values_come_back_exact(constraints, expected):
-    assert _exact_value(_value(*constraints)) == expected
+    assert exact_value(_value(*constraints)) == expected
 
 
 @pytest.mark.parametrize(
     "constraints", [(lambda x: x * x == 2,), (lambda x: x * x * x == 3,), (lambda x: x * x == 6, lambda x: x > 0)]
 )
 def test_values_outside_q_sqrt3_are_refused_not_rounded(constraints):
-    assert _exact_value(_value(*constraints)) is None
+    assert exact_value(_value(*constraints)) is None
 
 
 def test_a_timeout_is_not_refuted_and_says_so(tmp_path):

@@ -122,9 +122,20 @@ def _paths(algorithm: str, variant: str | None, seen: int) -> tuple[Path, ...]:
     return _PATHS[key]
 
 
+_PROOFS: dict[tuple[str, object, str | None, int], CycleProof] = {}
+
+
 def prove_per_cycle(claim: str, algorithm: str, variant: str | None, max_n: int = N_BOUND) -> CycleProof:
     """Decide ``claim``'s destination property for every observation of 1 to max_n - 2 points
-    with one above the robot (raises NotSymbolic when the robogram cannot be followed)."""
+    with one above the robot (raises NotSymbolic when the robogram cannot be followed); once
+    per robogram function in a run (every reading of the model asks for the same proof)."""
+    key = (claim, get_algorithm(algorithm).robogram, variant, max_n)
+    if key not in _PROOFS:
+        _PROOFS[key] = _prove(claim, algorithm, variant, max_n)
+    return _PROOFS[key]
+
+
+def _prove(claim: str, algorithm: str, variant: str | None, max_n: int) -> CycleProof:
     import z3
 
     words, prop = PER_CYCLE[claim]
