@@ -73,3 +73,19 @@ def test_the_verdict_says_proved_for_n_up_to_the_bound_never_plain_proved(capsys
     rows = [json.loads(line) for line in capsys.readouterr().out.splitlines()]
     assert code == 0 and {row["verdict"] for row in rows} == {"proved-for-n"}
     assert all(row["stats"]["max_n"] == 4 and row["stats"]["unsat"] == row["stats"]["queries"] for row in rows)
+
+
+def test_the_per_cycle_proofs_are_written_as_smt_files_that_both_solvers_recheck(tmp_path, capsys):
+    code = main(["check", "lemma-7/go-lines", "--proof-dir", str(tmp_path)])
+    out = capsys.readouterr().out
+    assert code == 0 and out.count("queries written to") == 4 and "cvc5 74 of 74 unsat" in out
+    folder = tmp_path / "lemma-7-go-lines-prose"
+    manifest = json.loads((folder / "manifest.json").read_text())
+    assert manifest["claim"] == "lemma-7/go-lines/prose" and len(manifest["queries"]) == 74
+    first = (folder / "query-001.smt2").read_text()
+    assert "; expected: unsat" in first and "(declare-fun sqrt3 () Real)" in first and "(check-sat)" in first
+    assert main(["check", "--recheck", str(folder)]) == 0
+    assert "z3 74 of 74 unsat, cvc5 74 of 74 unsat: re-checked" in capsys.readouterr().out
+    # a query changed by hand no longer re-checks
+    (folder / "query-001.smt2").write_text(first.replace("(check-sat)", "(assert false)\n(check-sat)"))
+    assert main(["check", "--recheck", str(folder)]) == 1

@@ -11,14 +11,22 @@ from verify.claims.verdict import CheckResult, Verdict
 from verify.cli.exit_codes import EXIT_FOUND, EXIT_OK
 from verify.project import relative
 from verify.proofs.artefacts import recheck, write_proof
+from verify.proofs.bounded_n import PER_CYCLE, prove_per_cycle
 from verify.proofs.smt import PROOFS
+from verify.proofs.solvers import summary
 
 __all__ = ["recheck_proofs", "write_proofs"]
 
 
 def write_proofs(claims: Sequence[Claim], results: Sequence[CheckResult], folder: Path, stdout: TextIO) -> None:
-    """The SMT-LIB 2 queries and manifest of every claim proved by a case split."""
+    """The SMT-LIB 2 queries and manifest of every claim proved by a case split, and of each
+    reading proved for N <= B by its per-cycle invariant (one folder per variant)."""
     for c in claims:
+        bounded = [r for r in results if r.claim == c.id and r.verdict is Verdict.PROVED_FOR_N and r.model == "stated"]
+        if c.id in PER_CYCLE and bounded:
+            for r in bounded:
+                _write_per_cycle(c, r.variant, folder, stdout)
+            continue
         proved = any(r.claim == c.id and r.verdict is Verdict.PROVED for r in results)
         if c.method not in PROOFS or not proved:
             why = "not proved" if not proved else f"proved by {c.method}, which has no SMT queries"
@@ -31,6 +39,22 @@ def write_proofs(claims: Sequence[Claim], results: Sequence[CheckResult], folder
             continue
         target = write_proof(folder, c.id, statement, covers, out.queries_text, out.decisions)
         print(f"{c.id}: {out.queries} queries written to {relative(target)} ({out.detail})", file=stdout)
+
+
+def _write_per_cycle(c: Claim, variant: str | None, folder: Path, stdout: TextIO) -> None:
+    out = prove_per_cycle(c.id, c.algorithm or "", variant)
+    if out.status != "proved":
+        print(f"{c.id} ({variant}): no proof files ({out.detail})", file=stdout)
+        return
+    name = f"{c.id}/{variant}" if variant else c.id
+    statement = f"{c.id} ({variant}), for every N <= {out.max_n}: {out.detail}"
+    covers = (
+        f"every path of the robogram's symbolic execution for 1 to {out.max_n - 2} observed points, each "
+        "destination: its conditions, a point above the observer, and the negated property"
+    )
+    target = write_proof(folder, name, statement, covers, out.queries_text, out.decisions)
+    written = f"{out.queries} queries written to {relative(target)}"
+    print(f"{c.id} ({variant}): {written} ({summary(out.decisions)})", file=stdout)
 
 
 def recheck_proofs(folder: Path, stdout: TextIO) -> int:

@@ -40,12 +40,15 @@ from verify.model.asynchrony import End, Look, MoveTo
 from verify.model.model import Model
 from verify.model.trace import Trace
 from verify.proofs.paths_z3 import condition_z3, exact_value, sqrt3_facts, to_z3, z3_feasible
+from verify.proofs.solvers import Decision, decide_all, summary
 from verify.proofs.symbolic import Path, cross_check, robogram_paths, show
 
 __all__ = ["N_BOUND", "PER_CYCLE", "CycleProof", "prove_per_cycle"]
 
 #: Robots up to which the per-cycle proofs are decided (observations of 1 to N_BOUND - 2 points).
 N_BOUND = 4
+#: Each query text is given to both solvers again (a fresh solver each): seconds at most.
+SECOND_SOLVER_SECONDS = 10.0
 
 
 def _go_lines(z3: Any, dx: Any, dy: Any) -> Any:
@@ -86,6 +89,10 @@ class CycleProof:
     seconds: float = 0.0
     detail: str = ""
     found: Trace | None = None
+    #: The queries as SMT-LIB 2 scripts (the case each covers in its comments), and both
+    #: solvers' answers to each (for a proof: ``verify check --proof-dir``).
+    queries_text: tuple[str, ...] = ()
+    decisions: tuple[Decision, ...] = ()
 
 
 def _cycle(
@@ -141,6 +148,7 @@ def _prove(claim: str, algorithm: str, variant: str | None, max_n: int) -> Cycle
     words, prop = PER_CYCLE[claim]
     t0 = time.perf_counter()
     queries, counts = 0, {}
+    texts: list[str] = []
     for seen in range(1, max_n - 1):
         paths = _paths(algorithm, variant, seen)
         counts[seen] = len(paths)
@@ -152,7 +160,7 @@ def _prove(claim: str, algorithm: str, variant: str | None, max_n: int) -> Cycle
             z3.Or(values[2 * a] != values[2 * b], values[2 * a + 1] != values[2 * b + 1])
             for a, b in itertools.combinations(range(seen + 1), 2)
         ]
-        for path in paths:
+        for number, path in enumerate(paths, start=1):
             conds = [condition_z3(c, values, r3) for c in path.conditions]
             for choice, dest in enumerate(path.destinations):
                 queries += 1
@@ -161,6 +169,13 @@ def _prove(claim: str, algorithm: str, variant: str | None, max_n: int) -> Cycle
                 solver = z3.SolverFor("QF_NRA")
                 solver.set("rlimit", 5_000_000)
                 solver.add(*facts, *distinct, *conds, above, z3.Not(prop(z3, dx, dy)))
+                case = (
+                    f"; {claim}, {algorithm} {variant or ''}: the observer (v0, v1) and {seen} observed points; "
+                    f"path {number} of {len(paths)}, destination {choice + 1}: {show(dest)}\n"
+                    f"; path conditions: {' and '.join(map(str, path.conditions)) or 'none'}\n"
+                    f"; asserted: a point above the observer, and not: {words}\n; expected: unsat\n"
+                )
+                texts.append(case + "(set-logic QF_NRA)\n" + solver.to_smt2())
                 answer = solver.check()
                 if answer == z3.unsat:
                     continue
@@ -171,4 +186,9 @@ def _prove(claim: str, algorithm: str, variant: str | None, max_n: int) -> Cycle
                 found = _cycle(solver.model(), values, seen, choice, algorithm, variant) if kind == "fails" else None
                 seconds = round(time.perf_counter() - t0, 1)
                 return CycleProof(kind, max_n, queries, counts, seconds, detail, found)
-    return CycleProof("proved", max_n, queries, counts, round(time.perf_counter() - t0, 1), words)
+    decisions = tuple(decide_all(texts, SECOND_SOLVER_SECONDS))  # z3 again, and cvc5, on the text
+    seconds = round(time.perf_counter() - t0, 1)
+    if not all(d.unsat for d in decisions):
+        detail = f"the query texts do not all re-check: {summary(decisions)}"
+        return CycleProof("unknown", max_n, queries, counts, seconds, detail)
+    return CycleProof("proved", max_n, queries, counts, seconds, words, None, tuple(texts), decisions)
