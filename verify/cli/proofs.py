@@ -11,7 +11,7 @@ from verify.claims.verdict import CheckResult, Verdict
 from verify.cli.exit_codes import EXIT_FOUND, EXIT_OK
 from verify.project import relative
 from verify.proofs.artefacts import recheck, write_proof
-from verify.proofs.bounded_n import PER_CYCLE, prove_per_cycle
+from verify.proofs.bounded_n import PER_CYCLE, prove_per_cycle, second_opinions
 from verify.proofs.smt import PROOFS
 from verify.proofs.solvers import summary
 
@@ -52,9 +52,14 @@ def _write_per_cycle(c: Claim, variant: str | None, folder: Path, stdout: TextIO
         f"every path of the robogram's symbolic execution for 1 to {out.max_n - 2} observed points, each "
         "destination: its conditions, a point above the observer, and the negated property"
     )
-    target = write_proof(folder, name, statement, covers, out.queries_text, out.decisions)
+    decisions = second_opinions(out)
+    if not all(d.unsat for d in decisions):
+        again = f"the solvers did not decide it again: {summary(decisions)}"
+        print(f"{c.id} ({variant}): no proof files ({again})", file=stdout)
+        return
+    target = write_proof(folder, name, statement, covers, out.queries_text, decisions)
     written = f"{out.queries} queries written to {relative(target)}"
-    print(f"{c.id} ({variant}): {written} ({summary(out.decisions)})", file=stdout)
+    print(f"{c.id} ({variant}): {written} ({summary(decisions)})", file=stdout)
 
 
 def recheck_proofs(folder: Path, stdout: TextIO) -> int:

@@ -40,10 +40,10 @@ from verify.model.asynchrony import End, Look, MoveTo
 from verify.model.model import Model
 from verify.model.trace import Trace
 from verify.proofs.paths_z3 import condition_z3, exact_value, sqrt3_facts, to_z3, z3_feasible
-from verify.proofs.solvers import Decision, decide_all, summary
+from verify.proofs.solvers import Decision, decide_all
 from verify.proofs.symbolic import Path, cross_check, robogram_paths, show
 
-__all__ = ["N_BOUND", "PER_CYCLE", "CycleProof", "prove_per_cycle"]
+__all__ = ["N_BOUND", "PER_CYCLE", "CycleProof", "prove_per_cycle", "second_opinions"]
 
 #: Robots up to which the per-cycle proofs are decided (observations of 1 to N_BOUND - 2 points).
 N_BOUND = 4
@@ -89,10 +89,8 @@ class CycleProof:
     seconds: float = 0.0
     detail: str = ""
     found: Trace | None = None
-    #: The queries as SMT-LIB 2 scripts (the case each covers in its comments), and both
-    #: solvers' answers to each (for a proof: ``verify check --proof-dir``).
+    #: The queries as SMT-LIB 2 scripts (the case each covers in its comments), for a proof.
     queries_text: tuple[str, ...] = ()
-    decisions: tuple[Decision, ...] = ()
 
 
 def _cycle(
@@ -186,9 +184,11 @@ def _prove(claim: str, algorithm: str, variant: str | None, max_n: int) -> Cycle
                 found = _cycle(solver.model(), values, seen, choice, algorithm, variant) if kind == "fails" else None
                 seconds = round(time.perf_counter() - t0, 1)
                 return CycleProof(kind, max_n, queries, counts, seconds, detail, found)
-    decisions = tuple(decide_all(texts, SECOND_SOLVER_SECONDS))  # z3 again, and cvc5, on the text
     seconds = round(time.perf_counter() - t0, 1)
-    if not all(d.unsat for d in decisions):
-        detail = f"the query texts do not all re-check: {summary(decisions)}"
-        return CycleProof("unknown", max_n, queries, counts, seconds, detail)
-    return CycleProof("proved", max_n, queries, counts, seconds, words, None, tuple(texts), decisions)
+    return CycleProof("proved", max_n, queries, counts, seconds, words, None, tuple(texts))
+
+
+def second_opinions(proof: CycleProof) -> tuple[Decision, ...]:
+    """Each query of a proof decided again, from its SMT-LIB 2 text, by z3 and by cvc5 (a
+    fresh solver each; for the proof files, ``verify check --proof-dir``)."""
+    return tuple(decide_all(proof.queries_text, SECOND_SOLVER_SECONDS))

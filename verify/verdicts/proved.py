@@ -13,7 +13,6 @@ from verify.model.model import Model
 from verify.proofs.bounded_n import PER_CYCLE, prove_per_cycle
 from verify.proofs.enumeration import collinear_same_destination
 from verify.proofs.smt import lemma2, lemma4_scalene
-from verify.proofs.solvers import SOLVERS, summary
 from verify.proofs.symbolic import NotSymbolic, convex_certificate
 from verify.verdicts.evidence import confirm
 
@@ -160,16 +159,9 @@ def per_cycle_proof(
         f"Decided for every observation of 1 to {out.max_n - 2} points with one above the robot (K <= N - 2 "
         f"under every reading): symbolic execution of the robogram with z3 ruling out impossible branch "
         f"outcomes ({seen}, each path cross-checked against the robogram on exact inputs), then one z3 "
-        f"query per path and destination, {out.queries} in all, each unsat, and decided again from its "
-        f"SMT-LIB 2 text by each solver ({summary(out.decisions)}; the files: `verify check {claim.id} "
-        f"--proof-dir DIR`)"
+        f"query per path and destination, {out.queries} in all, each unsat (z3; `verify check {claim.id} "
+        "--proof-dir DIR` writes them as SMT-LIB 2 files, which z3 and cvc5 decide again)"
     )
-    stats = {
-        "max_n": out.max_n,
-        "queries": out.queries,
-        "unsat": out.queries,
-        "solvers": {s: sum(d.answers[s] == "unsat" for d in out.decisions) for s in SOLVERS},
-        "paths": out.paths,
-    }
+    stats = {"max_n": out.max_n, "queries": out.queries, "unsat": out.queries, "solver": "z3", "paths": out.paths}
     method = "symbolic execution and z3, per-cycle invariant"
     return CheckResult(claim.id, variant, Verdict.PROVED_FOR_N, method, evidence, cmd, None, stats, reading)
