@@ -5,7 +5,7 @@ from __future__ import annotations
 from collections.abc import Callable
 
 from verify.claims.properties import violations
-from verify.claims.replay import replay_trace
+from verify.claims.replay import breaks_claim
 from verify.model.execution import Run, run_steps
 from verify.model.trace import Trace, rounds_as_events
 
@@ -47,7 +47,7 @@ def lasso_breaks(claim: str, as_events: str | None = None) -> Callable[[Trace], 
 
     def breaks(lasso: Trace) -> bool:
         played = rounds_as_events(lasso, as_events) if as_events is not None else lasso
-        return any(v.claim == claim for v in replay_trace(played).violations)
+        return breaks_claim(played, claim)[1]
 
     return breaks
 

@@ -8,7 +8,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from algorithms.field import format_number
-from verify.claims.infinite import Coverage, lasso_violations
+from verify.claims.infinite import DELTA_CLAIMS, Coverage, lasso_violations
 from verify.claims.properties import Violation, violations
 from verify.errors import ToolkitError
 from verify.model.execution import Run, first_mismatch, loop_check, run_steps
@@ -116,6 +116,24 @@ def replay_trace(trace: Trace, file: str = "<trace>") -> ReplayResult:
     return ReplayResult(
         file, True, None, count, after, gathered_at, loop, met, unit, found, trace, run.met_at(), coverage
     )
+
+
+def breaks_claim(trace: Trace, claim: str) -> tuple[LoopCheck | None, bool]:
+    """What :func:`replay_trace` says of one claim, the others left out (the searches ask
+    it of every lasso they close): the loop's check, and whether the claim is broken. A
+    lasso is read on the passes replay reads (the claims that set how many are kept). The
+    trace must record no states (the searches' traces do not)."""
+    assert trace.states is None
+    try:
+        run = run_steps(trace)
+    except ToolkitError:
+        return None, False
+    loop = loop_check(trace, run) if trace.loop is not None else None
+    if loop is not None and loop.valid:
+        found, _ = lasso_violations(trace, run, loop, [claim, *DELTA_CLAIMS])
+    else:
+        found = violations(trace, run, loop, [claim])
+    return loop, any(v.claim == claim for v in found)
 
 
 def replay_file(path: str | os.PathLike[str]) -> ReplayResult:

@@ -18,12 +18,11 @@ from algorithms.field import exact
 from algorithms.geometry import Point, diameter2
 from algorithms.registry import get_algorithm
 from verify.claims.breaks import EVENTUAL
-from verify.claims.infinite import DELTA_CLAIMS, lasso_violations
 from verify.claims.properties import violations
 from verify.claims.readings import reading_model
-from verify.errors import ToolkitError
+from verify.claims.replay import breaks_claim
 from verify.model.adversary import simulate, simulate_async
-from verify.model.execution import Run, loop_check, run_steps
+from verify.model.execution import Run, run_steps
 from verify.model.generators import configuration
 from verify.model.model import Model
 from verify.model.trace import Loop, Trace
@@ -110,24 +109,10 @@ def run_lasso(trace: Trace, run: Run, claim: str) -> Trace | None:
                 cut = dataclasses.replace(trace, events=trace.events[:j], states=None, loop=Loop(i, rmap))
             else:
                 cut = dataclasses.replace(trace, steps=trace.steps[:j], states=None, loop=Loop(i, rmap))
-            if _lasso_breaks(cut, claim):
+            loop, broken = breaks_claim(cut, claim)
+            if loop is not None and loop.valid and broken:
                 return cut
     return None
-
-
-def _lasso_breaks(cut: Trace, claim: str) -> bool:
-    """Whether the lasso is valid and its infinite execution breaks ``claim``: replay's
-    verdict on that claim, with the others left out (those that set how many passes of the
-    cycle are read are kept, so the claim is read on the same passes)."""
-    try:
-        run = run_steps(cut)
-    except ToolkitError:
-        return False
-    loop = loop_check(cut, run)
-    if not loop.valid:
-        return False
-    found, _ = lasso_violations(cut, run, loop, [claim, *DELTA_CLAIMS])
-    return any(v.claim == claim for v in found)
 
 
 def random_search(
