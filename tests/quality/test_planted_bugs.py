@@ -128,3 +128,21 @@ def test_a_planted_bug_turns_the_per_cycle_proof_into_a_replaying_refutation(mon
     assert (results[0].found_by or "").startswith("symbolic execution and z3, per-cycle")
     replayed = replay_file(tmp_path / results[0].counterexample.split("/")[-1])
     assert replayed.valid and any(v.claim == "lemma-7/go-lines" for v in replayed.violations)
+
+
+def test_a_planted_bug_turns_the_ranking_proof_into_a_replaying_refutation(monkeypatch, tmp_path):
+    """Collinear robots gather (Lemma 1) is proved by the ranking argument; when an extreme
+    robot of a collinear view waits, step 3 has a model, and the search that runs instead
+    finds an execution that never gathers, which replays."""
+    from tests.test_ranking import extreme_waits
+    from verify.claims.replay import replay_file
+    from verify.verdicts.check import check_claim
+
+    [target] = resolve("lemma-1/gathers")
+    [proved] = check_claim(target, folder=tmp_path, save=False)
+    assert proved.verdict is Verdict.PROVED and proved.method.startswith("ranking argument")
+    _plant(monkeypatch, "gather42", extreme_waits)
+    [refuted] = check_claim(target, folder=tmp_path)
+    assert refuted.verdict is Verdict.REFUTED and refuted.counterexample, refuted.evidence
+    replayed = replay_file(tmp_path / refuted.counterexample.split("/")[-1])
+    assert replayed.valid and any(v.claim == "lemma-1/gathers" for v in replayed.violations)

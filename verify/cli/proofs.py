@@ -11,9 +11,11 @@ from verify.claims.verdict import CheckResult, Verdict
 from verify.cli.exit_codes import EXIT_FOUND, EXIT_OK
 from verify.project import relative
 from verify.proofs.artefacts import recheck, write_proof
-from verify.proofs.bounded_n import PER_CYCLE, prove_per_cycle, second_opinions
+from verify.proofs.bounded_n import PER_CYCLE, SECOND_SOLVER_SECONDS, prove_per_cycle, second_opinions
+from verify.proofs.ranking import RANKED, prove_ranking
 from verify.proofs.smt import PROOFS
-from verify.proofs.solvers import summary
+from verify.proofs.solvers import decide_all, summary
+from verify.verdicts.proved import default_model
 
 __all__ = ["recheck_proofs", "write_proofs"]
 
@@ -26,6 +28,11 @@ def write_proofs(claims: Sequence[Claim], results: Sequence[CheckResult], folder
         if c.id in PER_CYCLE and bounded:
             for r in bounded:
                 _write_per_cycle(c, r.variant, folder, stdout)
+            continue
+        ranked = [r for r in results if r.claim == c.id and r.verdict is Verdict.PROVED and r.model == "stated"]
+        if c.id in RANKED and ranked:
+            for r in ranked:
+                _write_ranking(c, r.variant, folder, stdout)
             continue
         proved = any(r.claim == c.id and r.verdict is Verdict.PROVED for r in results)
         if c.method not in PROOFS or not proved:
@@ -60,6 +67,29 @@ def _write_per_cycle(c: Claim, variant: str | None, folder: Path, stdout: TextIO
     target = write_proof(folder, name, statement, covers, out.queries_text, decisions)
     written = f"{out.queries} queries written to {relative(target)}"
     print(f"{c.id} ({variant}): {written} ({summary(decisions)})", file=stdout)
+
+
+def _write_ranking(c: Claim, variant: str | None, folder: Path, stdout: TextIO) -> None:
+    out = prove_ranking(c.algorithm or "", variant, default_model())
+    label = f"{c.id} ({variant})" if variant else c.id
+    if out.status != "proved":
+        print(f"{label}: no proof files ({out.step}: {out.detail})", file=stdout)
+        return
+    name = f"{c.id}/{variant}" if variant else c.id
+    statement = (
+        f"{label}: collinear robots gather within {out.rounds} rounds (steps 2-5 of the ranking argument, "
+        "docs/proofs.md; step 1, the frames, is the symbolic execution these queries are built from)"
+    )
+    covers = (
+        f"each of the {out.partitions} ways the robots stand on a line (up to mirror image), each step: the "
+        "positions and delta free, every legal view and path, every stop, and the step's statement negated"
+    )
+    decisions = decide_all(out.queries_text, SECOND_SOLVER_SECONDS)
+    if not all(d.unsat for d in decisions):
+        print(f"{label}: no proof files (the solvers did not decide it again: {summary(decisions)})", file=stdout)
+        return
+    target = write_proof(folder, name, statement, covers, out.queries_text, decisions)
+    print(f"{label}: {out.queries} queries written to {relative(target)} ({summary(decisions)})", file=stdout)
 
 
 def recheck_proofs(folder: Path, stdout: TextIO) -> int:

@@ -36,6 +36,7 @@ from verify.errors import ToolkitError
 
 __all__ = [
     "Condition",
+    "Embedding",
     "NotSymbolic",
     "Path",
     "Poly",
@@ -55,6 +56,9 @@ class NotSymbolic(ToolkitError):
 
 #: Whether a conjunction of conditions may hold (False only when that is certain).
 Feasible = Callable[[Sequence["Condition"]], bool]
+#: Inputs of a robogram as polynomials: the number of variables, and a map from them to
+#: the robot's own point followed by the points it sees.
+Embedding = tuple[int, Callable[[list["Poly"]], list[Point]]]
 
 
 class _Decider:
@@ -285,19 +289,23 @@ def robogram_paths(
     max_paths: int = 20000,
     max_branches: int = 200,
     feasible: Feasible | None = None,
+    embed: Embedding | None = None,
 ) -> list[Path]:
     """Every path of ``spec``'s robogram for a robot that observes ``seen`` other points.
 
     ``feasible``: an oracle that rules out branch outcomes no input can take (then only the
-    paths some input may take are returned); without one every outcome is taken."""
-    nvars = 2 * (seen + 1)
+    paths some input may take are returned); without one every outcome is taken.
+    ``embed``: the inputs as polynomials of other variables (their number, and the map from
+    them to the robot's own point and the points it sees), e.g. points on a line; by default
+    the coordinates ``x0, y0, x1, y1, ...`` themselves."""
+    nvars = 2 * (seen + 1) if embed is None else embed[0]
     out: list[Path] = []
     prefix: list[bool] = []
     forced: list[bool] = []
     while True:
         dec = _Decider(prefix, forced, max_branches, feasible)
         v = [Poly.variable(j, nvars, dec) for j in range(nvars)]
-        pts = [Point(v[2 * j], v[2 * j + 1]) for j in range(seen + 1)]  # type: ignore[arg-type]
+        pts = _points(v, seen) if embed is None else embed[1](v)
         try:
             result = spec.destinations(pts[0], tuple(pts[1:]), variant)
         except NotSymbolic:
@@ -321,6 +329,10 @@ def robogram_paths(
             return out
         taken[-1] = True
         prefix = taken
+
+
+def _points(v: list[Poly], seen: int) -> list[Point]:
+    return [Point(v[2 * j], v[2 * j + 1]) for j in range(seen + 1)]  # type: ignore[arg-type]
 
 
 def show(p: Point) -> str:
@@ -347,19 +359,30 @@ def affine_coefficients(p: Point, seen: int) -> list[Fraction] | None:
     return coeffs
 
 
-def cross_check(spec: AlgorithmSpec, variant: str | None, paths: list[Path], seen: int, runs: int = 100) -> None:
+def cross_check(
+    spec: AlgorithmSpec,
+    variant: str | None,
+    paths: list[Path],
+    seen: int,
+    runs: int = 100,
+    embed: Embedding | None = None,
+) -> None:
     """Run the robogram on exact inputs and compare with the path their values take: a
     robogram that computes differently on exact numbers than on polynomials (one that
     inspects the type of its coordinates, say) is not followed, so no proof rests on it.
     Small integer coordinates make the degenerate branches frequent."""
     rng = random.Random(f"cross-check/{seen}")
+    nvars = 2 * (seen + 1) if embed is None else embed[0]
     for _ in range(runs):
-        pts = list({(rng.randint(-3, 3), rng.randint(-3, 3)) for _ in range(seen + 1)})
-        if len(pts) < seen + 1:
+        values = [Fraction(rng.randint(-3, 3)) for _ in range(nvars)]
+        symbols = [Poly.variable(j, nvars, None) for j in range(nvars)]
+        exact_pts = [
+            Point(exact(p.x.at(values)), exact(p.y.at(values)))  # type: ignore[attr-defined]
+            for p in (_points(symbols, seen) if embed is None else embed[1](symbols))
+        ]
+        if len(set(exact_pts)) < seen + 1:
             continue
-        values = [Fraction(c) for p in pts for c in p]
         taken = [p for p in paths if all(c.met(values) for c in p.conditions)]
-        exact_pts = [Point(exact(x), exact(y)) for x, y in pts]
         real = spec.destinations(exact_pts[0], tuple(exact_pts[1:]), variant)
         symbolic = [
             tuple(Point(exact(d.x.at(values)), exact(d.y.at(values))) for d in p.destinations)  # type: ignore[attr-defined]

@@ -43,6 +43,7 @@ from verify.verdicts.proved import (
     convexity_proof,
     default_model,
     per_cycle_proof,
+    ranking_proof,
     smt_check,
 )
 from verify.verdicts.simulation_claims import check_simulation_claim
@@ -117,6 +118,9 @@ def _check_variant(
     bounded = per_cycle_proof(claim, variant, cmd, folder=folder, save=save)
     if bounded is not None:
         return bounded
+    ranked = ranking_proof(claim, variant, default_model(), cmd)
+    if ranked is not None:
+        return ranked
     cmd += f" --seed {seed}"
     if claim.algorithm == "gather42" and claim.id in EVENTUAL:
         first = explore_both(claim, variant, budget, seed, folder, save, cmd)

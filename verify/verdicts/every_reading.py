@@ -27,7 +27,13 @@ from verify.verdicts.bounded import DEFAULT_BUDGET, random_verdict, work_bound
 from verify.verdicts.check import check_claim
 from verify.verdicts.evidence import committed
 from verify.verdicts.exhaustive import explore_both
-from verify.verdicts.proved import CONVEXITY_PROOFS, collinear_check, convexity_proof, per_cycle_proof
+from verify.verdicts.proved import (
+    CONVEXITY_PROOFS,
+    collinear_check,
+    convexity_proof,
+    per_cycle_proof,
+    ranking_proof,
+)
 
 __all__ = ["check", "check_under"]
 
@@ -83,6 +89,11 @@ def check_under(
     bounded = per_cycle_proof(claim, variant, cmd, reading)  # it covers every reading of the model
     if bounded is not None:
         return bounded
+    if scheduler == "fsync":
+        model = reading_model(Model(scheduler, 4, (2, 2), False, exact(1) / 10, "none", rule), target)
+        ranked = ranking_proof(claim, variant, model, cmd, reading)
+        if ranked is not None:
+            return ranked
     if claim.method == "exhaustive:collinear":
         model = reading_model(Model(scheduler, 4, (2, 2), False, exact(1) / 10, "none", rule), target)
         return dataclasses.replace(collinear_check(claim, variant, model, folder, True, cmd), model=reading)

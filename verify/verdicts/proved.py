@@ -12,6 +12,7 @@ from verify.claims.verdict import CheckResult, Verdict
 from verify.model.model import Model
 from verify.proofs.bounded_n import PER_CYCLE, prove_per_cycle
 from verify.proofs.enumeration import collinear_same_destination
+from verify.proofs.ranking import RANKED, prove_ranking
 from verify.proofs.smt import lemma2, lemma4_scalene
 from verify.proofs.symbolic import NotSymbolic, convex_certificate
 from verify.verdicts.evidence import confirm
@@ -165,3 +166,46 @@ def per_cycle_proof(
     stats = {"max_n": out.max_n, "queries": out.queries, "unsat": out.queries, "solver": "z3", "paths": out.paths}
     method = "symbolic execution and z3, per-cycle invariant"
     return CheckResult(claim.id, variant, Verdict.PROVED_FOR_N, method, evidence, cmd, None, stats, reading)
+
+
+def ranking_proof(
+    claim: Claim, variant: str | None, model: Model, cmd: str, reading: str = "stated"
+) -> CheckResult | None:
+    """Lemma 1's gathering of collinear robots by the ranking argument of
+    verify/proofs/ranking.py, or None when it does not apply or a step is not decided
+    (the searches then look for an execution that does not gather)."""
+    if claim.id not in RANKED:
+        return None
+    out = prove_ranking(claim.algorithm or "", variant, model)
+    if out.status != "proved":
+        return None
+    seen = ", ".join(f"{k} point{'s' * (k != 1)}: {v} path{'s' * (v != 1)}" for k, v in out.paths.items())
+    c = out.constant
+    views = (
+        "the stated view rule's views (distance-based views are among them)"
+        if model.view_rule == "distance"
+        else (f"every view of the {model.view_rule!r} rule")
+    )
+    moves = "rigid moves" if model.rigid else "every stop after delta, for every delta > 0"
+    evidence = (
+        f"a ranking argument, each step decided (docs/proofs.md): (1) frames: on a line, in any frame, every "
+        f"branch of the robogram depends on the observed points alone and every destination lies on the line "
+        f"(symbolic execution; {seen}, each cross-checked against the robogram on exact inputs), so a round is "
+        f"a map of the line; (2) every destination lies between the outermost robots; (3) a round from span "
+        f"G > 0 ends with span at most G - min(delta, {c} G); (4) a rigid round from m >= 2 distinct positions "
+        f"ends on fewer; (5) gathered robots stay. Steps 2-5 by z3, one query for each of the {out.partitions} "
+        f"ways {model.n} robots stand on a line (up to mirror image) and each step, over {views}, {moves}: "
+        f"{out.queries} queries, each unsat. So an execution from span G0 gathers within "
+        f"{out.rounds} rounds and stays gathered (`verify check {claim.id} --proof-dir DIR` writes the "
+        "queries as SMT-LIB 2 files, which z3 and cvc5 decide again)"
+    )
+    stats = {
+        "queries": out.queries,
+        "unsat": out.queries,
+        "solver": "z3",
+        "cases": out.partitions,
+        "paths": out.paths,
+        "constant": str(c),
+    }
+    method = "ranking argument: symbolic execution and z3"
+    return CheckResult(claim.id, variant, Verdict.PROVED, method, evidence, cmd, None, stats, reading)
