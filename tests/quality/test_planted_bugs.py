@@ -146,3 +146,19 @@ def test_a_planted_bug_turns_the_ranking_proof_into_a_replaying_refutation(monke
     assert refuted.verdict is Verdict.REFUTED and refuted.counterexample, refuted.evidence
     replayed = replay_file(tmp_path / refuted.counterexample.split("/")[-1])
     assert replayed.valid and any(v.claim == "lemma-1/gathers" for v in replayed.violations)
+
+
+def test_a_planted_bug_turns_the_strict_span_proof_into_a_replaying_refutation(monkeypatch, tmp_path):
+    """Lemma 5's strict reading is proved (no two robots at distance G both stay); when every
+    isosceles apex waits, z3 finds two such robots, and its model is a round that replays."""
+    from verify.claims.replay import replay_file
+    from verify.verdicts.check import check_claim
+
+    [target] = resolve("lemma-5/strict")
+    [proved] = check_claim(target, folder=tmp_path, save=False)
+    assert proved.verdict is Verdict.PROVED and "unsat for z3 and for cvc5" in proved.evidence
+    _plant(monkeypatch, "gather42", isosceles_vertex_stays)
+    [refuted] = check_claim(target, folder=tmp_path)
+    assert refuted.verdict is Verdict.REFUTED and (refuted.found_by or "").startswith("symbolic execution and z3")
+    replayed = replay_file(tmp_path / refuted.counterexample.split("/")[-1])
+    assert replayed.valid and any(v.claim == "lemma-5/strict" for v in replayed.violations)

@@ -15,6 +15,7 @@ from verify.proofs.bounded_n import PER_CYCLE, SECOND_SOLVER_SECONDS, prove_per_
 from verify.proofs.ranking import RANKED, prove_ranking
 from verify.proofs.smt import PROOFS
 from verify.proofs.solvers import decide_all, summary
+from verify.proofs.strict_span import STRICT, prove_strict
 from verify.verdicts.proved import default_model
 
 __all__ = ["recheck_proofs", "write_proofs"]
@@ -30,9 +31,9 @@ def write_proofs(claims: Sequence[Claim], results: Sequence[CheckResult], folder
                 _write_per_cycle(c, r.variant, folder, stdout)
             continue
         ranked = [r for r in results if r.claim == c.id and r.verdict is Verdict.PROVED and r.model == "stated"]
-        if c.id in RANKED and ranked:
+        if (c.id in RANKED or c.id in STRICT) and ranked:
             for r in ranked:
-                _write_ranking(c, r.variant, folder, stdout)
+                _write_argument(c, r.variant, folder, stdout)
             continue
         proved = any(r.claim == c.id and r.verdict is Verdict.PROVED for r in results)
         if c.method not in PROOFS or not proved:
@@ -69,27 +70,46 @@ def _write_per_cycle(c: Claim, variant: str | None, folder: Path, stdout: TextIO
     print(f"{c.id} ({variant}): {written} ({summary(decisions)})", file=stdout)
 
 
-def _write_ranking(c: Claim, variant: str | None, folder: Path, stdout: TextIO) -> None:
-    out = prove_ranking(c.algorithm or "", variant, default_model())
+def _write_argument(c: Claim, variant: str | None, folder: Path, stdout: TextIO) -> None:
+    """The queries of Lemma 1's ranking argument or of Lemma 5's strict-span argument."""
+    out = (prove_ranking if c.id in RANKED else prove_strict)(c.algorithm or "", variant, default_model())
     label = f"{c.id} ({variant})" if variant else c.id
     if out.status != "proved":
         print(f"{label}: no proof files ({out.step}: {out.detail})", file=stdout)
         return
-    name = f"{c.id}/{variant}" if variant else c.id
-    statement = (
-        f"{label}: collinear robots gather within {out.rounds} rounds (steps 2-5 of the ranking argument, "
-        "docs/proofs.md; step 1, the frames, is the symbolic execution these queries are built from)"
-    )
-    covers = (
-        f"each of the {out.partitions} ways the robots stand on a line (up to mirror image), each step: the "
-        "positions and delta free, every legal view and path, every stop, and the step's statement negated"
-    )
-    decisions = decide_all(out.queries_text, SECOND_SOLVER_SECONDS)
+    if c.id in RANKED:
+        statement = (
+            f"{label}: collinear robots gather within {out.rounds} rounds (steps 2-5 of the ranking argument, "  # type: ignore[union-attr]
+            "docs/proofs.md; step 1, the frames, is the symbolic execution these queries are built from)"
+        )
+        covers = (
+            "each way the robots stand on a line (up to mirror image), each step: the positions and delta "
+            "free, every legal view and path, every stop, and the step's statement negated"
+        )
+    else:
+        statement = (
+            f"{label}: no two robots at distance G (the span) both stay in an FSYNC round (step 4 of the "
+            "argument, docs/proofs.md; steps 1-3 are the symbolic execution these queries are built from)"
+        )
+        covers = (
+            "each way the robots share points, each pair of points, each legal view of a robot on each, each "
+            "order of the points shown and each staying path, up to renaming the robots: the pair at (0, 0) and (1, 0)"
+        )
+    _write_decided(c, variant, statement, covers, out.queries_text, folder, stdout)
+
+
+def _write_decided(
+    c: Claim, variant: str | None, statement: str, covers: str, texts: Sequence[str], folder: Path, stdout: TextIO
+) -> None:
+    """Both solvers decide each query again; the files are written when both say unsat."""
+    label = f"{c.id} ({variant})" if variant else c.id
+    decisions = decide_all(texts, SECOND_SOLVER_SECONDS)
     if not all(d.unsat for d in decisions):
         print(f"{label}: no proof files (the solvers did not decide it again: {summary(decisions)})", file=stdout)
         return
-    target = write_proof(folder, name, statement, covers, out.queries_text, decisions)
-    print(f"{label}: {out.queries} queries written to {relative(target)} ({summary(decisions)})", file=stdout)
+    name = f"{c.id}/{variant}" if variant else c.id
+    target = write_proof(folder, name, statement, covers, texts, decisions)
+    print(f"{label}: {len(texts)} queries written to {relative(target)} ({summary(decisions)})", file=stdout)
 
 
 def recheck_proofs(folder: Path, stdout: TextIO) -> int:

@@ -46,7 +46,16 @@ from verify.model.views import legal_views
 from verify.proofs.paths_z3 import condition_z3, sqrt3_facts, to_z3, z3_feasible
 from verify.proofs.symbolic import Condition, Embedding, NotSymbolic, Poly, cross_check, robogram_paths
 
-__all__ = ["CONSTANTS", "RANKED", "LinePath", "RankingProof", "line_paths", "prove_ranking"]
+__all__ = [
+    "CONSTANTS",
+    "RANKED",
+    "LinePath",
+    "RankingProof",
+    "line_paths",
+    "partitions",
+    "prove_ranking",
+    "views_sharing",
+]
 
 #: Claims this argument decides: gathering from every collinear configuration.
 RANKED = ("lemma-1/gathers",)
@@ -172,24 +181,25 @@ def _orders(n: int) -> Iterator[list[list[int]]]:
     they share (a partition) in an order from left to right, each order or its mirror
     image (every frame may be mirrored, so a robot computes the mirror image of what it
     computes in the mirrored configuration)."""
-    for part in _partitions(list(range(n))):
+    for part in partitions(list(range(n))):
         for order in itertools.permutations(part):
             if len(order) < 2 or order[0][0] < order[-1][0]:
                 yield list(order)
 
 
-def _partitions(items: list[int]) -> Iterator[list[list[int]]]:
+def partitions(items: list[int]) -> Iterator[list[list[int]]]:
+    """Every way to split ``items`` into non-empty blocks (which robots share a point)."""
     if not items:
         yield []
         return
     first, rest = items[0], items[1:]
-    for part in _partitions(rest):
+    for part in partitions(rest):
         for i in range(len(part)):
             yield [*part[:i], [first, *part[i]], *part[i + 1 :]]
         yield [[first], *part]
 
 
-def _views(model: Model, blocks: list[list[int]]) -> list[list[tuple[int, ...]]]:
+def views_sharing(model: Model, blocks: list[list[int]]) -> list[list[tuple[int, ...]]]:
     """Each robot's legal views when the robots share points as ``blocks`` say (the
     distance-based rule: the stated rule's views, among which its own are)."""
     if model.view_rule == "distance":
@@ -224,7 +234,7 @@ class _Round:
         given = z3.SolverFor("QF_NRA")
         given.add(*self.facts)
         self.dests = []
-        for i, views in enumerate(_views(model, blocks)):
+        for i, views in enumerate(views_sharing(model, blocks)):
             options = []
             for view in views:
                 shown = [j for j in view if where[j] != where[i]]
@@ -303,7 +313,7 @@ def _prove(algorithm: str, variant: str | None, model: Model) -> RankingProof:
     if model.scheduler != "fsync":
         return RankingProof("unknown", detail=f"the argument is about FSYNC rounds, not {model.scheduler}")
     try:
-        sizes = {len(v) for views in _views(model, [[r] for r in range(model.n)]) for v in views}
+        sizes = {len(v) for views in views_sharing(model, [[r] for r in range(model.n)]) for v in views}
         paths = {s: len(line_paths(algorithm, variant, s)) for s in range(max(sizes) + 1)}
     except NotSymbolic as e:
         return RankingProof("fails", "frames", detail=str(e))

@@ -45,6 +45,7 @@ from verify.verdicts.proved import (
     per_cycle_proof,
     ranking_proof,
     smt_check,
+    strict_span_proof,
 )
 from verify.verdicts.simulation_claims import check_simulation_claim
 
@@ -121,6 +122,9 @@ def _check_variant(
     ranked = ranking_proof(claim, variant, default_model(), cmd)
     if ranked is not None:
         return ranked
+    strict = strict_span_proof(claim, variant, default_model(), cmd, folder=folder, save=save)
+    if strict is not None:
+        return strict
     cmd += f" --seed {seed}"
     if claim.algorithm == "gather42" and claim.id in EVENTUAL:
         first = explore_both(claim, variant, budget, seed, folder, save, cmd)

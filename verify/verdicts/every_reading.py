@@ -33,6 +33,7 @@ from verify.verdicts.proved import (
     convexity_proof,
     per_cycle_proof,
     ranking_proof,
+    strict_span_proof,
 )
 
 __all__ = ["check", "check_under"]
@@ -94,6 +95,9 @@ def check_under(
         ranked = ranking_proof(claim, variant, model, cmd, reading)
         if ranked is not None:
             return ranked
+        strict = strict_span_proof(claim, variant, model, cmd, reading)
+        if strict is not None:
+            return strict
     if claim.method == "exhaustive:collinear":
         model = reading_model(Model(scheduler, 4, (2, 2), False, exact(1) / 10, "none", rule), target)
         return dataclasses.replace(collinear_check(claim, variant, model, folder, True, cmd), model=reading)

@@ -14,6 +14,7 @@ from verify.proofs.bounded_n import PER_CYCLE, prove_per_cycle
 from verify.proofs.enumeration import collinear_same_destination
 from verify.proofs.ranking import RANKED, prove_ranking
 from verify.proofs.smt import lemma2, lemma4_scalene
+from verify.proofs.strict_span import STRICT, prove_strict
 from verify.proofs.symbolic import NotSymbolic, convex_certificate
 from verify.verdicts.evidence import confirm
 
@@ -208,4 +209,56 @@ def ranking_proof(
         "constant": str(c),
     }
     method = "ranking argument: symbolic execution and z3"
+    return CheckResult(claim.id, variant, Verdict.PROVED, method, evidence, cmd, None, stats, reading)
+
+
+def strict_span_proof(
+    claim: Claim,
+    variant: str | None,
+    model: Model,
+    cmd: str,
+    reading: str = "stated",
+    folder: Path | None = None,
+    save: bool = True,
+) -> CheckResult | None:
+    """Lemma 5's strict reading by the argument of verify/proofs/strict_span.py. When z3
+    finds two robots at distance G that both stay, the round it describes is replayed and
+    (with ``folder``) saved as the refutation; None when the argument does not apply or a
+    query is not decided (the searches then look for a round)."""
+    if claim.id not in STRICT:
+        return None
+    out = prove_strict(claim.algorithm or "", variant, model)
+    if out.status == "fails" and out.found is not None and folder is not None:
+        trace = dataclasses.replace(out.found, claim=claim.id, expect={"gathered": False})
+        found = {"queries": out.queries}
+        method = "symbolic execution and z3: a model of two robots at distance G that both stay, replayed"
+        return confirm(claim, variant, trace, folder, save, method, found, cmd)
+    if out.status != "proved":
+        return None
+    views = (
+        "the stated view rule's views (distance-based views are among them)"
+        if model.view_rule == "distance"
+        else (f"every view of the {model.view_rule!r} rule")
+    )
+    evidence = (
+        f"every FSYNC round that starts ungathered ends with a smaller span, for every frame, delta and stop "
+        f"(docs/proofs.md): (1) on each of the robogram's {out.paths} paths (symbolic execution, every branch "
+        "outcome, each path cross-checked on exact inputs) every destination is a fixed convex combination of "
+        "the robot's own point and the points it sees, and none is a point it sees; (2) so every new position "
+        "lies in the old hull, a pair at distance G is a pair of the hull's vertices, and a robot ends on a "
+        f"vertex only by staying: a path whose destination is its own point ({out.staying} such paths); (3) the "
+        "conditions of those paths do not change under rotation, scaling and mirroring; (4) no two robots at "
+        f"distance G both stay: for each way the robots share points ({out.cases}), each pair of points, "
+        f"{views} of each of the two robots, each order in which it lists them and each staying path, one "
+        f"query with the pair at (0, 0) and (1, 0) and no two robots farther apart: {out.queries} cases, up to "
+        "renaming the robots, each unsat for z3 and for cvc5 (deterministic resource limits; "
+        f"`verify check {claim.id} --proof-dir DIR` writes them as SMT-LIB 2 files)"
+    )
+    stats: dict[str, object] = {
+        "queries": out.queries,
+        "unsat": out.queries,
+        "solver": "z3 and cvc5",
+        "paths": out.paths,
+    }
+    method = "symbolic execution, z3 and cvc5: no two robots at distance G stay"
     return CheckResult(claim.id, variant, Verdict.PROVED, method, evidence, cmd, None, stats, reading)
