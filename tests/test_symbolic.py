@@ -10,7 +10,8 @@ import pytest
 from algorithms.field import SQRT3
 from algorithms.geometry import Point, point
 from algorithms.registry import AlgorithmSpec, get_algorithm
-from verify.proofs.symbolic import NotSymbolic, Poly, convex_certificate, robogram_paths
+from verify.proofs.convexity import convex_certificate
+from verify.proofs.symbolic import NotSymbolic, Poly, robogram_paths
 
 
 def _evaluate(poly: Poly, values: list[Fraction]) -> Fraction:

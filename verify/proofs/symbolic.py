@@ -41,7 +41,6 @@ __all__ = [
     "Path",
     "Poly",
     "affine_coefficients",
-    "convex_certificate",
     "robogram_paths",
     "show",
 ]
@@ -390,23 +389,3 @@ def cross_check(
         ]
         if len(taken) != 1 or symbolic[0] != tuple(real):
             raise NotSymbolic("the robogram computes differently on exact numbers than on polynomial coordinates")
-
-
-def convex_certificate(
-    spec: AlgorithmSpec, variant: str | None, max_seen: int, max_paths: int = 20000
-) -> tuple[bool, str, int]:
-    """Whether every destination on every path, for 0..max_seen observed points, is a
-    convex combination (constant non-negative weights summing to 1) of the robot's own
-    position and the points it sees. Returns (holds, detail, number of paths)."""
-    total = 0
-    for seen in range(max_seen + 1):
-        paths = robogram_paths(spec, variant, seen, max_paths - total)
-        cross_check(spec, variant, paths, seen)
-        total += len(paths)
-        for path in paths:
-            for dest in path.destinations:
-                c = affine_coefficients(dest, seen)
-                if c is None or any(w < 0 for w in c) or sum(c) != 1:
-                    conds = " and ".join(map(str, path.conditions)) or "always"
-                    return False, f"destination {show(dest)} (seeing {seen} points) when {conds}", total
-    return True, f"{total} paths for 0..{max_seen} observed points", total

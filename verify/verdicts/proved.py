@@ -11,11 +11,12 @@ from verify.claims.registry import Claim
 from verify.claims.verdict import CheckResult, Verdict
 from verify.model.model import Model
 from verify.proofs.bounded_n import PER_CYCLE, prove_per_cycle
+from verify.proofs.convexity import convex_certificate
 from verify.proofs.enumeration import collinear_same_destination
 from verify.proofs.ranking import RANKED, prove_ranking
 from verify.proofs.smt import lemma2, lemma4_scalene
 from verify.proofs.strict_span import STRICT, prove_strict
-from verify.proofs.symbolic import NotSymbolic, convex_certificate
+from verify.proofs.symbolic import NotSymbolic
 from verify.verdicts.evidence import confirm
 
 
