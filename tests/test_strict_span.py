@@ -15,11 +15,9 @@ import pytest
 
 from algorithms import gather42
 from algorithms.registry import ALGORITHMS
-from tests.quality.test_planted_bugs import isosceles_vertex_stays
 from tests.test_ranking import _collinear_extreme, _farther
 from verify.claims.readings import MODEL_VARIANTS, reading_model
 from verify.claims.registry import resolve
-from verify.claims.replay import replay_trace
 from verify.claims.verdict import Verdict
 from verify.cli.main import main
 from verify.proofs.strict_span import _linear_consequences, prove_strict, staying_paths
@@ -48,6 +46,10 @@ def waits_if_first_point_is_to_its_right(own, others, variant=None):
     return gather42.destinations(own, others, variant)
 
 
+# Step 4 failing (every isosceles apex waits: z3's model is a round that replays) is
+# tests/quality/test_planted_bugs.py::test_a_planted_bug_turns_the_strict_span_proof_into_a_replaying_refutation.
+
+
 def test_every_step_is_discharged_for_the_paper_robogram(tmp_path, capsys):
     out = prove_strict("gather42", None, STATED)
     assert out.status == "proved", out
@@ -74,16 +76,6 @@ def test_a_robogram_that_breaks_a_step_is_not_proved_at_that_step(monkeypatch, r
     _plant(monkeypatch, robogram)
     out = prove_strict("gather42", None, STATED)
     assert out.status == "fails" and out.step == step, out
-
-
-def test_two_isosceles_apexes_that_wait_give_a_round_that_replays(monkeypatch):
-    """Every isosceles apex waits: z3 finds two of them at distance G, and its model is a
-    legal FSYNC round after which the span is the same."""
-    _plant(monkeypatch, isosceles_vertex_stays)
-    out = prove_strict("gather42", None, STATED)
-    assert out.status == "fails" and out.step == "stay apart" and out.found is not None
-    replayed = replay_trace(dataclasses.replace(out.found, claim="lemma-5/strict"))
-    assert replayed.valid and any(v.claim == "lemma-5/strict" for v in replayed.violations)
 
 
 @pytest.mark.parametrize("reading", ["own-point", "at-most", "distance", "rigid"])

@@ -163,7 +163,8 @@ def _prove(algorithm: str, variant: str | None, model: Model) -> StrictProof:
     texts: list[str] = []
     cases = 0
     done: set[tuple[object, ...]] = set()
-    for blocks in partitions(list(range(n))):
+    # the most distinct points first: where a robogram fails, it fails most often there
+    for blocks in sorted(partitions(list(range(n))), key=lambda b: -len(b)):
         if len(blocks) < 2:
             continue
         cases += 1
