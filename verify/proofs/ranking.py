@@ -52,6 +52,7 @@ __all__ = [
     "LinePath",
     "RankingProof",
     "line_paths",
+    "norm_multiple",
     "partitions",
     "prove_ranking",
     "views_sharing",
@@ -128,17 +129,24 @@ def _t_only(poly: Poly) -> Poly:
     return Poly({m[2:]: k for m, k in poly.terms.items()}, poly.nvars - 2, None)
 
 
+def norm_multiple(image: Poly, plain: Poly, either_sign: bool = False) -> bool:
+    """Whether image = (c^2 + e^2)^k * plain for some k (or minus that, with
+    ``either_sign``), c and e the first two variables: what a branch condition must be to
+    have the same truth whatever the frame (rotation and scale (c, e))."""
+    nvars = image.nvars
+    norm = Poly.variable(0, nvars, None) ** 2 + Poly.variable(1, nvars, None) ** 2
+    scale = Poly({(0,) * nvars: Fraction(1)}, nvars, None)
+    for _ in range(max((sum(m) for m in image.terms), default=0) // 2 + 1):
+        if _same(image, plain * scale) or (either_sign and _same(image, -(plain * scale))):
+            return True
+        scale = scale * norm
+    return False
+
+
 def _frame_free(poly: Poly) -> Poly | None:
     """q with poly = (c^2 + e^2)^k * q(t) for some k, or None."""
     q = _at(poly, {0: 1, 1: 0})
-    norm = Poly.variable(0, poly.nvars, None) ** 2 + Poly.variable(1, poly.nvars, None) ** 2
-    degree = max((m[0] + m[1] for m in poly.terms), default=0)
-    scale = Poly({(0,) * poly.nvars: Fraction(1)}, poly.nvars, None)
-    for _ in range(degree // 2 + 1):
-        if _same(poly, q * scale):
-            return _t_only(q)
-        scale = scale * norm
-    return None
+    return _t_only(q) if norm_multiple(poly, q) else None
 
 
 _LINE_PATHS: dict[tuple[object, str | None, int], tuple[LinePath, ...]] = {}

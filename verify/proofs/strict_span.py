@@ -39,7 +39,7 @@ from verify.model.semantics import Move, Step
 from verify.model.trace import Trace
 from verify.model.views import legal_views
 from verify.proofs.paths_z3 import condition_z3, exact_value, sqrt3_facts, to_z3
-from verify.proofs.ranking import partitions, views_sharing
+from verify.proofs.ranking import norm_multiple, partitions, views_sharing
 from verify.proofs.solvers import decide_within
 from verify.proofs.symbolic import Condition, NotSymbolic, Poly, affine_coefficients, cross_check, robogram_paths
 
@@ -81,20 +81,12 @@ def _invariant(poly: Poly, seen: int, relation: str) -> bool:
     zero = v[0] * 0
     c, e, w = v[0], v[1], v[2:]
     plain = _substitute(poly, [zero, zero, *w])
-    norm = c * c + e * e
     for mirror in (False, True):
         moved: list[Poly] = [zero, zero]
         for j in range(seen):
             x, y = w[2 * j], (-w[2 * j + 1] if mirror else w[2 * j + 1])
             moved += [c * x - e * y, e * x + c * y]
-        image = _substitute(poly, moved)
-        scale = Poly({(0,) * nvars: Fraction(1)}, nvars, None)
-        degree = max((sum(m) for m in poly.terms), default=0)
-        for _ in range(degree + 1):
-            if not (image - plain * scale).terms or (relation == "==" and not (image + plain * scale).terms):
-                break
-            scale = scale * norm
-        else:
+        if not norm_multiple(_substitute(poly, moved), plain, either_sign=relation == "=="):
             return False
     return True
 
