@@ -1,13 +1,18 @@
 """Packaging glue: the toolkit's committed findings and the paper's reproduced sweep travel
 inside the wheel (``verify/bundled/``), so an installed tool reports what the checkout
-reports. The files stay where the repository keeps them; they are copied at build time."""
+reports. The files stay where the repository keeps them; they are copied at build time.
+
+The compiled Q(sqrt3) kernel (``algorithms/_qsqrt3.c``) is built by every install, editable
+or not, with the machine's C compiler and Python headers. It is optional: where it cannot
+be built, pip says so and the tool runs on the pure-Python kernel, which computes the
+same numbers (``algorithms.field.KERNEL`` says which one runs)."""
 
 from __future__ import annotations
 
 import shutil
 from pathlib import Path
 
-from setuptools import setup
+from setuptools import Extension, setup
 from setuptools.command.build_py import build_py
 
 HERE = Path(__file__).resolve().parent
@@ -34,4 +39,11 @@ class BuildWithFindings(build_py):
                 shutil.copy2(src, dst)
 
 
-setup(cmdclass={"build_py": BuildWithFindings})
+KERNEL = Extension(
+    "algorithms._qsqrt3",
+    sources=["algorithms/_qsqrt3.c"],
+    extra_compile_args=["-O2", "-std=c11"],
+    optional=True,
+)
+
+setup(cmdclass={"build_py": BuildWithFindings}, ext_modules=[KERNEL])

@@ -17,17 +17,21 @@ True
 from __future__ import annotations
 
 import decimal
+import importlib
 import math
+import os
 import re
 import sys
 from fractions import Fraction
-from typing import Union
+from types import ModuleType
+from typing import TYPE_CHECKING, Union
 
 from gmpy2 import mpq, mpz
 
 from algorithms.errors import ExactnessError, NumberFormatError
 
 __all__ = [
+    "KERNEL",
     "MAX_NUMBER_CHARS",
     "SQRT3",
     "QSqrt3",
@@ -48,12 +52,32 @@ Rational = Union[int, Fraction, "mpq"]
 
 _MPQ = type(mpq(0))
 _MPZ = type(mpz(0))
-_alloc = object.__new__
+
+
+def _load_kernel() -> ModuleType:
+    """The arithmetic kernel ``VERIFY_KERNEL`` names: ``c`` (the compiled one, built by
+    ``pip install``), ``python`` (the pure-Python reference), or, unset, the compiled one
+    where it was built and the pure-Python one otherwise. Both compute the same triples."""
+    choice = os.environ.get("VERIFY_KERNEL", "").strip().lower()
+    if choice not in ("", "c", "python"):
+        raise ImportError(f"VERIFY_KERNEL must be 'c' or 'python', not {choice!r}")
+    if choice != "python":
+        try:
+            return importlib.import_module("algorithms._qsqrt3")
+        except ImportError:
+            if choice == "c":
+                raise
+    return importlib.import_module("algorithms._qsqrt3_py")
+
+
+_kernel = _load_kernel()
+#: Which kernel does the arithmetic: "c" or "python".
+KERNEL = "python" if _kernel.__name__.endswith("_py") else "c"
+_make = _kernel.make
+integer_sign = _kernel.integer_sign
+_sign = integer_sign
 _gcd = math.gcd
-# Results are kept as an integer triple over a common denominator and reduced only when
-# the denominator outgrows this bound (or when the value is hashed or printed): plain
-# int arithmetic without a gcd per operation is what makes the kernel fast.
-_REDUCE_ABOVE = 1 << 96
+_HASH_MODULUS = sys.hash_info.modulus
 
 
 def _ratio(value: object, what: str = "value") -> tuple[int, int]:
@@ -75,62 +99,96 @@ def _ratio(value: object, what: str = "value") -> tuple[int, int]:
     raise ExactnessError(f"{what} must be an exact number, got {value!r} of type {type(value).__name__}")
 
 
-def _make(p: int, q: int, d: int) -> QSqrt3:
-    """The value (p + q*sqrt3) / d for d > 0, reduced if d is large."""
-    if d > _REDUCE_ABOVE:
-        g = _gcd(p, q, d)
-        if g > 1:
-            p //= g
-            q //= g
-            d //= g
-    r = _alloc(QSqrt3)
-    r._p = p
-    r._q = q
-    r._d = d
-    return r
-
-
-def integer_sign(p: int, q: int) -> int:
-    """Sign of p + q*sqrt3 for integers p, q.
-
-    When p and q have opposite signs the answer is the sign of the larger magnitude,
-    decided without roots by comparing p^2 with 3*q^2 (never equal unless p = q = 0,
-    since sqrt3 is irrational).
-    """
-    if not q:
-        return (p > 0) - (p < 0)
-    sq = 1 if q > 0 else -1
-    if not p:
-        return sq
-    sp = 1 if p > 0 else -1
-    if sp == sq:
-        return sp
-    return sp if p * p > 3 * q * q else sq
-
-
-_sign = integer_sign
-
 #: Operands the arithmetic converts (a float among them, to refuse it with its own message);
 #: with any other kind of value an operation returns NotImplemented, so that Python asks the
 #: other operand (the polynomial coordinates of symbolic execution take a QSqrt3 constant).
 _OPERANDS = (int, Fraction, _MPQ, _MPZ, float)
 
-_HASH_MODULUS = sys.hash_info.modulus
+
+# -- the operands the kernel hands over: neither a QSqrt3 nor an int ------------------
+def _add(x: QSqrt3, other: object) -> QSqrt3:
+    if not isinstance(other, _OPERANDS):
+        return NotImplemented  # another kind of value (a symbolic one) may know how
+    n, m = _ratio(other, "operand")
+    p, q, d = x.integers()
+    return _make(p * m + n * d, q * m, d * m)  # type: ignore[no-any-return]
 
 
-def _rational_hash(p: int, d: int) -> int:
-    """hash(Fraction(p, d)) for d > 0, without building the Fraction: Python hashes a
-    rational as p * d^-1 modulo a prime, which does not depend on the representation."""
-    if d == 1:
-        return hash(p)
-    if not d % _HASH_MODULUS:
+def _sub(x: QSqrt3, other: object) -> QSqrt3:
+    if not isinstance(other, _OPERANDS):
+        return NotImplemented
+    n, m = _ratio(other, "operand")
+    p, q, d = x.integers()
+    return _make(p * m - n * d, q * m, d * m)  # type: ignore[no-any-return]
+
+
+def _rsub(x: QSqrt3, other: object) -> QSqrt3:
+    if not isinstance(other, _OPERANDS):
+        return NotImplemented
+    n, m = _ratio(other, "operand")
+    p, q, d = x.integers()
+    return _make(n * d - p * m, -q * m, d * m)  # type: ignore[no-any-return]
+
+
+def _mul(x: QSqrt3, other: object) -> QSqrt3:
+    if not isinstance(other, _OPERANDS):
+        return NotImplemented
+    n, m = _ratio(other, "operand")
+    p, q, d = x.integers()
+    return _make(p * n, q * n, d * m)  # type: ignore[no-any-return]
+
+
+def _truediv(x: QSqrt3, other: object) -> QSqrt3:
+    if not isinstance(other, _OPERANDS):
+        return NotImplemented
+    n, m = _ratio(other, "divisor")
+    if not n:
+        raise ZeroDivisionError("division of a QSqrt3 by zero")
+    p, q, d = x.integers()
+    if n < 0:
+        return _make(-p * m, -q * m, -d * n)  # type: ignore[no-any-return]
+    return _make(p * m, q * m, d * n)  # type: ignore[no-any-return]
+
+
+def _rtruediv(x: QSqrt3, other: object) -> QSqrt3:
+    if not isinstance(other, _OPERANDS):
+        return NotImplemented
+    n, m = _ratio(other, "operand")
+    return _make(n, 0, m) / x  # type: ignore[no-any-return]
+
+
+def _diff(x: QSqrt3, other: object) -> tuple[int, int]:
+    n, m = _ratio(other, "operand")
+    p, q, d = x.integers()
+    return p * m - n * d, q * m
+
+
+def _eq(x: QSqrt3, other: object) -> bool:
+    if isinstance(other, (int, Fraction, _MPQ, _MPZ)) and not isinstance(other, bool):
+        n, m = _ratio(other)
+        p, q, d = x.integers()
+        return not q and p * m == n * d
+    if isinstance(other, float):
+        raise ExactnessError(f"cannot compare an exact number with the float {other!r}")
+    return NotImplemented
+
+
+def _hash(x: QSqrt3) -> int:
+    """The hash of any value: that of the rational it equals, or of its reduced triple."""
+    p, q, d = x.integers()
+    if not q:
         return hash(Fraction(p, d))
-    h = hash(hash(abs(p)) * pow(d, -1, _HASH_MODULUS))
-    h = h if p >= 0 else -h
-    return -2 if h == -1 else h
+    g = _gcd(p, q, d)
+    return hash((p // g, q // g, d // g))
 
 
-class QSqrt3:
+if TYPE_CHECKING:
+    from algorithms._qsqrt3_py import Base as _Base
+else:
+    _Base = _kernel.Base
+
+
+class QSqrt3(_Base):
     """An exact element a + b*sqrt3 of Q(sqrt3), with a and b rational.
 
     Stored as integers (p + q*sqrt3) / d with d > 0, not necessarily in lowest terms;
@@ -139,20 +197,21 @@ class QSqrt3:
     with b = 0 equals, and hashes like, the rational a. Arithmetic mixes with int,
     Fraction and gmpy2 rationals; a float operand raises
     :class:`~algorithms.errors.ExactnessError` rather than silently losing exactness.
+    The arithmetic itself is the kernel's (:data:`KERNEL`).
     """
 
-    __slots__ = ("_p", "_q", "_d")
+    __slots__ = ()
     _p: int
     _q: int
     _d: int
 
     def __new__(cls, a: Rational | QSqrt3 = 0, b: Rational | QSqrt3 = 0) -> QSqrt3:
         if type(a) is QSqrt3 or type(b) is QSqrt3:
-            return exact(a) + exact(b) * SQRT3
+            return exact(a) + exact(b) * SQRT3  # type: ignore[no-any-return]
         an, ad = _ratio(a, "rational part")
         bn, bd = _ratio(b, "sqrt(3) part")
         d = ad * bd // _gcd(ad, bd)
-        return _make(an * (d // ad), bn * (d // bd), d)
+        return _make(an * (d // ad), bn * (d // bd), d)  # type: ignore[no-any-return]
 
     # -- parts -----------------------------------------------------------------------
     @property
@@ -168,12 +227,8 @@ class QSqrt3:
     def bits(self) -> int:
         """An upper bound on the size, in bits, of the numerators and denominators of a and b
         (the largest of the integers stored for the number)."""
-        return max(abs(self._p).bit_length(), abs(self._q).bit_length(), self._d.bit_length())
-
-    def integers(self) -> tuple[int, int, int]:
-        """Integers (p, q, d), d > 0, with self = (p + q*sqrt3) / d; not necessarily in lowest
-        terms (for code that works over a common denominator, such as canonical forms)."""
-        return self._p, self._q, self._d
+        p, q, d = self.integers()
+        return max(abs(p).bit_length(), abs(q).bit_length(), d.bit_length())
 
     def is_rational(self) -> bool:
         """True when the sqrt3 part is zero."""
@@ -181,162 +236,16 @@ class QSqrt3:
 
     def conjugate(self) -> QSqrt3:
         """The Galois conjugate a - b*sqrt3."""
-        return _make(self._p, -self._q, self._d)
+        return _make(self._p, -self._q, self._d)  # type: ignore[no-any-return]
 
     def norm(self) -> Fraction:
         """The field norm a^2 - 3 b^2 (zero only for zero)."""
-        return Fraction(self._p * self._p - 3 * self._q * self._q, self._d * self._d)
+        p, q, d = self.integers()
+        return Fraction(p * p - 3 * q * q, d * d)
 
     def sign(self) -> int:
         """-1, 0 or 1, decided exactly."""
-        return _sign(self._p, self._q)
-
-    # -- arithmetic ------------------------------------------------------------------
-    # Each operation handles a QSqrt3 operand first, then a plain int, and only then
-    # converts; these are the hot paths of every predicate, so object creation is inlined
-    # where no reduction can be needed.
-    def __add__(self, other: object) -> QSqrt3:
-        if type(other) is QSqrt3:
-            d1 = self._d
-            d2 = other._d
-            if d1 == d2:
-                r = _alloc(QSqrt3)
-                r._p = self._p + other._p
-                r._q = self._q + other._q
-                r._d = d1
-                return r
-            d = d1 * d2
-            if d > _REDUCE_ABOVE:
-                return _make(self._p * d2 + other._p * d1, self._q * d2 + other._q * d1, d)
-            r = _alloc(QSqrt3)
-            r._p = self._p * d2 + other._p * d1
-            r._q = self._q * d2 + other._q * d1
-            r._d = d
-            return r
-        if type(other) is int:
-            return _make(self._p + other * self._d, self._q, self._d)
-        if not isinstance(other, _OPERANDS):
-            return NotImplemented  # another kind of value (a symbolic one) may know how
-        n, m = _ratio(other, "operand")
-        d = self._d
-        return _make(self._p * m + n * d, self._q * m, d * m)
-
-    __radd__ = __add__
-
-    def __sub__(self, other: object) -> QSqrt3:
-        if type(other) is QSqrt3:
-            d1 = self._d
-            d2 = other._d
-            if d1 == d2:
-                r = _alloc(QSqrt3)
-                r._p = self._p - other._p
-                r._q = self._q - other._q
-                r._d = d1
-                return r
-            d = d1 * d2
-            if d > _REDUCE_ABOVE:
-                return _make(self._p * d2 - other._p * d1, self._q * d2 - other._q * d1, d)
-            r = _alloc(QSqrt3)
-            r._p = self._p * d2 - other._p * d1
-            r._q = self._q * d2 - other._q * d1
-            r._d = d
-            return r
-        if type(other) is int:
-            return _make(self._p - other * self._d, self._q, self._d)
-        if not isinstance(other, _OPERANDS):
-            return NotImplemented  # another kind of value (a symbolic one) may know how
-        n, m = _ratio(other, "operand")
-        d = self._d
-        return _make(self._p * m - n * d, self._q * m, d * m)
-
-    def __rsub__(self, other: object) -> QSqrt3:
-        if not isinstance(other, _OPERANDS):
-            return NotImplemented  # another kind of value (a symbolic one) may know how
-        n, m = _ratio(other, "operand")
-        d = self._d
-        return _make(n * d - self._p * m, -self._q * m, d * m)
-
-    def __mul__(self, other: object) -> QSqrt3:
-        p1 = self._p
-        q1 = self._q
-        if type(other) is QSqrt3:
-            p2 = other._p
-            q2 = other._q
-            d = self._d * other._d
-            if d > _REDUCE_ABOVE:
-                return _make(p1 * p2 + 3 * q1 * q2, p1 * q2 + q1 * p2, d)
-            r = _alloc(QSqrt3)
-            if not q2:
-                r._p = p1 * p2
-                r._q = q1 * p2
-            elif not q1:
-                r._p = p1 * p2
-                r._q = p1 * q2
-            else:
-                r._p = p1 * p2 + 3 * q1 * q2
-                r._q = p1 * q2 + q1 * p2
-            r._d = d
-            return r
-        if type(other) is int:
-            return _make(p1 * other, q1 * other, self._d)
-        if not isinstance(other, _OPERANDS):
-            return NotImplemented  # another kind of value (a symbolic one) may know how
-        n, m = _ratio(other, "operand")
-        return _make(p1 * n, q1 * n, self._d * m)
-
-    __rmul__ = __mul__
-
-    def __truediv__(self, other: object) -> QSqrt3:
-        if type(other) is QSqrt3:
-            p2 = other._p
-            q2 = other._q
-            if not (p2 or q2):
-                raise ZeroDivisionError("division of a QSqrt3 by zero")
-            # x / y = x * conj(y) * d2 / (d1 * norm), norm = p2^2 - 3 q2^2 (nonzero)
-            p1 = self._p
-            q1 = self._q
-            n = p2 * p2 - 3 * q2 * q2
-            d2 = other._d
-            p = (p1 * p2 - 3 * q1 * q2) * d2
-            q = (q1 * p2 - p1 * q2) * d2
-            d = self._d * n
-            return _make(-p, -q, -d) if d < 0 else _make(p, q, d)
-        if type(other) is int and other > 0:
-            d = self._d * other
-            if d > _REDUCE_ABOVE:
-                return _make(self._p, self._q, d)
-            r = _alloc(QSqrt3)
-            r._p = self._p
-            r._q = self._q
-            r._d = d
-            return r
-        if not isinstance(other, _OPERANDS):
-            return NotImplemented
-        n, m = (other, 1) if type(other) is int else _ratio(other, "divisor")
-        if not n:
-            raise ZeroDivisionError("division of a QSqrt3 by zero")
-        if n < 0:
-            return _make(-self._p * m, -self._q * m, -self._d * n)
-        return _make(self._p * m, self._q * m, self._d * n)
-
-    def __rtruediv__(self, other: object) -> QSqrt3:
-        if not isinstance(other, _OPERANDS):
-            return NotImplemented  # another kind of value (a symbolic one) may know how
-        n, m = _ratio(other, "operand")
-        return _make(n, 0, m) / self
-
-    def __neg__(self) -> QSqrt3:
-        r = _alloc(QSqrt3)
-        r._p = -self._p
-        r._q = -self._q
-        r._d = self._d
-        return r
-
-    def __pos__(self) -> QSqrt3:
-        return self
-
-    def __abs__(self) -> QSqrt3:
-        return self if _sign(self._p, self._q) >= 0 else -self
+        return _sign(self._p, self._q)  # type: ignore[no-any-return]
 
     def __pow__(self, exponent: int) -> QSqrt3:
         if type(exponent) is not int:
@@ -350,74 +259,7 @@ class QSqrt3:
                 result = result * base
             base = base * base
             exponent >>= 1
-        return result
-
-    # -- comparison ------------------------------------------------------------------
-    def _diff(self, other: object) -> tuple[int, int]:
-        """Numerator (p, q) of self - other over a positive denominator."""
-        if type(other) is QSqrt3:
-            d1 = self._d
-            d2 = other._d
-            if d1 == d2:
-                return self._p - other._p, self._q - other._q
-            return self._p * d2 - other._p * d1, self._q * d2 - other._q * d1
-        if type(other) is int:
-            return self._p - other * self._d, self._q
-        n, m = _ratio(other, "operand")
-        return self._p * m - n * self._d, self._q * m
-
-    def __eq__(self, other: object) -> bool:
-        if type(other) is QSqrt3:
-            d1 = self._d
-            d2 = other._d
-            if d1 == d2:
-                return self._p == other._p and self._q == other._q
-            return self._p * d2 == other._p * d1 and self._q * d2 == other._q * d1
-        if isinstance(other, (int, Fraction, _MPQ, _MPZ)) and not isinstance(other, bool):
-            n, m = _ratio(other)
-            return not self._q and self._p * m == n * self._d
-        if isinstance(other, float):
-            raise ExactnessError(f"cannot compare an exact number with the float {other!r}")
-        return NotImplemented
-
-    def __ne__(self, other: object) -> bool:
-        eq = self.__eq__(other)
-        return eq if eq is NotImplemented else not eq
-
-    # The order tests inline the case of a rational difference (no sqrt3 part) before
-    # falling back to the full sign computation.
-    def __lt__(self, other: object) -> bool:
-        if type(other) is QSqrt3 and self._d == other._d:
-            p = self._p - other._p
-            q = self._q - other._q
-        else:
-            p, q = self._diff(other)
-        return p < 0 if not q else _sign(p, q) < 0
-
-    def __le__(self, other: object) -> bool:
-        p, q = self._diff(other)
-        return p <= 0 if not q else _sign(p, q) < 0
-
-    def __gt__(self, other: object) -> bool:
-        if type(other) is QSqrt3 and self._d == other._d:
-            p = self._p - other._p
-            q = self._q - other._q
-        else:
-            p, q = self._diff(other)
-        return p > 0 if not q else _sign(p, q) > 0
-
-    def __ge__(self, other: object) -> bool:
-        p, q = self._diff(other)
-        return p >= 0 if not q else _sign(p, q) > 0
-
-    def __bool__(self) -> bool:
-        return bool(self._p) or bool(self._q)
-
-    def __hash__(self) -> int:
-        if not self._q:
-            return _rational_hash(self._p, self._d)
-        g = _gcd(self._p, self._q, self._d)
-        return hash((self._p // g, self._q // g, self._d // g))
+        return result  # type: ignore[no-any-return]
 
     # -- conversion ------------------------------------------------------------------
     def __float__(self) -> float:
@@ -426,7 +268,7 @@ class QSqrt3:
         Computed in decimal arithmetic with enough digits that the two parts cannot
         cancel each other out: the result has the exact sign and full float precision.
         """
-        p, q, d = self._p, self._q, self._d
+        p, q, d = self.integers()
         if not q:
             return float(Fraction(p, d))
         digits = len(str(mpz(abs(p)))) + len(str(mpz(abs(q)))) + len(str(mpz(d))) + 40
@@ -444,6 +286,21 @@ class QSqrt3:
     def __reduce__(self) -> tuple[object, tuple[str]]:
         return (parse_number, (format_number(self),))
 
+
+_kernel.register(
+    QSqrt3,
+    {
+        "add": _add,
+        "sub": _sub,
+        "rsub": _rsub,
+        "mul": _mul,
+        "truediv": _truediv,
+        "rtruediv": _rtruediv,
+        "diff": _diff,
+        "eq": _eq,
+        "hash": _hash,
+    },
+)
 
 #: The number sqrt3 itself.
 SQRT3 = _make(0, 1, 1)

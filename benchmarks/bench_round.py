@@ -4,7 +4,9 @@ One round = every robot of a 4-robot configuration computing its destination for
 legal (4,2) view (12 views when the four positions are distinct). The same function,
 ``algorithms.gather42.compute_destination``, runs over three number types:
 
-- the project's exact kernel (QSqrt3: integer triples (p + q*sqrt3)/d);
+- the project's exact kernel (QSqrt3: integer triples (p + q*sqrt3)/d), compiled
+  (``algorithms/_qsqrt3.c``, what ``pip install`` builds), and, in a child process with
+  ``VERIFY_KERNEL=python``, the pure-Python reference kernel it replaces where no compiler is;
 - sympy expressions with sqrt(3), wrapped so that == and < are decided exactly
   (radsimp + expand to the normal form a + b*sqrt(3));
 - Python floats (exact ==, which is what a naive float port does).
@@ -20,7 +22,9 @@ Run: ``python benchmarks/bench_round.py [--configs N] [--sympy-configs M]``.
 from __future__ import annotations
 
 import argparse
+import os
 import random
+import subprocess
 import sys
 import time
 from fractions import Fraction
@@ -31,7 +35,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 import sympy  # noqa: E402
 from gmpy2 import mpq  # noqa: E402
 
-from algorithms.field import SQRT3, QSqrt3, exact  # noqa: E402
+from algorithms.field import KERNEL, SQRT3, QSqrt3, exact  # noqa: E402
 from algorithms.gather42 import compute_destination  # noqa: E402
 from algorithms.geometry import Point, Similarity  # noqa: E402
 
@@ -210,15 +214,30 @@ def field_ops_ns(make, repeat: int = 5, n: int = 20000) -> float:
     return best / (3 * n) * 1e9
 
 
+KERNEL_NAMES = {"c": "compiled, algorithms/_qsqrt3.c", "python": "pure Python, algorithms/_qsqrt3_py.py"}
+
+
+def pure_python_us(args: argparse.Namespace) -> float:
+    """The same exact workload on the pure-Python kernel, timed in a child process."""
+    env = dict(os.environ, VERIFY_KERNEL="python")
+    cmd = [sys.executable, __file__, "--exact-only", "--configs", str(args.configs), "--seed", str(args.seed)]
+    out = subprocess.run(cmd, env=env, capture_output=True, text=True, check=True).stdout
+    return float(out.split()[-1])
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--configs", type=int, default=400)
     ap.add_argument("--sympy-configs", type=int, default=24)
     ap.add_argument("--seed", type=int, default=2026)
+    ap.add_argument("--exact-only", action="store_true", help="print only the exact kernel's us / round")
     args = ap.parse_args()
 
     configs = workload(args.configs, args.seed)
     exact_rounds = [observations(c) for c in configs]
+    if args.exact_only:
+        print(f"{per_round_us(exact_rounds, 5):.3f}")
+        return
     views = sum(len(r) for r in exact_rounds)
     float_rounds = [convert(r, float) for r in exact_rounds]
     sym_rounds = [convert(r, to_sympy) for r in exact_rounds[: args.sympy_configs]]
@@ -239,25 +258,28 @@ def main() -> None:
     t_exact = per_round_us(exact_rounds, 5)
     t_float = per_round_us(float_rounds, 5)
     t_sym = per_round_us(sym_rounds, 1)
+    t_pure = pure_python_us(args) if KERNEL == "c" else t_exact
 
     print(
         f"workload: {len(configs)} configurations, {views} views "
         f"({views / len(configs):.1f} per round); sympy on the first {len(sym_rounds)}"
     )
     print(f"{'implementation':<28}{'us / round':>12}")
-    print(f"{'exact Q(sqrt3) kernel':<28}{t_exact:>12.1f}")
+    print(f"{'exact Q(sqrt3) kernel':<28}{t_exact:>12.1f}   ({KERNEL_NAMES[KERNEL]})")
+    if KERNEL == "c":
+        print(f"{'  pure-Python kernel':<28}{t_pure:>12.1f}   ({t_pure / t_exact:.1f}x the compiled one)")
     print(f"{'sympy, sqrt(3) expressions':<28}{t_sym:>12.1f}")
     print(f"{'Python floats':<28}{t_float:>12.1f}")
     print(f"exact is {t_sym / t_exact:.0f}x faster than sympy (target >= 100x)")
-    print(f"exact is {t_exact / t_float:.1f}x slower than floats (target <= 10x)")
+    print(f"exact is {t_exact / t_float:.1f}x slower than floats (target <= 5x)")
     print(f"floats chose a different destination in {wrong} of {views} views ({100 * wrong / views:.1f}%)")
     kernel = field_ops_ns(QSqrt3)
     pair_mpq = field_ops_ns(lambda a, b: PairQ(mpq(a), mpq(b)))
     pair_fraction = field_ops_ns(PairQ)
     print("Q(sqrt3) representations, ns per field operation (a*b + c - d):")
-    print(f"  integer triples (this kernel) {kernel:6.0f}")
-    print(f"  pair of gmpy2 mpq             {pair_mpq:6.0f}  ({pair_mpq / kernel:.1f}x)")
-    print(f"  pair of fractions.Fraction    {pair_fraction:6.0f}  ({pair_fraction / kernel:.1f}x)")
+    print(f"  {f'integer triples (this kernel, {KERNEL})':<34}{kernel:6.0f}")
+    print(f"  {'pair of gmpy2 mpq':<34}{pair_mpq:6.0f}  ({pair_mpq / kernel:.1f}x)")
+    print(f"  {'pair of fractions.Fraction':<34}{pair_fraction:6.0f}  ({pair_fraction / kernel:.1f}x)")
 
 
 if __name__ == "__main__":

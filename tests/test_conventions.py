@@ -13,6 +13,7 @@ from pathlib import Path
 import pytest
 
 import verify
+from algorithms.field import KERNEL
 from verify.claims.verdict import CheckResult, Verdict
 from verify.cli.checking import result_line
 from verify.cli.main import main
@@ -34,7 +35,8 @@ def golden(name: str, text: str) -> None:
 
 def test_version():
     code, out, _ = run("--version")
-    assert code == 0 and out == f"verify {verify.__version__}\n"
+    kernel = {"c": "compiled", "python": "pure Python"}[KERNEL]
+    assert code == 0 and out == f"verify {verify.__version__} (Q(sqrt3) kernel: {kernel})\n"
     assert verify.__version__[0].isdigit()
 
 

@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 from typing import Any
 
+from algorithms.field import KERNEL
 from verify.claims.readings import MODEL_VARIANTS
 from verify.cli.checking import cmd_all, cmd_check, cmd_list, cmd_report
 from verify.cli.exit_codes import EXIT_CODES
@@ -138,7 +139,8 @@ def build_parser() -> argparse.ArgumentParser:
         epilog=EXIT_CODES,
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
-    parser.add_argument("--version", action="version", version=f"verify {__version__}")
+    kernel = "compiled" if KERNEL == "c" else "pure Python"
+    parser.add_argument("--version", action="version", version=f"verify {__version__} (Q(sqrt3) kernel: {kernel})")
     add_common_options(parser, False)
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")
     subcommands: dict[str, argparse.ArgumentParser] = {}
