@@ -136,3 +136,54 @@ def test_stop_fractions_are_offered_only_where_they_travel_at_least_delta():
             assert after.config[0] == end and after.config[1:] == config[1:]
     rigid = dataclasses.replace(model, rigid=True, delta=None)
     assert all(m.stop == 1 for _, m in _move_options(big, 0, rigid, alg, None, (half,)))
+
+
+def _deepening(monkeypatch, tmp_path, work, starts=12):
+    """explore_verdict on theorem-2 (intended prose, rigid SSYNC rounds) with small bounds."""
+    from verify.claims.registry import resolve
+    from verify.verdicts import exhaustive
+
+    monkeypatch.setattr(exhaustive, "EXPLORE_WORK", work)
+    monkeypatch.setattr(exhaustive, "EXPLORE_STARTS", starts)
+    [claim] = resolve("theorem-2")
+    return exhaustive.explore_verdict(claim, "intended-prose", 600.0, 0, tmp_path, False, "cmd", 6,
+                                      ("async", "others", True), ())
+
+
+def test_the_work_bound_leaves_every_start_searched_to_the_same_depth(monkeypatch, tmp_path):
+    # Deepening a round at a time over all the starts: with little work, every start is
+    # searched to one round or more, and at most the starts of the last pass a round deeper.
+    tiny = _deepening(monkeypatch, tmp_path, 100)
+    assert tiny.stats["depth_of_every_start"] == 0
+    assert f"{tiny.stats['starts_one_round_deeper']} of them to 1 round, the others not at all" in tiny.evidence
+    small = _deepening(monkeypatch, tmp_path, 1500)
+    large = _deepening(monkeypatch, tmp_path, 30000)
+    for result, work in ((small, 1500), (large, 30000)):
+        s = result.stats
+        assert result.verdict.value == "not-refuted" and s["starts"] == 12
+        assert s["configurations_computed"] <= work and s["depth_of_every_start"] >= 1
+        assert 0 <= s["starts_one_round_deeper"] < 12
+        assert f"every one to {s['depth_of_every_start']} round" in result.evidence
+    assert large.stats["depth_of_every_start"] > small.stats["depth_of_every_start"]
+    assert large.stats["canonical_states"] > small.stats["canonical_states"]
+
+
+def test_every_start_is_searched_as_deep_as_the_evidence_says(monkeypatch, tmp_path):
+    # Each start searched alone to the depth the evidence gives finishes within the work
+    # the whole search spent (so the search did reach it from every start).
+    from verify.claims.registry import resolve
+    from verify.model.generators import SHAPES, configuration
+    from verify.searches.random_search import shapes_for
+    from verify.verdicts.exhaustive import explore_model
+
+    result = _deepening(monkeypatch, tmp_path, 1500, starts=6)
+    full = result.stats["depth_of_every_start"]
+    [claim] = resolve("theorem-2")
+    rng = __import__("random").Random("theorem-2/0")
+    model = explore_model("golines", ("async", "others", True), ())
+    total = 0
+    for _ in range(6):
+        start = configuration(rng, 4, shapes_for("theorem-2") or SHAPES)
+        out = explore("golines", "intended-prose", model, start, full, time.monotonic() + 600, claim.id)
+        total += out.computed
+    assert total <= result.stats["configurations_computed"]

@@ -78,6 +78,8 @@ CASES = [
 def test_a_planted_bug_is_found(monkeypatch, tmp_path, algorithm, robogram, claim, method):
     _plant(monkeypatch, algorithm, robogram)
     [target] = resolve(claim)
+    # the first variant is enough: the planted bug is in what every variant shares
+    target = dataclasses.replace(target, variants=target.variants[:1])
     results = search_claim(target, method, BUDGET, seed=0, folder=tmp_path, save=False)
     assert results and results[0].verdict is Verdict.REFUTED, results[0].evidence
 

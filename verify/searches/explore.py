@@ -246,6 +246,7 @@ def explore(
     prune: bool = True,
     visit: Callable[[Configuration], None] | None = None,
     max_work: int | None = None,
+    classes: set[IntKey] | None = None,
 ) -> ExploreOutcome:
     """Depth-first search for a reachable cycle of configurations that avoids gathering.
 
@@ -259,7 +260,8 @@ def explore(
     in another form, similar but not equal (for claims measured against the initial
     configuration, where two similar configurations are not alike), and the very same
     configuration again only with more rounds left. ``visit``, if given, is called with the first
-    configuration of each class it reaches (the initial one first).
+    configuration of each class it reaches (the initial one first); ``classes``, if given,
+    gets the key of every class reached (to count classes over several searches).
 
     The search builds each round itself, from the model's own views, frames and stops:
     the views of the initial configuration are confirmed by the model's independent check,
@@ -299,6 +301,8 @@ def explore(
     seen: set[object] = {first_full}
     if visit is not None:
         visit(initial)
+    if classes is not None:
+        classes.add(first)
 
     def rounds(config: Configuration) -> Iterator[tuple[Configuration, Iterator[Step], int]]:
         options = _options(config, model, alg, variant, stops, check=config is initial)
@@ -334,6 +338,8 @@ def explore(
             key, full = keys(nxt)
             if visit is not None and full not in seen:
                 visit(nxt)
+            if classes is not None:
+                classes.add(key)
             seen.add(full)
             if key in path_keys and breaks is None:  # looking for lassos
                 lasso = _lasso(path_keys.index(key), nxt, itertools.chain((step,), alternatives))

@@ -9,13 +9,14 @@ from fractions import Fraction
 from pathlib import Path
 
 from algorithms.field import QSqrt3, exact, format_number
+from algorithms.geometry.canonical import IntKey
 from verify.claims.breaks import EVENTUAL, RELATIVE_TO_START, lasso_breaks, step_breaks_as
 from verify.claims.registry import Claim
 from verify.claims.replay import replay_trace
 from verify.claims.verdict import CheckResult, Verdict, combined
 from verify.model.generators import SHAPES, configuration
 from verify.model.model import Model
-from verify.model.trace import rounds_as_events
+from verify.model.trace import Trace, rounds_as_events
 from verify.searches.explore import explore
 from verify.searches.random_search import shapes_for
 from verify.verdicts.bounded import work_bound
@@ -68,6 +69,64 @@ def explore_both(
     )
 
 
+def _rounds(k: int) -> str:
+    return "1 round" if k == 1 else f"{k} rounds"
+
+
+def _reach(full: int, deeper: int, finished: int) -> str:
+    """How deep the starts were searched: every one to ``full`` rounds, ``deeper`` of them
+    one round deeper, ``finished`` of them to the end of their tree."""
+    if not full:
+        return f"{deeper} of them to 1 round, the others not at all"
+    return (
+        f"every one to {_rounds(full)}"
+        + (f" (for {finished} of them that is their whole tree)" if finished else "")
+        + (f", {deeper} of them to {_rounds(full + 1)}" if deeper else "")
+    )
+
+
+def _confirm_found(
+    claim: Claim,
+    variant: str | None,
+    found: Trace,
+    reading: tuple[str, str, bool],
+    as_events: bool,
+    seed: int,
+    depth: int,
+    folder: Path,
+    save: bool,
+    cmd: str,
+    stats: dict[str, int],
+    user: tuple[str, Model] | None,
+    algorithm: str,
+) -> CheckResult:
+    """A finding of the exhaustive search, replayed and saved (as events under ASYNC)."""
+    found_trace = rounds_as_events(found, reading[1]) if as_events else found
+    if found_trace.loop is not None:
+        expect: dict[str, bool] = {"never_gathers": True}
+    else:
+        expect = {"gathered": replay_trace(found_trace).gathered_at is not None}
+    trace = dataclasses.replace(
+        found_trace,
+        expect=expect,
+        meta={
+            "title": f"exhaustive search found an execution that breaks {claim.id}",
+            "found_by": f"verify.searches.explore, seed {seed}, depth {depth}",
+        },
+    )
+    return confirm(
+        claim,
+        variant,
+        trace,
+        folder,
+        save,
+        "exhaustive search, counterexample replayed",
+        stats,
+        cmd,
+        algorithm if user is not None else None,
+    )
+
+
 def explore_model(algorithm: str, reading: tuple[str, str, bool], stops: tuple[QSqrt3, ...]) -> Model:
     """The model the exhaustive search plays: the algorithm's own (4 robots), with rigid
     moves when no stop fractions are given; under ASYNC, SSYNC rounds (each is an ASYNC
@@ -94,9 +153,10 @@ def explore_verdict(
     user: tuple[str, Model] | None = None,
 ) -> CheckResult:
     """Every legal adversary choice of each round (views, destinations, stops at the given
-    fractions, global axes), depth first up to ``depth`` rounds from EXPLORE_STARTS
-    generated configurations: for an eventual claim a lasso that never gathers, for any
-    other claim a round that breaks it. ``reading``: the (scheduler, view rule) played.
+    fractions, global axes), depth first from EXPLORE_STARTS generated configurations, all of
+    them to one round, then all to two, and so on up to ``depth`` rounds or the work bound:
+    for an eventual claim a lasso that never gathers, for any other claim a round that
+    breaks it. ``reading``: the (scheduler, view rule) played.
     ``user``: a robogram of yours (its id) and its model: its scheduler (ASYNC played as
     SSYNC rounds), robots, K, agreement and delta; rigid when no stops are given."""
     rng = random.Random(f"{claim.id}/{seed}")
@@ -113,63 +173,64 @@ def explore_verdict(
         model = explore_model(algorithm, reading, stops)
     shapes = shapes_for(claim.id) or SHAPES
     t_end = time.monotonic() + budget
-    states = distinct = starts = computed = 0
-    complete = True
-    for _ in range(EXPLORE_STARTS):
-        if time.monotonic() > t_end or computed >= EXPLORE_WORK:
-            complete = False
-            break
-        start = configuration(rng, 4, shapes) if user is None else configuration(rng, model.n, shapes)
-        out = explore(
-            algorithm,
-            variant,
-            model,
-            start,
-            depth,
-            t_end,
-            claim.id,
-            step_breaks_as(claim.id, reading[1] if as_events else None),
-            max_work=EXPLORE_WORK - computed,
-            stops=stops,
-            accept=lasso_breaks(claim.id, reading[1] if as_events else None),
-            prune=claim.id not in RELATIVE_TO_START,
-        )
-        starts += 1
-        states += out.states
-        computed += out.computed
-        distinct += out.distinct
-        complete = complete and out.complete
-        if out.found is not None:
-            found_trace = rounds_as_events(out.found, reading[1]) if as_events else out.found
-            if found_trace.loop is not None:
-                expect: dict[str, bool] = {"never_gathers": True}
-            else:
-                expect = {"gathered": replay_trace(found_trace).gathered_at is not None}
-            trace = dataclasses.replace(
-                found_trace,
-                expect=expect,
-                meta={
-                    "title": f"exhaustive search found an execution that breaks {claim.id}",
-                    "found_by": f"verify.searches.explore, seed {seed}, depth {depth}",
-                },
-            )
-            return confirm(
-                claim,
+    n = 4 if user is None else model.n
+    initial = [configuration(rng, n, shapes) for _ in range(EXPLORE_STARTS)]
+    classes: set[IntKey] = set()
+    states = computed = 0
+    # Iterative deepening over the starts: every start one round deep, then every start two
+    # rounds deep, and so on, so that the work bound leaves every start searched to the same
+    # depth (and some a round deeper) rather than a few starts searched deep and the rest not
+    # at all. reached[i]: the depth start i was searched to in full; finished: starts whose
+    # whole tree ended before the depth bound (reached: the bound).
+    reached = [0] * len(initial)
+    finished: set[int] = set()
+    out_of_work = False
+    for d in range(1, depth + 1):
+        for i, start in enumerate(initial):
+            if i in finished:
+                continue
+            if time.monotonic() > t_end or computed >= EXPLORE_WORK:
+                out_of_work = True
+                break
+            out = explore(
+                algorithm,
                 variant,
-                trace,
-                folder,
-                save,
-                "exhaustive search, counterexample replayed",
-                {"starts": starts, "rounds_applied": states},
-                cmd,
-                algorithm if user is not None else None,
+                model,
+                start,
+                d,
+                t_end,
+                claim.id,
+                step_breaks_as(claim.id, reading[1] if as_events else None),
+                max_work=EXPLORE_WORK - computed,
+                stops=stops,
+                accept=lasso_breaks(claim.id, reading[1] if as_events else None),
+                prune=claim.id not in RELATIVE_TO_START,
+                classes=classes,
             )
+            states += out.states
+            computed += out.computed
+            if out.found is not None:
+                return _confirm_found(claim, variant, out.found, reading, as_events, seed, d, folder, save, cmd,
+                                      {"starts": i + 1, "rounds_applied": states}, user, algorithm)
+            if time.monotonic() > t_end or computed >= EXPLORE_WORK:
+                out_of_work = True  # this start's search to depth d was cut short
+                break
+            reached[i] = d
+            if out.complete:  # its whole tree: as good as searched to any depth
+                finished.add(i)
+                reached[i] = depth
+        if out_of_work or len(finished) == len(initial):
+            break
+    full = min(reached)
+    deeper = sum(1 for i, r in enumerate(reached) if i not in finished and r > full)
     stats = {
-        "starts": starts,
+        "starts": len(initial),
         "rounds_applied": states,
         "configurations_computed": computed,
-        "canonical_states": distinct,
+        "canonical_states": len(classes),
         "depth": depth,
+        "depth_of_every_start": full,
+        "starts_one_round_deeper": deeper,
     }
     moves = (
         "rigid moves"
@@ -184,11 +245,12 @@ def explore_verdict(
         Verdict.NOT_REFUTED,
         "exhaustive search (bounded)",
         ("no explored round breaks the claim " if claim.id not in EVENTUAL else "no lasso that breaks the claim ")
-        + f"within {depth} rounds of {starts} generated configurations: "
-        f"every view assignment and destination, {moves}, global axes; configurations identified modulo "
+        + f"within {depth} rounds of {len(initial)} generated configurations, searched a round deeper at a "
+        f"time: {_reach(full, deeper, len(finished))}"
+        + f": every view assignment and destination, {moves}, global axes; configurations identified modulo "
         f"{'y-preserving similarities' if model.agreement == 'y-axis' else 'similarity'} and relabelling "
-        f"({states} rounds applied, {computed} configurations computed, {distinct} distinct configurations"
-        + ("" if complete else f"; cut short by the bound of {EXPLORE_WORK} configurations computed, or by time")
+        f"({states} rounds applied, {computed} configurations computed, {len(classes)} distinct configurations"
+        + (f"; cut short by the bound of {EXPLORE_WORK} configurations computed, or by time" if out_of_work else "")
         + ")"
         + (" (SSYNC rounds, which are ASYNC executions)" if as_events else ""),
         cmd,
