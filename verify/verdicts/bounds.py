@@ -32,7 +32,7 @@ EXPLORE_DEPTH = 6
 
 #: Configurations computed at most per claim (the time budget is only a guard): the rounds
 #: of one set of active robots that lead to the same configuration compute it once.
-EXPLORE_WORK = 60_000
+EXPLORE_WORK = 120_000
 
 
 #: Where a non-rigid move may stop short of its destination, besides reaching it.
