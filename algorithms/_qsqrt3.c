@@ -33,14 +33,19 @@ static uint64_t HashModulus;
 #define Q(o) ((QObject *)(o))
 
 /* -- making values ------------------------------------------------------------------ */
-static PyObject *new_small(int64_t p, int64_t q, int64_t d)
+/* A new, zeroed value of the registered class. */
+static QObject *alloc_value(void)
 {
-    QObject *r;
     if (Cls == NULL) {
         PyErr_SetString(PyExc_RuntimeError, "algorithms._qsqrt3: no class registered");
         return NULL;
     }
-    r = (QObject *)Cls->tp_alloc(Cls, 0);
+    return (QObject *)Cls->tp_alloc(Cls, 0);
+}
+
+static PyObject *new_small(int64_t p, int64_t q, int64_t d)
+{
+    QObject *r = alloc_value();
     if (r == NULL)
         return NULL;
     r->big = NULL;
@@ -72,10 +77,7 @@ static PyObject *new_raw(PyObject *p, PyObject *q, PyObject *d)
         return NULL;
     if (fa && fb && fc)
         return new_small(a, b, c);
-    if (Cls == NULL)
-        return new_small(0, 0, 1); /* sets the error */
-    r = (QObject *)Cls->tp_alloc(Cls, 0);
-    if (r == NULL)
+    if ((r = alloc_value()) == NULL)
         return NULL;
     r->big = PyTuple_Pack(3, p, q, d);
     r->p = r->q = 0;
@@ -457,11 +459,6 @@ static int wide_sign(__int128 p, __int128 q)
     return small_sign((int64_t)p, (int64_t)q);
 }
 
-static int small_int(PyObject *n, int64_t *v)
-{
-    return as_small(n, v);
-}
-
 static PyObject *q_add_sign(PyObject *x, PyObject *y, int sign)
 {
     QObject *a = Q(x), *b = Q(y);
@@ -492,7 +489,7 @@ static PyObject *q_add_int(PyObject *x, PyObject *n, int sign, int rsub)
 {
     QObject *a = Q(x);
     int64_t v, nd, p;
-    int f = small_int(n, &v);
+    int f = as_small(n, &v);
     if (f < 0)
         return NULL;
     if (f && !a->big && !OV_MUL(nd, v, a->d)) {
@@ -525,7 +522,7 @@ static PyObject *q_mul_int(PyObject *x, PyObject *n)
 {
     QObject *a = Q(x);
     int64_t v, p, q;
-    int f = small_int(n, &v);
+    int f = as_small(n, &v);
     if (f < 0)
         return NULL;
     if (f && !a->big && !OV_MUL(p, a->p, v) && !OV_MUL(q, a->q, v) && !BAD(p) && !BAD(q))
@@ -558,7 +555,7 @@ static PyObject *q_div_int(PyObject *x, PyObject *n)
 {
     QObject *a = Q(x);
     int64_t v, d;
-    int f = small_int(n, &v);
+    int f = as_small(n, &v);
     if (f < 0)
         return NULL;
     if (f && !a->big) {
@@ -708,7 +705,7 @@ static int cmp_sign(PyObject *x, PyObject *y)
     }
     if (PyLong_CheckExact(y)) {
         int64_t v;
-        int f = small_int(y, &v), r;
+        int f = as_small(y, &v), r;
         if (f < 0)
             return -2;
         if (f && !a->big && (r = wide_sign((__int128)a->p - (__int128)v * a->d, a->q)) != 2)
@@ -731,7 +728,7 @@ static int eq_values(PyObject *x, PyObject *y, int is_int)
         return big_eq(x, y, 0);
     } else {
         int64_t v;
-        int f = small_int(y, &v);
+        int f = as_small(y, &v);
         if (f < 0)
             return -1;
         if (f && !a->big)

@@ -21,7 +21,6 @@ import importlib
 import math
 import os
 import re
-import sys
 from fractions import Fraction
 from types import ModuleType
 from typing import TYPE_CHECKING, Union
@@ -75,9 +74,7 @@ _kernel = _load_kernel()
 KERNEL = "python" if _kernel.__name__.endswith("_py") else "c"
 _make = _kernel.make
 integer_sign = _kernel.integer_sign
-_sign = integer_sign
 _gcd = math.gcd
-_HASH_MODULUS = sys.hash_info.modulus
 
 
 def _ratio(value: object, what: str = "value") -> tuple[int, int]:
@@ -245,7 +242,7 @@ class QSqrt3(_Base):
 
     def sign(self) -> int:
         """-1, 0 or 1, decided exactly."""
-        return _sign(self._p, self._q)  # type: ignore[no-any-return]
+        return integer_sign(self._p, self._q)  # type: ignore[no-any-return]
 
     def __pow__(self, exponent: int) -> QSqrt3:
         if type(exponent) is not int:
