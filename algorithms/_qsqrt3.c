@@ -759,8 +759,8 @@ static PyObject *richcompare(PyObject *x, PyObject *y, int op)
     sg = cmp_sign(x, y);
     if (sg == 3) {
         PyObject *diff = call_slow(S_DIFF, x, y), *p, *q;
-        if (diff == NULL)
-            return NULL;
+        if (diff == NULL || diff == Py_NotImplemented)
+            return diff; /* another exact kind (an Algebraic value) compares itself */
         if (!PyTuple_Check(diff) || PyTuple_GET_SIZE(diff) != 2) {
             Py_DECREF(diff);
             PyErr_SetString(PyExc_TypeError, "the diff handler must return a pair of ints");

@@ -270,11 +270,17 @@ class Base:
             p = self._p - other._p
             q = self._q - other._q
         else:
-            p, q = self._diff(other)
+            r = self._diff(other)
+            if r is NotImplemented:
+                return r  # type: ignore[no-any-return]
+            p, q = r
         return p < 0 if not q else _sign(p, q) < 0
 
     def __le__(self, other: Any) -> bool:
-        p, q = self._diff(other)
+        r = self._diff(other)
+        if r is NotImplemented:
+            return r  # type: ignore[no-any-return]
+        p, q = r
         return p <= 0 if not q else _sign(p, q) < 0
 
     def __gt__(self, other: Any) -> bool:
@@ -282,11 +288,17 @@ class Base:
             p = self._p - other._p
             q = self._q - other._q
         else:
-            p, q = self._diff(other)
+            r = self._diff(other)
+            if r is NotImplemented:
+                return r  # type: ignore[no-any-return]
+            p, q = r
         return p > 0 if not q else _sign(p, q) > 0
 
     def __ge__(self, other: Any) -> bool:
-        p, q = self._diff(other)
+        r = self._diff(other)
+        if r is NotImplemented:
+            return r  # type: ignore[no-any-return]
+        p, q = r
         return p >= 0 if not q else _sign(p, q) > 0
 
     def __bool__(self) -> bool:

@@ -6,7 +6,7 @@ command-line front end can catch one class and print one line.
 
 from __future__ import annotations
 
-__all__ = ["ExactnessError", "GeometryError", "NumberFormatError", "ToolkitError"]
+__all__ = ["ExactnessError", "FieldError", "GeometryError", "NumberFormatError", "ToolkitError"]
 
 
 class ToolkitError(Exception):
@@ -19,6 +19,12 @@ class NumberFormatError(ToolkitError, ValueError):
 
 class ExactnessError(ToolkitError, TypeError):
     """A value that is not exact (a float, say) reached an exact computation."""
+
+
+class FieldError(ToolkitError, ValueError):
+    """A number field cannot be made or used as asked: a reducible minimal polynomial, an
+    interval that isolates no root or several, a size past the documented limits, or two
+    numbers of fields that cannot be combined."""
 
 
 class GeometryError(ToolkitError, ValueError):

@@ -155,6 +155,8 @@ def _rtruediv(x: QSqrt3, other: object) -> QSqrt3:
 
 
 def _diff(x: QSqrt3, other: object) -> tuple[int, int]:
+    if getattr(type(other), "_exact_number", False):
+        return NotImplemented  # an Algebraic value compares itself (the reflected operator)
     n, m = _ratio(other, "operand")
     p, q, d = x.integers()
     return p * m - n * d, q * m
@@ -304,13 +306,14 @@ SQRT3 = _make(0, 1, 1)
 
 
 def exact(value: object) -> QSqrt3:
-    """Return ``value`` as a QSqrt3; accepts QSqrt3, int, Fraction and gmpy2 rationals.
+    """Return ``value`` as a QSqrt3; accepts QSqrt3, int, Fraction and gmpy2 rationals,
+    and returns an :class:`~algorithms.algebraic.Algebraic` value unchanged.
 
     >>> exact(Fraction(1, 2))
     QSqrt3('1/2')
     """
-    if type(value) is QSqrt3:
-        return value
+    if type(value) is QSqrt3 or getattr(type(value), "_exact_number", False):
+        return value  # type: ignore[return-value]  # an Algebraic value stays what it is
     n, d = _ratio(value)
     return _make(n, 0, d)
 
@@ -404,6 +407,8 @@ def format_number(x: QSqrt3 | Rational) -> str:
     '-1/3*sqrt(3)'
     """
     x = exact(x)
+    if type(x) is not QSqrt3:
+        return str(x)  # an Algebraic value prints itself in its field's generators
     a, b = x.a, x.b
     if not b:
         return _format_rational(a)
