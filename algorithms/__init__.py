@@ -3,16 +3,19 @@
 This package is pure: it knows nothing of schedulers, adversaries, search or files.
 """
 
-from algorithms.errors import ExactnessError, GeometryError, NumberFormatError, ToolkitError
+from algorithms.algebraic import Algebraic, sqrt
+from algorithms.errors import ExactnessError, FieldError, GeometryError, NumberFormatError, ToolkitError
 from algorithms.field import SQRT3, QSqrt3, exact, format_number, parse_number
 from algorithms.geometry import Point, Similarity, point
 from algorithms.registry import ALGORITHMS, AlgorithmSpec, get_algorithm
 
 __all__ = [
     "ALGORITHMS",
+    "Algebraic",
     "SQRT3",
     "AlgorithmSpec",
     "ExactnessError",
+    "FieldError",
     "GeometryError",
     "NumberFormatError",
     "Point",
@@ -24,4 +27,5 @@ __all__ = [
     "get_algorithm",
     "parse_number",
     "point",
+    "sqrt",
 ]

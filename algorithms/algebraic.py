@@ -34,7 +34,6 @@ from algorithms.numberfield import (
     NumberField,
     compositum,
     count_roots,
-    format_polynomial,
     generator_field,
 )
 
@@ -79,8 +78,10 @@ def field_and_poly(x: object) -> tuple[NumberField | None, fmpq_poly]:
     if isinstance(x, bool) or not isinstance(x, _RATIONAL_TYPES):
         if isinstance(x, float):
             raise ExactnessError(f"an exact computation got the float {x!r}")
-        q = exact(x)  # gmpy2 rationals; anything else raises ExactnessError
-        return None, fmpq_poly([_fq(q.a)])
+        rational = exact(x)  # gmpy2 rationals; anything else raises ExactnessError
+        if type(rational) is not QSqrt3:
+            return field_and_poly(rational)
+        return None, fmpq_poly([_fq(rational.a)])
     return None, fmpq_poly([_fq(Fraction(x))])
 
 
@@ -458,7 +459,7 @@ def sqrt(x: object) -> QSqrt3 | Algebraic:
     root = live[0]
     if root.degree() == 1:
         return QSqrt3(-_frac(root.coeffs()[0]))
-    g = generator_field(_fresh_name(f), root, (lo, hi))
-    k, _, eg = compositum(f, g)
-    return element(k, eg(fmpq_poly([0, 1])))
+    gen = generator_field(_fresh_name(f), root, (lo, hi))
+    big, _, eg = compositum(f, gen)
+    return element(big, eg(fmpq_poly([0, 1])))
 

@@ -67,10 +67,11 @@ def _tokens(text: str) -> list[tuple[str, str]]:
         m = _TOKEN.match(text, pos)
         if m is None:
             raise NumberFormatError(f"unexpected character {text[pos:].lstrip()[:1]!r} in number {_excerpt(text)}")
-        kind = m.lastgroup if m.lastgroup != "rad" else "sqrt"
         if m["sqrt"] is not None:
-            kind = "sqrt"
-        out.append((kind, m[kind] if kind != "sqrt" else m["rad"]))  # type: ignore[arg-type]
+            out.append(("sqrt", m["rad"]))
+        else:
+            kind = str(m.lastgroup)
+            out.append((kind, m[kind]))
         pos = m.end()
     return out
 
@@ -126,12 +127,12 @@ def _term(toks: list[tuple[str, str]], i: int, names: Mapping[str, object], text
             elif kind in ("name", "sqrt"):
                 base = _generator(kind, tok, names, text)
                 i += 1
-                if i + 1 < len(toks) + 1 and i < len(toks) and toks[i] == ("op", "^"):
-                    if i + 1 >= len(toks) or toks[i + 1][0] != "int" or len(toks[i + 1][1]) > 3:
-                        raise NumberFormatError(f"a power is written name^k with 0 <= k <= {MAX_DEGREE}: {_excerpt(text)}")
-                    k = int(toks[i + 1][1])
-                    if k > MAX_DEGREE:
-                        raise NumberFormatError(f"a power is written name^k with 0 <= k <= {MAX_DEGREE}: {_excerpt(text)}")
+                if i < len(toks) and toks[i] == ("op", "^"):
+                    k = int(toks[i + 1][1]) if i + 1 < len(toks) and toks[i + 1][0] == "int" else -1
+                    if not 0 <= k <= MAX_DEGREE or len(toks[i + 1][1]) > 3:
+                        raise NumberFormatError(
+                            f"a power is written name^k with 0 <= k <= {MAX_DEGREE}: {_excerpt(text)}"
+                        )
                     base = base**k  # type: ignore[operator]
                     i += 2
                 value = value * base  # type: ignore[operator]
@@ -186,7 +187,7 @@ def format_algebraic(x: object) -> str:
         if c == 0:
             continue
         q = Fraction(int(c.p), int(c.q))
-        mono = "*".join(nm if ei == 1 else f"{nm}^{ei}" for nm, ei in zip(names, e) if ei)
+        mono = "*".join(nm if ei == 1 else f"{nm}^{ei}" for nm, ei in zip(names, e, strict=True) if ei)
         mag = abs(q)
         mag_text = f"{mag.numerator}" if mag.denominator == 1 else f"{mag.numerator}/{mag.denominator}"
         if not mono:
@@ -229,7 +230,7 @@ def declare(generators: Sequence[tuple[str, str, tuple[str, str]]]) -> dict[str,
         hi = parse_interval_end(hi_text, f"the interval's upper end for {name}")
         parsed.append((name, poly, (lo, hi)))
     f = field_of(parsed)
-    values = {name: element(f, f.generator(name)) for name, _, _ in parsed}
+    values: dict[str, object] = {name: element(f, f.generator(name)) for name, _, _ in parsed}
     for name, poly, _ in parsed:
         if name.startswith("sqrt("):
             n = int(name[5:-1])

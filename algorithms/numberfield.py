@@ -159,7 +159,7 @@ def _sturm(key: tuple[fmpq, ...]) -> tuple[fmpq_poly, ...]:
 def _variations(seq: tuple[fmpq_poly, ...], t: fmpq) -> int:
     signs = [s(t) for s in seq]
     nz = [v for v in signs if v != 0]
-    return sum(1 for a, b in zip(nz, nz[1:]) if (a > 0) != (b > 0))
+    return sum(1 for a, b in zip(nz, nz[1:], strict=False) if (a > 0) != (b > 0))
 
 
 def count_roots(p: fmpq_poly, lo: Fraction, hi: Fraction) -> int:
@@ -331,7 +331,7 @@ def _monomial_basis(f: NumberField) -> tuple[tuple[tuple[int, ...], ...], fmpq_m
         if len(chosen) == n:
             break
         value = fmpq_poly([1])
-        for g, ei in zip(gens, e):
+        for g, ei in zip(gens, e, strict=True):
             if ei:
                 value = f.reduce(value * f.power(g, ei))
         trial = rows + [_coords(f, value)]
@@ -371,23 +371,29 @@ def _intern(f: NumberField) -> NumberField:
     return _FIELDS.setdefault(k, f)
 
 
+def _short(x: object) -> str:
+    text = x if isinstance(x, str) else format_polynomial(x) if isinstance(x, fmpq_poly) else str(x)
+    return text if len(text) <= 40 else f"{text[:18]}...{text[-18:]}"
+
+
 def _checked_generator(name: str, poly: fmpq_poly, interval: tuple[Fraction, Fraction]) -> NumberField:
     if poly.degree() < 1:
-        raise FieldError(f"generator {name!r}: its minimal polynomial {format_polynomial(poly)} is constant")
+        raise FieldError(f"generator {name!r}: its minimal polynomial {_short(poly)} is constant")
     if poly.degree() > MAX_GENERATOR_DEGREE:
         raise FieldError(f"generator {name!r}: degree {poly.degree()} is above the limit {MAX_GENERATOR_DEGREE}")
     lo, hi = interval
     if lo > hi:
-        raise FieldError(f"generator {name!r}: the interval [{lo}, {hi}] is empty")
+        raise FieldError(f"generator {name!r}: the interval [{_short(lo)}, {_short(hi)}] is empty")
     _, factors = poly.factor()
     if len(factors) != 1 or factors[0][1] != 1:
-        raise FieldError(f"generator {name!r}: {format_polynomial(poly)} is reducible over Q")
+        raise FieldError(f"generator {name!r}: {_short(poly)} is reducible over Q")
     monic = poly / poly.leading_coefficient()
     n = count_roots(monic, lo, hi)
     if n != 1:
         what = "no real root" if n == 0 else f"{n} real roots"
         raise FieldError(
-            f"generator {name!r}: the interval [{lo}, {hi}] holds {what} of {format_polynomial(poly)}, not exactly one"
+            f"generator {name!r}: the interval [{_short(lo)}, {_short(hi)}] holds {what} of {_short(poly)}, "
+            "not exactly one"
         )
     return _intern(NumberField(monic, lo, hi, ((name, fmpq_poly([0, 1])),), ((name, monic, lo, hi),)))
 
@@ -508,13 +514,17 @@ def _compositum(f1: NumberField, f2: NumberField) -> tuple[NumberField, Embeddin
         merged = _merge_names(f1, f2, _identity(f2, f1))
         return merged, _identity(f1, merged), _identity(f2, merged)
     n1, n2 = f1.degree, f2.degree
-    if n1 * n2 > MAX_DEGREE * max(n1, n2):
-        raise FieldError(f"the fields {f1.describe()} and {f2.describe()} are too large to combine")
+    if n1 * n2 > MAX_DEGREE:
+        raise FieldError(
+            f"combining {f1.describe()} (degree {n1}) and {f2.describe()} (degree {n2}) needs linear algebra "
+            f"in dimension {n1 * n2}, above the limit {MAX_DEGREE}"
+        )
     d = n1 * n2
     c1, c2 = _companion(f1.modulus), _companion(f2.modulus)
     # multiplication by theta1 and by theta2 on the basis theta1^i theta2^j (index i*n2 + j)
-    mu = [[c1[a][b] if j == jj else fmpq(0) for b in range(n1) for jj in range(n2)] for a in range(n1) for j in range(n2)]
-    mv = [[c2[j][jj] if a == b else fmpq(0) for b in range(n1) for jj in range(n2)] for a in range(n1) for j in range(n2)]
+    zero = fmpq(0)
+    mu = [[c1[a][b] if j == jj else zero for b in range(n1) for jj in range(n2)] for a in range(n1) for j in range(n2)]
+    mv = [[c2[j][jj] if a == b else zero for b in range(n1) for jj in range(n2)] for a in range(n1) for j in range(n2)]
     for c in (1, -1, 2, -2, 3, -3, 4, -4, 5, -5, 6, -6, 7, -7):
         m = fmpq_mat(d, d, [mu[r][s] + c * mv[r][s] for r in range(d) for s in range(d)])
         chi = m.charpoly()
@@ -544,7 +554,7 @@ def _compositum(f1: NumberField, f2: NumberField) -> tuple[NumberField, Embeddin
     if factor.degree() == n2:
         return _absorbed(f2, f1, factor, lo, hi, v_poly, u_poly, first=False)
     bare = NumberField(factor, lo, hi, ())
-    e1, e2 = Embedding(f1, bare, u_poly), Embedding(f2, bare, v_poly)
+    e1 = Embedding(f1, bare, u_poly)
     gens = [(n, e1(g)) for n, g in f1.generators]
     big = _intern(NumberField(factor, lo, hi, tuple(gens), f1.origins))
     merged = _merge_names(big, f2, Embedding(f2, big, v_poly))
