@@ -363,11 +363,12 @@ def _exponents(k: int, limit: int) -> list[tuple[int, ...]]:
     return out
 
 
-_FIELDS: dict[tuple[tuple[tuple[Fraction, ...], int], tuple[str, ...]], NumberField] = {}
+_FIELDS: dict[tuple[object, ...], NumberField] = {}
 
 
 def _intern(f: NumberField) -> NumberField:
-    k = (f.key, f.generator_names)
+    """One object per field and presentation: the key, and each generator's name and value."""
+    k = (f.key, tuple((name, tuple(_frac(c) for c in g.coeffs())) for name, g in f.generators))
     return _FIELDS.setdefault(k, f)
 
 
@@ -482,22 +483,38 @@ def _rational_embedding(target: NumberField) -> Embedding:
     return Embedding(RATIONALS, target, fmpq_poly([0]))
 
 
-def _merge_names(
-    base: NumberField, extra: NumberField, extra_in_base: Embedding
-) -> NumberField:
+_AUTO_NAME = re.compile(r"r[0-9]+")
+
+
+def _merge_names(base: NumberField, extra: NumberField, extra_in_base: Embedding) -> NumberField:
+    """``base`` with the generators of ``extra`` (a subfield, through the embedding) added.
+
+    A name both use for the same number is kept once. Two different numbers under one
+    name is an error, except for the names ``r1``, ``r2``, ... that :func:`algorithms.sqrt`
+    gives the roots it adjoins: the second one is renamed to the first free such name.
+    """
     gens = list(base.generators)
     origins = list(base.origins)
-    known = {o[0] for o in origins}
-    origins += [o for o in extra.origins if o[0] not in known]
+    taken = set(base.generator_names)
+    extra_origins = {o[0]: o for o in extra.origins}
     for name, g in extra.generators:
         image = extra_in_base(g)
-        if name in base.generator_names:
-            if base.generator(name) != image:
-                raise FieldError(
-                    f"two different numbers are both named {name!r}; rename one of the generators"
-                )
-            continue
-        gens.append((name, image))
+        if name in taken:
+            if dict(gens)[name] == image:
+                continue
+            if not _AUTO_NAME.fullmatch(name):
+                raise FieldError(f"two different numbers are both named {name!r}; rename one of the generators")
+            k = 1
+            while f"r{k}" in taken:
+                k += 1
+            new_name = f"r{k}"
+        else:
+            new_name = name
+        taken.add(new_name)
+        gens.append((new_name, image))
+        if name in extra_origins:
+            _, poly, lo, hi = extra_origins[name]
+            origins.append((new_name, poly, lo, hi))
     if len(gens) == len(base.generators):
         return base
     return _intern(NumberField(base.modulus, base.lo, base.hi, tuple(gens), tuple(origins)))

@@ -292,3 +292,14 @@ def test_numbers_doc_examples():
     doc = Path(__file__).resolve().parent.parent / "docs" / "numbers.md"
     results = doctest.testfile(str(doc), module_relative=False, optionflags=doctest.ELLIPSIS)
     assert results.attempted > 0 and results.failed == 0
+
+
+def test_roots_adjoined_separately_keep_distinct_names_when_combined():
+    a = sqrt(1 + R2)  # r1 of Q(sqrt2, r1)
+    b = sqrt(1 + SQRT3)  # r1 of Q(sqrt3, r1): another number under the same automatic name
+    assert str(a) == "r1" and str(b) == "r1"
+    total = a + b
+    assert total - b == a and total - a == b
+    assert sorted(str(total).split(" + ")) == ["r1", "r2"]
+    with pytest.raises(FieldError, match="both named 's'"):
+        declare([("s", "x^2 - 2", ("1", "2"))])["s"] + declare([("s", "x^2 - 5", ("2", "3"))])["s"]
