@@ -1,11 +1,13 @@
 """Exact real algebraic numbers: elements of a real number field, and exact square roots.
 
 An :class:`Algebraic` is p(theta) for a polynomial p of degree below the field's degree
-(:mod:`algorithms.numberfield`). Values of Q(sqrt3) are never held this way: an
-operation whose result lies in Q (a constant polynomial) or whose field is Q(sqrt3)
-returns a :class:`~algorithms.field.QSqrt3`, the fast path, so the two kinds mix freely
-and Q(sqrt3) code never sees the general one. Values of two different fields combine in
-their compositum (computed once, then cached).
+(:mod:`algorithms.numberfield`). An operation whose result is rational (a constant
+polynomial) or whose field is Q(sqrt3) returns a :class:`~algorithms.field.QSqrt3`, the
+fast path, so the two kinds mix freely and Q(sqrt3) code never sees the general one unless
+its input does. (A value of Q(sqrt3) computed inside a bigger field, such as
+(c + sqrt3) - c, stays an Algebraic of that field; it equals, and hashes like, the QSqrt3
+value.) Values of two different fields combine in their compositum (computed once, then
+cached).
 
 Decisions are exact: equality compares reduced polynomials; a sign is the sign of p at a
 rational point t near theta once |p(t)| exceeds |theta - t| * max |p'| on the interval
@@ -56,7 +58,7 @@ def element(f: NumberField, p: fmpq_poly) -> QSqrt3 | Algebraic:
     if p.degree() <= 0:
         c = p.coeffs()
         return QSqrt3(_frac(c[0]) if c else Fraction(0))
-    if f == SQRT3_FIELD:  # theta is +sqrt3 there
+    if f.is_sqrt3:  # theta is +sqrt3 there
         c = p.coeffs()
         return QSqrt3(_frac(c[0]), _frac(c[1]))
     obj = object.__new__(Algebraic)
@@ -326,20 +328,32 @@ def _multiplication_matrix(f: NumberField, p: fmpq_poly) -> fmpq_mat:
     return fmpq_mat(n, n, [cols[j][i] for i in range(n) for j in range(n)])
 
 
+def _mean_trace(f: NumberField, p: fmpq_poly) -> Fraction:
+    """The mean of the conjugates of p(theta) (its trace over the field's degree): the same
+    in every field that holds the value, so it can be hashed."""
+    traces = f.power_traces()
+    total = fmpq(0)
+    for c, t in zip(p.coeffs(), traces, strict=False):
+        total += c * t
+    return _frac(total / f.degree)
+
+
 def _value_hash(x: Algebraic) -> int:
-    mp = x.minimal_polynomial()
-    cs = [_frac(c) for c in mp.coeffs()]
-    if len(cs) == 3:
-        # x^2 + b x + c: its roots are -b/2 +- sqrt(disc)/2, in Q(sqrt3) when disc/3 is a square
-        c0, b = cs[0], cs[1]
-        disc3 = (b * b - 4 * c0) / 3
-        rn, rd = math.isqrt(disc3.numerator), math.isqrt(disc3.denominator)
-        if rn * rn == disc3.numerator and rd * rd == disc3.denominator:
-            half = Fraction(rn, rd) / 2  # the sqrt3 coefficient, up to sign
-            candidate = QSqrt3(-b / 2, half)
-            value = candidate if x == candidate else QSqrt3(-b / 2, -half)
-            return hash(value)
-    return hash(("algebraic", tuple(cs)))
+    """A hash that depends only on the value: the QSqrt3 hash for a value in Q(sqrt3), else
+    that of the means of its conjugates and of their squares (field-independent invariants;
+    the minimal polynomial would do too, at twenty times the cost)."""
+    f = x.field
+    t1 = _mean_trace(f, x.poly)
+    t2 = _mean_trace(f, f.reduce(x.poly * x.poly))
+    # in Q(sqrt3), x = a +- b*sqrt3 with a = t1 and 3 b^2 = t2 - a^2
+    b2 = (t2 - t1 * t1) / 3
+    if b2 > 0:
+        rn, rd = math.isqrt(b2.numerator), math.isqrt(b2.denominator)
+        if rn * rn == b2.numerator and rd * rd == b2.denominator:
+            for candidate in (QSqrt3(t1, Fraction(rn, rd)), QSqrt3(t1, -Fraction(rn, rd))):
+                if x == candidate:
+                    return hash(candidate)
+    return hash(("algebraic", t1, t2))
 
 
 # -- pickling: a field travels as its definition -------------------------------------
@@ -459,7 +473,33 @@ def sqrt(x: object) -> QSqrt3 | Algebraic:
     root = live[0]
     if root.degree() == 1:
         return QSqrt3(-_frac(root.coeffs()[0]))
-    gen = generator_field(_fresh_name(f), root, (lo, hi))
+    name = _fresh_name(f)
+    gen = generator_field(name, root, (lo, hi))
+    if root.degree() == 2 * f.degree and chi.gcd(chi.derivative()).degree() == 0:
+        # x generates F (its characteristic polynomial is squarefree) and F(r) has degree
+        # 2 deg F = deg Q(r): F(r) is Q(r), and theta = P(x) = P(r^2) there.
+        return element(_root_field(f, p, gen, name), fmpq_poly([0, 1]))
     big, _, eg = compositum(f, gen)
     return element(big, eg(fmpq_poly([0, 1])))
+
+
+def _root_field(f: NumberField, p: fmpq_poly, gen: NumberField, name: str) -> NumberField:
+    """Q(r) for r^2 = p(theta), presented with F's generators first, when it holds F."""
+    from algorithms.numberfield import Embedding, _intern
+
+    n = f.degree
+    powers, cur = [], fmpq_poly([1])
+    for _ in range(n):  # coordinates of x^i, i < n, as columns
+        cs = list(cur.coeffs())
+        powers.append(cs + [fmpq(0)] * (n - len(cs)))
+        cur = f.reduce(cur * p)
+    mat = fmpq_mat(n, n, [powers[j][i] for i in range(n) for j in range(n)])
+    sol = mat.solve(fmpq_mat(n, 1, [fmpq(0), fmpq(1)] + [fmpq(0)] * (n - 2)))
+    square = fmpq_poly([0, 0, 1])  # r^2 in Q(r)
+    image = fmpq_poly([0])
+    for i in range(n - 1, -1, -1):  # theta = sum sol_i x^i, x = r^2
+        image = gen.reduce(image * square) + sol[i, 0]
+    into = Embedding(f, gen, image)
+    gens = tuple((g_name, into(g)) for g_name, g in f.generators) + ((name, fmpq_poly([0, 1])),)
+    return _intern(NumberField(gen.modulus, gen.lo, gen.hi, gens, f.origins + gen.origins))
 

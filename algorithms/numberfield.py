@@ -232,12 +232,31 @@ class NumberField:
     key: tuple[tuple[Fraction, ...], int] = field(init=False)
     _levels: list[tuple[Fraction, Fraction]] = field(init=False, repr=False)
     _points: list[tuple[fmpq, fmpq, fmpq]] = field(init=False, repr=False)
+    #: True for Q(sqrt3) with theta = +sqrt3, whose elements are held as QSqrt3.
+    is_sqrt3: bool = field(init=False, repr=False)
+    _traces: list[fmpq] | None = field(init=False, repr=False, default=None)
     _basis: tuple[tuple[tuple[int, ...], ...], fmpq_mat] | None = field(init=False, repr=False, default=None)
 
     def __post_init__(self) -> None:
         self.key = (tuple(_frac(c) for c in self.modulus.coeffs()), _root_index(self.modulus, self.lo, self.hi))
         self._levels = [_isolate(self.modulus, self.lo, self.hi)]
         self._points = []
+        self.is_sqrt3 = self.key == ((Fraction(-3), Fraction(0), Fraction(1)), 1)
+
+    def power_traces(self) -> list[fmpq]:
+        """Tr(theta^k) for k < degree: the power sums of the modulus's roots (Newton's
+        identities), so that the trace of an element is a dot product with its coefficients."""
+        if self._traces is None:
+            n = self.degree
+            a = list(self.modulus.coeffs())  # monic: a[n] = 1
+            p = [fmpq(n)]
+            for k in range(1, n):
+                s = fmpq(k) * a[n - k]
+                for i in range(1, k):
+                    s += a[n - i] * p[k - i]
+                p.append(-s)
+            self._traces = p
+        return self._traces
 
     def point(self, level: int) -> tuple[fmpq, fmpq, fmpq]:
         """(t, w, m) for theta's interval at ``level``: its midpoint, half its width and
@@ -316,33 +335,55 @@ def _coords(f: NumberField, p: fmpq_poly) -> list[fmpq]:
     return cs + [fmpq(0)] * (f.degree - len(cs))
 
 
+_PRIME = (1 << 61) - 1  # a Mersenne prime: the rank tests of the printing basis work modulo it
+
+
 def _monomial_basis(f: NumberField) -> tuple[tuple[tuple[int, ...], ...], fmpq_mat]:
     n, k = f.degree, len(f.generators)
     gens = [g for _, g in f.generators]
+    powers: list[dict[int, fmpq_poly]] = [{0: fmpq_poly([1])} for _ in gens]
+    # exponent vectors lexicographically from the last generator, so Q(a)(b) prints as a
+    # tower: 1, a, a^2, b, a*b, ...; the basis is made of the first ones that are linearly
+    # independent modulo a fixed prime (independent mod p implies independent over Q, so
+    # the choice is a basis, and the same one on every machine).
+    candidates = sorted(_exponents(k, n), key=lambda e: tuple(reversed(e)))
     chosen: list[tuple[int, ...]] = []
     rows: list[list[fmpq]] = []
-    # exponent vectors in the order of their largest exponent, then lexicographically from
-    # the last generator, so Q(a)(b) prints as a tower: 1, a, a^2, b, a*b, ...
-    limit = n
-    candidates = sorted(
-        _exponents(k, limit), key=lambda e: (tuple(reversed(e)),) if k else ((),)
-    )
+    echelon: list[tuple[int, list[int]]] = []
     for e in candidates:
         if len(chosen) == n:
             break
         value = fmpq_poly([1])
-        for g, ei in zip(gens, e, strict=True):
+        for i, (g, ei) in enumerate(zip(gens, e, strict=True)):
             if ei:
-                value = f.reduce(value * f.power(g, ei))
-        trial = rows + [_coords(f, value)]
-        if fmpq_mat(len(trial), n, [c for r in trial for c in r]).rank() == len(trial):
-            chosen.append(e)
-            rows.append(trial[-1])
+                if ei not in powers[i]:
+                    powers[i][ei] = f.power(g, ei)
+                value = f.reduce(value * powers[i][ei])
+        coords = _coords(f, value)
+        v = [_mod(c) for c in coords]
+        if v is None or None in v:
+            continue  # a denominator divisible by the prime: leave this monomial out
+        for col, row in echelon:
+            c = v[col]
+            if c:
+                v = [(a - c * b) % _PRIME for a, b in zip(v, row, strict=True)]
+        col = next((j for j, c in enumerate(v) if c), None)
+        if col is None:
+            continue
+        inv = pow(v[col], -1, _PRIME)
+        echelon.append((col, [c * inv % _PRIME for c in v]))
+        chosen.append(e)
+        rows.append(coords)
     if len(chosen) != n:
         raise FieldError(f"the generators {', '.join(f.generator_names)} do not generate the field")
     # columns: monomial values in theta coordinates; to_mono maps theta coords -> monomial coords
     values = fmpq_mat(n, n, [rows[j][i] for i in range(n) for j in range(n)])
     return tuple(chosen), values.inv()
+
+
+def _mod(c: fmpq) -> int | None:
+    d = int(c.q) % _PRIME
+    return None if not d else int(c.p) * pow(d, -1, _PRIME) % _PRIME
 
 
 def _exponents(k: int, limit: int) -> list[tuple[int, ...]]:
@@ -430,10 +471,18 @@ class Embedding:
     source: NumberField
     target: NumberField
     image: fmpq_poly
+    is_identity: bool = field(init=False)
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "is_identity", self.image == fmpq_poly([0, 1]))
 
     def __call__(self, p: fmpq_poly) -> fmpq_poly:
         """The image of the element p(theta_source) as a polynomial in theta_target."""
+        if p.degree() <= 0 or self.is_identity:
+            return p
         cs = p.coeffs()
+        if len(cs) == 2:  # a + b*theta: one scaling, no reduction (a QSqrt3 value, say)
+            return self.image * cs[1] + cs[0]
         out = fmpq_poly([0])
         for c in reversed(cs):  # Horner in the target field
             out = self.target.reduce(out * self.image) + c
@@ -520,6 +569,43 @@ def _merge_names(base: NumberField, extra: NumberField, extra_in_base: Embedding
     return _intern(NumberField(base.modulus, base.lo, base.hi, tuple(gens), tuple(origins)))
 
 
+def _origin_key(origin: tuple[str, fmpq_poly, Fraction, Fraction]) -> tuple[object, ...]:
+    name, poly, lo, hi = origin
+    return (name, tuple(_frac(c) for c in poly.coeffs()), _root_index(poly, lo, hi))
+
+
+def _by_names(small: NumberField, big: NumberField) -> Embedding | None:
+    """The embedding of ``small`` into ``big`` when every generator of ``small`` is one of
+    ``big``'s (the same name for the same number: same minimal polynomial, same root), or
+    None. theta_small is written in its own generators (its printing basis), each replaced
+    by its value in ``big``; the image is checked to be a root of small's modulus."""
+    if not small.origins or len(small.origins) != len(small.generators):
+        return None
+    theirs = {o[0]: _origin_key(o) for o in big.origins}
+    if any(theirs.get(o[0]) != _origin_key(o) for o in small.origins):
+        return None
+    monomials, to_mono = small.monomial_basis()
+    n = small.degree
+    theta = fmpq_mat(n, 1, _coords(small, fmpq_poly([0, 1])))
+    coords = to_mono * theta
+    image = fmpq_poly([0])
+    values = {name: big.generator(name) for name in small.generator_names}
+    for j, e in enumerate(monomials):
+        c = coords[j, 0]
+        if c == 0:
+            continue
+        term = fmpq_poly([c])
+        for name, ei in zip(small.generator_names, e, strict=True):
+            if ei:
+                term = big.reduce(term * big.power(values[name], ei))
+        image += term
+    image = big.reduce(image)
+    check = fmpq_poly([0])
+    for c in reversed(small.modulus.coeffs()):
+        check = big.reduce(check * image) + c
+    return Embedding(small, big, image) if check.is_zero() else None
+
+
 def _compositum(f1: NumberField, f2: NumberField) -> tuple[NumberField, Embedding, Embedding]:
     if f2.degree == 1:
         merged = _merge_names(f1, f2, _rational_embedding(f1))
@@ -530,6 +616,14 @@ def _compositum(f1: NumberField, f2: NumberField) -> tuple[NumberField, Embeddin
     if f1 == f2:
         merged = _merge_names(f1, f2, _identity(f2, f1))
         return merged, _identity(f1, merged), _identity(f2, merged)
+    inside = _by_names(f2, f1)
+    if inside is not None:
+        merged = _merge_names(f1, f2, inside)
+        return merged, _identity(f1, merged), Embedding(f2, merged, inside.image)
+    inside = _by_names(f1, f2)
+    if inside is not None:
+        merged = _merge_names(f2, f1, inside)
+        return merged, Embedding(f1, merged, inside.image), _identity(f2, merged)
     n1, n2 = f1.degree, f2.degree
     if n1 * n2 > MAX_DEGREE:
         raise FieldError(
@@ -564,8 +658,9 @@ def _compositum(f1: NumberField, f2: NumberField) -> tuple[NumberField, Embeddin
     krylov = fmpq_mat(d, d, [cols[s][r] for r in range(d) for s in range(d)])
     e_u = fmpq_mat(d, 1, [fmpq(1) if r == n2 else fmpq(0) for r in range(d)])  # theta1
     e_v = fmpq_mat(d, 1, [fmpq(1) if r == 1 else fmpq(0) for r in range(d)])  # theta2
-    u_poly = fmpq_poly([krylov.solve(e_u)[r, 0] for r in range(d)]) % factor
-    v_poly = fmpq_poly([krylov.solve(e_v)[r, 0] for r in range(d)]) % factor
+    su, sv = krylov.solve(e_u), krylov.solve(e_v)
+    u_poly = fmpq_poly([su[r, 0] for r in range(d)]) % factor
+    v_poly = fmpq_poly([sv[r, 0] for r in range(d)]) % factor
     if factor.degree() == n1:
         return _absorbed(f1, f2, factor, lo, hi, u_poly, v_poly, first=True)
     if factor.degree() == n2:

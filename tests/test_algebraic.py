@@ -303,3 +303,14 @@ def test_roots_adjoined_separately_keep_distinct_names_when_combined():
     assert sorted(str(total).split(" + ")) == ["r1", "r2"]
     with pytest.raises(FieldError, match="both named 's'"):
         declare([("s", "x^2 - 2", ("1", "2"))])["s"] + declare([("s", "x^2 - 5", ("2", "3"))])["s"]
+
+
+def test_sqrt_of_a_generator_of_a_degree_six_field():
+    z = C + SQRT3  # generates Q(c, sqrt3); not a square there
+    r = sqrt(z)
+    assert r.field.degree == 12
+    assert r * r == z
+    assert r - sqrt(z) == 0
+    assert (r * r - C) == SQRT3
+    assert format_algebraic(r) == "r1"
+    assert r.field.generator_names == ("c", "sqrt(3)", "r1")
