@@ -360,9 +360,10 @@ def _monomial_basis(f: NumberField) -> tuple[tuple[tuple[int, ...], ...], fmpq_m
                     powers[i][ei] = f.power(g, ei)
                 value = f.reduce(value * powers[i][ei])
         coords = _coords(f, value)
-        v = [_mod(c) for c in coords]
-        if v is None or None in v:
+        residues = [_mod(c) for c in coords]
+        if None in residues:
             continue  # a denominator divisible by the prime: leave this monomial out
+        v = [r for r in residues if r is not None]
         for col, row in echelon:
             c = v[col]
             if c:
