@@ -364,15 +364,15 @@ def _monomial_basis(f: NumberField) -> tuple[tuple[tuple[int, ...], ...], fmpq_m
         if None in residues:
             continue  # a denominator divisible by the prime: leave this monomial out
         v = [r for r in residues if r is not None]
-        for col, row in echelon:
-            c = v[col]
+        for pivot, row in echelon:
+            c = v[pivot]
             if c:
                 v = [(a - c * b) % _PRIME for a, b in zip(v, row, strict=True)]
-        col = next((j for j, c in enumerate(v) if c), None)
-        if col is None:
+        lead = next((j for j, c in enumerate(v) if c), None)
+        if lead is None:
             continue
-        inv = pow(v[col], -1, _PRIME)
-        echelon.append((col, [c * inv % _PRIME for c in v]))
+        inv = pow(v[lead], -1, _PRIME)
+        echelon.append((lead, [c * inv % _PRIME for c in v]))
         chosen.append(e)
         rows.append(coords)
     if len(chosen) != n:
