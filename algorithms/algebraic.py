@@ -87,6 +87,14 @@ def field_and_poly(x: object) -> tuple[NumberField | None, fmpq_poly]:
     return None, fmpq_poly([_fq(Fraction(x))])
 
 
+def _foreign(other: object) -> bool:
+    """True for an operand that is no kind of number this module knows (nor a float, which
+    is refused): the operation returns NotImplemented, so Python asks the other operand
+    (the polynomial coordinates of symbolic execution take an Algebraic constant)."""
+    kind = type(other)
+    return not (kind in _KINDS or kind.__module__.startswith("gmpy2") or isinstance(other, (int, Fraction, float)))
+
+
 def _lift(x: object, y: object) -> tuple[NumberField, fmpq_poly, fmpq_poly]:
     fx, px = field_and_poly(x)
     fy, py = field_and_poly(y)
@@ -122,30 +130,42 @@ class Algebraic:
 
     # -- arithmetic --------------------------------------------------------------
     def __add__(self, other: object) -> QSqrt3 | Algebraic:
+        if _foreign(other):
+            return NotImplemented
         f, a, b = _lift(self, other)
         return element(f, a + b)
 
     __radd__ = __add__
 
     def __sub__(self, other: object) -> QSqrt3 | Algebraic:
+        if _foreign(other):
+            return NotImplemented
         f, a, b = _lift(self, other)
         return element(f, a - b)
 
     def __rsub__(self, other: object) -> QSqrt3 | Algebraic:
+        if _foreign(other):
+            return NotImplemented
         f, a, b = _lift(other, self)
         return element(f, a - b)
 
     def __mul__(self, other: object) -> QSqrt3 | Algebraic:
+        if _foreign(other):
+            return NotImplemented
         f, a, b = _lift(self, other)
         return element(f, f.reduce(a * b))
 
     __rmul__ = __mul__
 
     def __truediv__(self, other: object) -> QSqrt3 | Algebraic:
+        if _foreign(other):
+            return NotImplemented
         f, a, b = _lift(self, other)
         return element(f, f.reduce(a * _inverse(f, b)))
 
     def __rtruediv__(self, other: object) -> QSqrt3 | Algebraic:
+        if _foreign(other):
+            return NotImplemented
         f, a, b = _lift(other, self)
         return element(f, f.reduce(a * _inverse(f, b)))
 
@@ -177,16 +197,16 @@ class Algebraic:
         return _sign(f, a - b)
 
     def __lt__(self, other: object) -> bool:
-        return self._cmp(other) < 0
+        return NotImplemented if _foreign(other) else self._cmp(other) < 0
 
     def __le__(self, other: object) -> bool:
-        return self._cmp(other) <= 0
+        return NotImplemented if _foreign(other) else self._cmp(other) <= 0
 
     def __gt__(self, other: object) -> bool:
-        return self._cmp(other) > 0
+        return NotImplemented if _foreign(other) else self._cmp(other) > 0
 
     def __ge__(self, other: object) -> bool:
-        return self._cmp(other) >= 0
+        return NotImplemented if _foreign(other) else self._cmp(other) >= 0
 
     def __eq__(self, other: object) -> bool:
         if isinstance(other, float):
@@ -254,6 +274,7 @@ class Algebraic:
 
 # The exact-number hooks: algorithms.field.exact passes an Algebraic through unchanged.
 Algebraic._exact_number = True  # type: ignore[attr-defined]
+_KINDS = (int, Fraction, QSqrt3, Algebraic)
 
 
 def _is_gmpy(x: object) -> bool:
@@ -480,6 +501,8 @@ def sqrt(x: object) -> QSqrt3 | Algebraic:
         # 2 deg F = deg Q(r): F(r) is Q(r), and theta = P(x) = P(r^2) there.
         return element(_root_field(f, p, gen, name), fmpq_poly([0, 1]))
     big, _, eg = compositum(f, gen)
+    if big.degree == f.degree:  # the root is in F: no new generator name for it
+        return element(f, eg(fmpq_poly([0, 1])))
     return element(big, eg(fmpq_poly([0, 1])))
 
 

@@ -209,10 +209,11 @@ def format_exact(x: object) -> str:
 # -- declarations -------------------------------------------------------------------
 def parse_interval_end(text: object, what: str) -> Fraction:
     """A rational interval end: an integer, p/q, or a decimal such as -0.75."""
+    if isinstance(text, str) and re.fullmatch(r"-?[0-9]+(?:/[0-9]+|\.[0-9]+)?", text[:1000]):
+        if any(len(part) > MAX_COEFFICIENT_DIGITS for part in re.split(r"[-/.]", text)):
+            raise NumberFormatError(f"{what} has a part of more than {MAX_COEFFICIENT_DIGITS} digits")
     if not isinstance(text, str) or not re.fullmatch(r"-?[0-9]{1,200}(?:/[0-9]{1,200}|\.[0-9]{1,200})?", text):
-        raise NumberFormatError(f"{what} must be a rational such as \"3/4\" or \"0.75\", got {text!r:.60}")
-    if len(text.replace("-", "").replace("/", "").replace(".", "")) > MAX_COEFFICIENT_DIGITS:
-        raise NumberFormatError(f"{what} has more than {MAX_COEFFICIENT_DIGITS} digits")
+        raise NumberFormatError(f"{what} must be a rational such as \"3/4\" or \"0.75\", got {_excerpt(repr(text))}")
     q = Fraction(text)  # the pattern above admits only integers, p/q and decimals
     return q
 
@@ -243,17 +244,14 @@ def declaration_of(values: Sequence[object]) -> list[tuple[str, str, tuple[str, 
     """The declaration (name, minimal polynomial, interval) of the generators that the
     given values' fields use, except ``sqrt(n)``, which needs none: what a writer puts in
     a trace so that :func:`declare` and :func:`parse_algebraic` read its numbers back."""
-    out: dict[str, tuple[str, str, tuple[str, str]]] = {}
-    seen: set[int] = set()
-    for v in values:
-        if type(v) is not Algebraic or id(v.field) in seen:
-            continue
-        seen.add(id(v.field))
-        for name, poly, lo, hi in v.field.origins:
-            if name.startswith("sqrt(") or name in out:
-                continue
-            out[name] = (name, format_polynomial(poly), (_rational_text(lo), _rational_text(hi)))
-    return list(out.values())
+    common = field_of_values(values)
+    if common is None:
+        return []
+    return [
+        (name, format_polynomial(poly), (_rational_text(lo), _rational_text(hi)))
+        for name, poly, lo, hi in common.origins
+        if not name.startswith("sqrt(")
+    ]
 
 
 def _rational_text(q: Fraction) -> str:

@@ -6,7 +6,7 @@ command-line front end can catch one class and print one line.
 
 from __future__ import annotations
 
-__all__ = ["ExactnessError", "FieldError", "GeometryError", "NumberFormatError", "ToolkitError"]
+__all__ = ["ExactnessError", "FieldError", "FieldSizeError", "GeometryError", "NumberFormatError", "ToolkitError"]
 
 
 class ToolkitError(Exception):
@@ -25,6 +25,11 @@ class FieldError(ToolkitError, ValueError):
     """A number field cannot be made or used as asked: a reducible minimal polynomial, an
     interval that isolates no root or several, a size past the documented limits, or two
     numbers of fields that cannot be combined."""
+
+
+class FieldSizeError(FieldError):
+    """A field would pass a documented size limit (degree, dimension of a compositum): a
+    search can treat it as a branch it does not follow, not as a fault."""
 
 
 class GeometryError(ToolkitError, ValueError):

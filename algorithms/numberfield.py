@@ -31,7 +31,7 @@ from functools import lru_cache
 
 from flint import fmpq, fmpq_mat, fmpq_poly
 
-from algorithms.errors import FieldError, NumberFormatError
+from algorithms.errors import FieldError, FieldSizeError, NumberFormatError
 
 __all__ = [
     "MAX_COEFFICIENT_DIGITS",
@@ -423,7 +423,7 @@ def _checked_generator(name: str, poly: fmpq_poly, interval: tuple[Fraction, Fra
     if poly.degree() < 1:
         raise FieldError(f"generator {name!r}: its minimal polynomial {_short(poly)} is constant")
     if poly.degree() > MAX_GENERATOR_DEGREE:
-        raise FieldError(f"generator {name!r}: degree {poly.degree()} is above the limit {MAX_GENERATOR_DEGREE}")
+        raise FieldSizeError(f"generator {name!r}: degree {poly.degree()} is above the limit {MAX_GENERATOR_DEGREE}")
     lo, hi = interval
     if lo > hi:
         raise FieldError(f"generator {name!r}: the interval [{_short(lo)}, {_short(hi)}] is empty")
@@ -582,15 +582,22 @@ def _by_names(small: NumberField, big: NumberField) -> Embedding | None:
     by its value in ``big``; the image is checked to be a root of small's modulus."""
     if not small.origins or len(small.origins) != len(small.generators):
         return None
-    theirs = {o[0]: _origin_key(o) for o in big.origins}
-    if any(theirs.get(o[0]) != _origin_key(o) for o in small.origins):
+    # a generator of big for each of small's: the same number (minimal polynomial and root),
+    # whatever its name
+    theirs = {_origin_key(o)[1:]: o[0] for o in big.origins}
+    values = {}
+    for o in small.origins:
+        name = theirs.get(_origin_key(o)[1:])
+        if name is None or name not in big.generator_names:
+            return None
+        values[o[0]] = big.generator(name)
+    if set(values) != set(small.generator_names):
         return None
     monomials, to_mono = small.monomial_basis()
     n = small.degree
     theta = fmpq_mat(n, 1, _coords(small, fmpq_poly([0, 1])))
     coords = to_mono * theta
     image = fmpq_poly([0])
-    values = {name: big.generator(name) for name in small.generator_names}
     for j, e in enumerate(monomials):
         c = coords[j, 0]
         if c == 0:
@@ -627,7 +634,7 @@ def _compositum(f1: NumberField, f2: NumberField) -> tuple[NumberField, Embeddin
         return merged, Embedding(f1, merged, inside.image), _identity(f2, merged)
     n1, n2 = f1.degree, f2.degree
     if n1 * n2 > MAX_DEGREE:
-        raise FieldError(
+        raise FieldSizeError(
             f"combining {f1.describe()} (degree {n1}) and {f2.describe()} (degree {n2}) needs linear algebra "
             f"in dimension {n1 * n2}, above the limit {MAX_DEGREE}"
         )
@@ -646,7 +653,7 @@ def _compositum(f1: NumberField, f2: NumberField) -> tuple[NumberField, Embeddin
         raise FieldError("internal: no primitive element found")
     factor, lo, hi = _real_factor(chi, f1, f2, c)
     if factor.degree() > MAX_DEGREE:
-        raise FieldError(
+        raise FieldSizeError(
             f"combining {f1.describe()} and {f2.describe()} needs a field of degree {factor.degree()}, "
             f"above the limit {MAX_DEGREE}"
         )

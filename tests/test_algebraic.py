@@ -314,3 +314,22 @@ def test_sqrt_of_a_generator_of_a_degree_six_field():
     assert (r * r - C) == SQRT3
     assert format_algebraic(r) == "r1"
     assert r.field.generator_names == ("c", "sqrt(3)", "r1")
+
+
+def test_declaration_of_values_of_two_fields_names_every_generator():
+    a, b = sqrt(1 + R2), sqrt(2 + R2)  # both r1 of their own fields
+    decl = declaration_of([a, b])
+    assert sorted(name for name, _, _ in decl) == ["r1", "r2"]
+    names = declare(decl)
+    both = a + b  # the common field, where a and b have two names
+    in_common = [both - b, both - a]
+    assert sorted(format_algebraic(v) for v in in_common) == ["r1", "r2"]
+    assert [parse_algebraic(format_algebraic(v), names) for v in in_common] == [a, b]
+
+
+def test_a_field_holding_another_under_other_names_absorbs_it():
+    x = sqrt(1 + R2)
+    y = sqrt(2 + R2)
+    total = x + y  # Q(sqrt2, r1, r2): holds Q(sqrt2, r1) where y is named r1
+    assert (total - x) == y and (total - y) == x
+    assert (total * y).field.degree == total.field.degree

@@ -1,4 +1,6 @@
-"""Exact plane geometry over Q(sqrt3): points, measurements, predicates, constructions."""
+"""Exact plane geometry over Q(sqrt3), or any real number field (coordinates that are
+:class:`~algorithms.algebraic.Algebraic` values): points, measurements, predicates,
+constructions. Every function uses only field operations and exact comparisons."""
 
 from algorithms.geometry.constructive import centroid, convex_hull, midpoint
 from algorithms.geometry.measurement import (

@@ -15,6 +15,15 @@ get the same form exactly when a similarity of the group maps one onto the other
 multiplicities; the least candidate is taken in the order of the integer tuples, which is
 as canonical as the numeric order and much cheaper.
 
+A configuration with a coordinate outside Q(sqrt3) (an
+:class:`~algorithms.algebraic.Algebraic` value) takes the generic path: the same candidate
+normalisations computed with exact values. When they land in Q(sqrt3) (two robots
+always do: the normalised pair is (0, 0), (1, 0)) the form is the integer one above, the
+same as that of any similar configuration of Q(sqrt3); otherwise it is a :data:`FieldKey`,
+the least candidate in the exact numeric order. Values, not a field's coordinates, make
+that form, and equal values are equal and hash alike whatever field holds them, so the
+form does not depend on how the coordinates' field was built.
+
 >>> from algorithms.geometry.point import point
 >>> square = [point(0, 0), point(1, 0), point(1, 1), point(0, 1)]
 >>> turned = [point(2, 3), point(4, 5), point(2, 7), point(0, 5)]
@@ -28,15 +37,25 @@ from __future__ import annotations
 
 import math
 from collections.abc import Sequence
+from fractions import Fraction
+from typing import Any
 
-from algorithms.field import integer_sign
+from algorithms.field import QSqrt3, integer_sign
 from algorithms.geometry.point import Point
 
-__all__ = ["IntKey", "similarity_key", "sized_key"]
+__all__ = ["FieldKey", "IntKey", "SimilarityKey", "Size", "similarity_key", "sized_key"]
 
 #: (denominator, ((x_p, x_q, y_p, y_q, count), ...)): the normalised points
 #: (x_p + x_q*sqrt3) / denominator, (y_p + y_q*sqrt3) / denominator, with multiplicities.
 IntKey = tuple[int, tuple[tuple[int, int, int, int, int], ...]]
+#: ("field", ((x, y, count), ...)): normalised points with a coordinate outside Q(sqrt3),
+#: as exact values (QSqrt3 or Algebraic) in increasing order, with multiplicities.
+FieldKey = tuple[str, tuple[tuple[Any, Any, int], ...]]
+#: The canonical form: an IntKey whenever the normalised points lie in Q(sqrt3).
+SimilarityKey = IntKey | FieldKey
+#: A squared diameter: (p, q, d) for (p + q*sqrt3) / d in lowest terms, or the exact
+#: value itself when it lies outside Q(sqrt3).
+Size = tuple[int, int, int] | Any
 
 _Z = tuple[int, int]  # p + q*sqrt3
 
@@ -69,22 +88,25 @@ def _less(a: _Z, b: _Z) -> bool:
     return integer_sign(a[0] - b[0], a[1] - b[1]) < 0
 
 
-def similarity_key(config: Sequence[Point], agreement: str = "none") -> IntKey:
+def similarity_key(config: Sequence[Point], agreement: str = "none") -> SimilarityKey:
     """The canonical form of ``config`` modulo similarity (agreement ``none``: rotations,
     reflections, scalings, translations; ``y-axis``: those keeping the y direction) and
-    relabelling, as integers."""
+    relabelling: integers when the normalised points lie in Q(sqrt3)."""
     return _keyed(config, agreement, False)[0]
 
 
-def sized_key(config: Sequence[Point], agreement: str = "none") -> tuple[IntKey, tuple[int, int, int]]:
+def sized_key(config: Sequence[Point], agreement: str = "none") -> tuple[SimilarityKey, Size]:
     """:func:`similarity_key` and the squared diameter, (p, q, d) in lowest terms for
-    (p + q*sqrt3) / d: the form of a configuration up to the frame group but its size."""
+    (p + q*sqrt3) / d (the exact value when it lies outside Q(sqrt3)): the form of a
+    configuration up to the frame group but its size."""
     key, size = _keyed(config, agreement, True)
     assert size is not None
     return key, size
 
 
-def _keyed(config: Sequence[Point], agreement: str, sized: bool) -> tuple[IntKey, tuple[int, int, int] | None]:
+def _keyed(config: Sequence[Point], agreement: str, sized: bool) -> tuple[SimilarityKey, Size | None]:
+    if not all(type(p.x) is QSqrt3 and type(p.y) is QSqrt3 for p in config):
+        return _keyed_values(config, agreement, sized)
     counts, den = _integral(config)
     if len(counts) == 1:
         return (1, ((0, 0, 0, 0, len(config)),)), (0, 0, 1) if sized else None
@@ -179,3 +201,107 @@ def _normalised_y(pts: list[tuple[tuple[int, int, int, int], int]], mirror: bool
         a, b, c, d = x0 - ox0, x1 - ox1, y0 - oy0, y1 - oy1
         rows.append((a * sp - 3 * b * sq, b * sp - a * sq, c * sp - 3 * d * sq, d * sp - c * sq, n))
     return _reduced(big_n, rows)
+
+
+# -- the generic path: coordinates outside Q(sqrt3) ------------------------------------
+_Row = tuple[Any, Any, int]  # an exact x, an exact y, a count
+
+
+def _keyed_values(config: Sequence[Point], agreement: str, sized: bool) -> tuple[SimilarityKey, Size | None]:
+    """:func:`_keyed` computed with exact values: the same candidates, the same least one
+    when they lie in Q(sqrt3)."""
+    counts: dict[tuple[Any, Any], int] = {}
+    for p in config:
+        counts[(p.x, p.y)] = counts.get((p.x, p.y), 0) + 1
+    if len(counts) == 1:
+        return (1, ((0, 0, 0, 0, len(config)),)), (0, 0, 1) if sized else None
+    pts = [(x, y, n) for (x, y), n in counts.items()]
+    size: Size | None = None
+    pairs: list[tuple[int, int]] = []
+    if sized or agreement != "y-axis":
+        best: Any = None
+        for i in range(len(pts)):
+            for j in range(i + 1, len(pts)):
+                ux, uy = pts[j][0] - pts[i][0], pts[j][1] - pts[i][1]
+                d2 = ux * ux + uy * uy
+                if best is None or best < d2:
+                    best, pairs = d2, [(i, j)]
+                elif d2 == best:
+                    pairs.append((i, j))
+        if type(best) is QSqrt3:
+            bp, bq, bd = best.integers()
+            g = math.gcd(bp, bq, bd)
+            size = (bp // g, bq // g, bd // g)
+        else:
+            size = best
+    if agreement == "y-axis":
+        candidates = [_values_y(pts, m) for m in (False, True)]
+    else:
+        candidates = []
+        for i, j in pairs:
+            candidates.extend(_values(pts, i, j))
+            candidates.extend(_values(pts, j, i))
+    return _least(candidates), size
+
+
+def _values(pts: list[_Row], i: int, j: int) -> tuple[list[_Row], list[_Row]]:
+    """The points under the similarity sending point i to (0, 0) and point j to (1, 0),
+    and its mirror image: v / u as complex numbers, v * conj(u) / |u|^2."""
+    ax, ay, _ = pts[i]
+    ux, uy = pts[j][0] - ax, pts[j][1] - ay
+    n = ux * ux + uy * uy
+    rows, mirrored = [], []
+    for x, y, count in pts:
+        vx, vy = x - ax, y - ay
+        re, im = (vx * ux + vy * uy) / n, (vy * ux - vx * uy) / n
+        rows.append((re, im, count))
+        mirrored.append((re, -im, count))
+    return rows, mirrored
+
+
+def _values_y(pts: list[_Row], mirror: bool) -> list[_Row]:
+    """Translate the lowest-leftmost point to the origin and divide by the bounding box's
+    height (its width when the points lie on a horizontal line)."""
+    cells = [(-x if mirror else x, y, n) for x, y, n in pts]
+    ox, oy, _ = min(cells, key=lambda c: (c[1], c[0]))
+    height = max(c[1] for c in cells) - min(c[1] for c in cells)
+    scale = height if height else max(c[0] for c in cells) - min(c[0] for c in cells)
+    return [((x - ox) / scale, (y - oy) / scale, n) for x, y, n in cells]
+
+
+def _in_q_sqrt3(v: Any) -> Any:
+    """v as a QSqrt3 when its value lies in Q(sqrt3) (a value of a bigger field may: its
+    minimal polynomial then has degree 2 and a discriminant 3*q^2), else v itself."""
+    if type(v) is QSqrt3:
+        return v
+    cs = [Fraction(int(c.p), int(c.q)) for c in v.minimal_polynomial().coeffs()]
+    if len(cs) != 3:
+        return v
+    c0, b = cs[0], cs[1]  # x^2 + b*x + c0, roots -b/2 +- sqrt(b^2 - 4*c0)/2
+    q2 = (b * b - 4 * c0) / 12  # (the sqrt3 coefficient)^2
+    qn, qd = math.isqrt(q2.numerator), math.isqrt(q2.denominator)
+    if qn * qn != q2.numerator or qd * qd != q2.denominator:
+        return v
+    for root in (QSqrt3(-b / 2, Fraction(qn, qd)), QSqrt3(-b / 2, -Fraction(qn, qd))):
+        if root == v:
+            return root
+    return v  # pragma: no cover - one of the two roots is v
+
+
+def _least(candidates: list[list[_Row]]) -> SimilarityKey:
+    """The least candidate: as integers when every value lies in Q(sqrt3) (the candidates
+    are similar copies of one another, so either all do or none), else in the exact
+    numeric order."""
+    candidates = [[(_in_q_sqrt3(x), _in_q_sqrt3(y), n) for x, y, n in rows] for rows in candidates]
+    if all(type(v) is QSqrt3 for rows in candidates for x, y, _ in rows for v in (x, y)):
+        out = []
+        for rows in candidates:
+            parts = [(x.integers(), y.integers(), n) for x, y, n in rows]
+            den = math.lcm(*(d for xy, yy, _ in parts for _, _, d in (xy, yy)))
+            ints = [
+                (xp * (den // xd), xq * (den // xd), yp * (den // yd), yq * (den // yd), n)
+                for (xp, xq, xd), (yp, yq, yd), n in parts
+            ]
+            out.append(_reduced(den, ints))
+        return min(out)
+    return "field", min(tuple(sorted(rows)) for rows in candidates)

@@ -1,4 +1,4 @@
-"""Points of the plane with coordinates in Q(sqrt3)."""
+"""Points of the plane with exact coordinates: in Q(sqrt3), or in another real number field."""
 
 from __future__ import annotations
 
@@ -15,7 +15,9 @@ class Point(NamedTuple):
 
     The geometry functions only use +, -, *, / by an int and comparisons, so the same
     code also runs over floats in the explicitly float modes (plots, screening); exact
-    code paths build points with :func:`point`, which rejects floats.
+    code paths build points with :func:`point`, which rejects floats. A coordinate is a
+    QSqrt3 or, outside Q(sqrt3), an :class:`~algorithms.algebraic.Algebraic` value (the
+    annotation names the common case; code that needs the parts of a QSqrt3 checks the type).
     """
 
     x: QSqrt3
@@ -26,7 +28,8 @@ class Point(NamedTuple):
 
 
 def point(x: object, y: object) -> Point:
-    """An exact point; ints, Fractions and QSqrt3 are accepted, floats rejected.
+    """An exact point; ints, Fractions, QSqrt3 and Algebraic values are accepted, floats
+    rejected (an Algebraic coordinate is kept as it is).
 
     >>> point(1, 0)
     Point(x=QSqrt3('1'), y=QSqrt3('0'))

@@ -3,10 +3,11 @@
 from __future__ import annotations
 
 import os
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Iterator, Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
+from algorithms.errors import FieldError
 from algorithms.field import format_number
 from verify.claims.infinite import DELTA_CLAIMS, Coverage, lasso_violations
 from verify.claims.properties import Violation, violations
@@ -14,7 +15,7 @@ from verify.errors import ToolkitError
 from verify.model.execution import Run, first_mismatch, loop_check, run_steps
 from verify.model.loops import LoopCheck
 from verify.model.semantics import Configuration
-from verify.model.trace import Trace, encode_config
+from verify.model.trace import Trace, encode_config, encode_field_of, one_field
 from verify.model.trace_reader import read_trace
 from verify.model.user_robograms import register_robogram
 
@@ -46,6 +47,7 @@ class ReplayResult:
     coverage: Coverage | None = None
 
     def to_json(self) -> dict[str, Any]:
+        fmt, declared = self._printing()
         loop: dict[str, Any] | None = None
         if self.loop is not None:
             loop = {"valid": self.loop.valid, "to": self.loop.to}
@@ -53,20 +55,20 @@ class ReplayResult:
                 s = self.loop.similarity
                 assert s is not None
                 loop["never_gathers"] = self.loop.never_gathers
-                loop["scale2"] = format_number(s.scale2())
+                loop["scale2"] = fmt(s.scale2())
                 loop["similarity"] = {
-                    "m": [format_number(s.ma), format_number(s.mb)],
+                    "m": [fmt(s.ma), fmt(s.mb)],
                     "mirror": s.mirror,
-                    "t": [format_number(s.tx), format_number(s.ty)],
+                    "t": [fmt(s.tx), fmt(s.ty)],
                 }
             else:
                 loop["reason"] = self.loop.reason
-        return {
+        out = {
             "file": self.file,
             "valid": self.valid,
             "error": self.error,
             "steps": self.steps,
-            "states": [encode_config(c) for c in self.states],
+            "states": [encode_config(c, fmt) for c in self.states],
             "gathered_at": self.gathered_at,
             "met_at": self.met_at,
             "loop": loop,
@@ -74,6 +76,30 @@ class ReplayResult:
             "violations": [v.to_json() for v in self.violations],
             "infinite": self.coverage.to_json() if self.coverage is not None else None,
         }
+        if declared is not None:  # the states or the loop name generators: say what they are
+            out["field"] = declared
+        return out
+
+    def _printing(self) -> tuple[Callable[[Any], str], dict[str, Any] | None]:
+        """How :meth:`to_json` prints numbers, in one field as a trace file does, and the
+        ``field`` declaring their generators (None when all lie in Q(sqrt3)); when their
+        fields are too large to combine, each is printed in its own, with no ``field``."""
+        numbers = list(self._numbers())
+        try:
+            lift = one_field(numbers)
+        except ToolkitError:
+            return format_number, None
+        return (lambda x: format_number(lift(x))), encode_field_of(map(lift, numbers), checked=False)
+
+    def _numbers(self) -> Iterator[object]:
+        """The numbers :meth:`to_json` writes: the states and the loop's similarity."""
+        for config in self.states:
+            for p in config:
+                yield p.x
+                yield p.y
+        s = self.loop.similarity if self.loop is not None and self.loop.valid else None
+        if s is not None:
+            yield from (s.ma, s.mb, s.tx, s.ty, s.scale2())
 
 
 def _expectations(expect: Mapping[str, Any], gathered_at: int | None, loop: LoopCheck | None) -> bool:
@@ -92,6 +118,14 @@ def replay_trace(trace: Trace, file: str = "<trace>") -> ReplayResult:
         run = run_steps(trace)
     except ToolkitError as e:
         return ReplayResult(file, False, str(e), trace=trace)
+    try:
+        return _checked_run(trace, file, run)
+    except FieldError as e:  # comparing values whose fields are too large to combine
+        return ReplayResult(file, False, f"the replay cannot compare its numbers exactly: {e}", trace=trace)
+
+
+def _checked_run(trace: Trace, file: str, run: Run) -> ReplayResult:
+    """The recorded states, the loop and the claims, checked on an execution."""
     computed = run.positions
     after = computed[1:]
     count = len(after)

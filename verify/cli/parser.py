@@ -343,7 +343,13 @@ def build_parser() -> argparse.ArgumentParser:
     numbers.add_argument("--float", action="store_true", help="float arithmetic: fast, screening only")
     p.add_argument("--view-rule", default="others", choices=list(VIEW_RULES), help="reading of the view rule")
     p.add_argument("--agreement", choices=["none", "y-axis"], help="frame agreement (default: the algorithm's)")
-    p.add_argument("--start", default="random", choices=["random", "collinear"], help="initial placement")
+    p.add_argument(
+        "--start",
+        default="random",
+        metavar="START",
+        help='initial placement: random (the default), collinear, or the points themselves, "x,y; x,y; ..." '
+        '(exact numbers; sqrt(n) allowed, e.g. "0,0; 1,1" or "0,0; sqrt(2),0")',
+    )
     p.add_argument("--side", type=int, default=10, help="initial positions in [0, SIDE]^2 (default 10)")
     p.add_argument("--out", metavar="FILE", help="write the trace (exact) or the float run here")
     p.set_defaults(func=cmd_simulate)

@@ -8,6 +8,7 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import TextIO
 
+from algorithms.algebraic import Algebraic
 from algorithms.field import format_number
 from verify.claims.reinterpret import as_reading
 from verify.claims.replay import ReplayResult, replay_file, replay_trace
@@ -33,7 +34,7 @@ def describe(r: ReplayResult) -> str:
         if r.loop.valid:
             scale2 = r.loop.scale2
             assert scale2 is not None
-            s = f"loop to {r.unit} {r.loop.to} valid (similarity with scale^2 {format_number(scale2)})"
+            s = f"loop to {r.unit} {r.loop.to} valid (similarity with scale^2 {_scale_text(scale2)})"
             if r.loop.never_gathers:
                 s += ": an infinite execution that never gathers"
             parts.append(s)
@@ -44,6 +45,13 @@ def describe(r: ReplayResult) -> str:
     if r.expect_met is not None:
         parts.append("expectation met" if r.expect_met else "EXPECTATION NOT MET")
     return f"{r.file}: valid; " + "; ".join(parts)
+
+
+def _scale_text(scale2: object) -> str:
+    """|S|^2 exactly, with its value to 6 digits when it lies outside Q(sqrt3) (its text
+    is then a polynomial in the trace's generators; the float is for the reader only)."""
+    text = format_number(scale2)  # type: ignore[arg-type]
+    return text if type(scale2) is not Algebraic else f"{text} ~ {float(scale2):.6g}"
 
 
 def _first_breaks(r: ReplayResult) -> list[str]:

@@ -5,7 +5,7 @@ from __future__ import annotations
 from collections.abc import Iterable
 from dataclasses import dataclass
 
-from algorithms.field import MAX_NUMBER_CHARS
+from algorithms.field import MAX_NUMBER_CHARS, QSqrt3, format_number
 from algorithms.registry import get_algorithm
 from verify.errors import IllegalChoice
 from verify.model.asynchrony import Cycle, End, apply_event, initial_state
@@ -43,10 +43,20 @@ class Run:
 MAX_BITS = 4 * MAX_NUMBER_CHARS
 
 
+def _too_big(x: object) -> bool:
+    """Whether no trace file could hold the coordinate: a QSqrt3 whose parts need more than
+    MAX_BITS bits; a value of another field whose coefficients (in powers of the field's
+    theta, :meth:`~algorithms.algebraic.Algebraic.bits`) do and whose printed form, in the
+    field's generators, is longer than MAX_NUMBER_CHARS (printed only then: it is rare)."""
+    if x.bits() <= MAX_BITS:  # type: ignore[attr-defined]
+        return False
+    return type(x) is QSqrt3 or len(format_number(x)) > MAX_NUMBER_CHARS  # type: ignore[arg-type]
+
+
 def _bounded(points: Configuration, robots: Iterable[int]) -> None:
     for i in robots:
         p = points[i]
-        if max(p.x.bits(), p.y.bits()) > MAX_BITS:
+        if _too_big(p.x) or _too_big(p.y):
             raise IllegalChoice(
                 f"robot {i}'s position needs numbers of more than {MAX_BITS} bits; "
                 "no trace file can record such an execution"

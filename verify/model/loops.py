@@ -7,6 +7,10 @@ passes to its relabelled twin, its frame is composed with S^-r so that it sees e
 what its twin saw, and so it computes the image of its twin's destination. What may
 break is the delta rule, since S^r scales every move, and fairness: every robot must act
 infinitely often; both are checked here.
+
+Every test is exact in whatever field the coordinates lie: S is solved for from two
+points, so its entries and its scale |S|^2 are QSqrt3 values for Q(sqrt3) coordinates and
+:class:`~algorithms.algebraic.Algebraic` ones in a larger field (a trace's ``field``).
 """
 
 from __future__ import annotations
@@ -15,6 +19,7 @@ import contextlib
 from collections.abc import Sequence
 from dataclasses import dataclass
 
+from algorithms.algebraic import Algebraic
 from algorithms.errors import GeometryError
 from algorithms.field import QSqrt3
 from algorithms.geometry.similarity import Similarity
@@ -36,7 +41,8 @@ class LoopCheck:
     never_gathers: bool = False
 
     @property
-    def scale2(self) -> QSqrt3 | None:
+    def scale2(self) -> QSqrt3 | Algebraic | None:
+        """|S|^2, exact: a QSqrt3, or an Algebraic when the coordinates' field is larger."""
         return self.similarity.scale2() if self.similarity is not None else None
 
 

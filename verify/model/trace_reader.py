@@ -4,30 +4,58 @@ Everything else is rejected with a :class:`~verify.errors.TraceFormatError` nami
 offending field. Files are read without evaluating anything: numbers are strings of a strict
 grammar, and the limits of :mod:`verify.model.limits` bound what a hostile file can make
 replay do.
+
+A file's ``field`` (the generators of numbers outside Q(sqrt3)) is read here too,
+before any number: :func:`decode_field` checks each generator, adjoins the square roots
+the numbers take and gives every name its value in one field, which :class:`Numbers`, the
+one context the decoding carries, reads the numbers in. The module is over 400 lines so
+that the whole inverse of the writer, every key of the format with its checks, is read
+in one place.
 """
 
 from __future__ import annotations
 
 import json
+import math
 import os
+import re
+from collections.abc import Iterator, Mapping, Sequence
+from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import Any, cast
 
-from algorithms.errors import GeometryError, NumberFormatError
-from algorithms.field import QSqrt3, parse_number
+from algorithms.algebraic import Algebraic, element, sqrt
+from algorithms.algebraic_text import NAME, declare, parse_algebraic, parse_interval_end
+from algorithms.errors import FieldError, GeometryError, NumberFormatError
+from algorithms.field import MAX_NUMBER_CHARS, QSqrt3, parse_number
 from algorithms.geometry.point import Point, parse_point
 from algorithms.geometry.similarity import Similarity
+from algorithms.numberfield import MAX_GENERATOR_DEGREE, field_of, parse_polynomial
 from algorithms.registry import known_algorithms
 from verify.errors import ModelError, TraceFormatError
 from verify.model import limits
 from verify.model.asynchrony import End, Event, Look, MoveTo
 from verify.model.model import Model
 from verify.model.semantics import ONE, Configuration, Move, Step
-from verify.model.trace import EXPECT_KEYS, FLOAT_RUN_FORMAT, FORMAT, VERSION, Loop, Trace
+from verify.model.trace import (
+    EXPECT_KEYS,
+    FLOAT_RUN_FORMAT,
+    FORMAT,
+    GENERATOR_KEYS,
+    MAX_FACTORS,
+    MAX_GENERATORS,
+    MAX_RADICANDS,
+    MAX_TERMS,
+    VERSION,
+    Loop,
+    Trace,
+    declaration_problem,
+)
 
 _TOP_KEYS = {
     "format",
     "version",
+    "field",
     "algorithm",
     "model",
     "initial",
@@ -133,25 +161,224 @@ def _kind(v: Any) -> str:
     return f"{names.get(type(v), type(v).__name__)} {text}".rstrip()
 
 
-def _number(v: Any, where: str) -> QSqrt3:
+@dataclass(frozen=True, slots=True)
+class Numbers:
+    """How the numbers of one file are read: the one context its decoding carries.
+
+    Without a ``field`` (``names`` None) a number is an element of Q(sqrt3) in the
+    original strict grammar (:func:`algorithms.field.parse_number`), so every file written
+    before fields existed reads as it always did. With one, it is a polynomial in the
+    names the field declares and in ``sqrt(n)``
+    (:func:`algorithms.algebraic_text.parse_algebraic`), a QSqrt3 or an
+    :class:`~algorithms.algebraic.Algebraic`; ``names`` maps each name, and each
+    ``sqrt(n)`` the file uses, to its value, all in one field (:func:`decode_field`).
+    """
+
+    names: Mapping[str, object] | None = None
+
+    def number(self, v: Any, where: str) -> QSqrt3:
+        """One number; with a ``field``, a QSqrt3 or an :class:`Algebraic` (the value
+        types of the model, Move, MoveTo, Point, annotate every exact number as QSqrt3)."""
+        if self.names is None:
+            try:
+                return parse_number(v)
+            except NumberFormatError as e:
+                raise TraceFormatError(str(e), where) from None
+        if isinstance(v, str) and len(v) <= MAX_NUMBER_CHARS:
+            _check_size(v, where)
+        try:
+            return cast(QSqrt3, parse_algebraic(v, self.names))
+        except (NumberFormatError, FieldError) as e:
+            raise TraceFormatError(str(e), where) from None
+
+    def point(self, v: Any, where: str) -> Point:
+        if self.names is None:
+            try:
+                return parse_point(v)
+            except NumberFormatError as e:
+                raise TraceFormatError(str(e), where) from None
+        if not isinstance(v, list) or len(v) != 2:
+            raise TraceFormatError(f"a point must be a pair [x, y] of number strings, got {_kind(v)}", where)
+        return Point(self.number(v[0], f"{where}[0]"), self.number(v[1], f"{where}[1]"))
+
+
+#: ``sqrt(n)`` in a number, as the parser's tokenizer reads it (the parser checks the rest).
+_SQRT = re.compile(r"sqrt\(\s*([0-9]+)\s*\)")
+#: A generator factor of a term, with its power: what one multiplication in the field costs.
+_FACTOR = re.compile(r"(?:sqrt\(\s*[0-9]+\s*\)|[A-Za-z_][A-Za-z0-9_]*)(?:\s*\^\s*([0-9]{1,4}))?")
+
+
+def _check_size(text: str, where: str) -> None:
+    """Refuse a number whose evaluation would cost too much, before evaluating it: more
+    than MAX_TERMS terms, or a term whose generator factors, powers counted, are more than
+    MAX_FACTORS (a product in a field of degree 64 grows with each factor). The canonical
+    form the tool writes has at most one term per basis monomial (64) and at most 63
+    factors in each, so it always passes."""
+    terms = text.split("+")
+    terms = [piece for term in terms for piece in term.split("-")]
+    if len(terms) > MAX_TERMS + 1:  # a leading "-" makes one empty piece
+        raise TraceFormatError(f"a number of more than {MAX_TERMS} terms is not allowed in a trace file", where)
+    for term in terms:
+        factors = sum(int(m[1]) if m[1] is not None else 1 for m in _FACTOR.finditer(term))
+        if factors > MAX_FACTORS:
+            raise TraceFormatError(
+                f"a term with more than {MAX_FACTORS} generator factors (powers counted) is not allowed "
+                f"in a trace file: {term.strip()[:40]!r}",
+                where,
+            )
+
+
+def _number_texts(obj: dict[str, Any]) -> Iterator[tuple[str, str]]:
+    """(where, text) of every string in a place where a trace holds a number, before the
+    shape of the file is checked (anything of another shape is left to the decoder)."""
+
+    def items(v: Any) -> list[tuple[int, Any]]:
+        return list(enumerate(v)) if isinstance(v, list) else []
+
+    def get(v: Any, key: str) -> Any:
+        return v.get(key) if isinstance(v, dict) else None
+
+    def frame(v: Any, where: str) -> Iterator[tuple[str, Any]]:
+        for j, x in items(get(v, "m")):
+            yield f"{where}.frame.m[{j}]", x
+
+    def found() -> Iterator[tuple[str, Any]]:
+        yield "model.delta", get(obj.get("model"), "delta")
+        for i, p in items(obj.get("initial")):
+            for j, x in items(p):
+                yield f"initial[{i}][{j}]", x
+        for k, c in items(obj.get("states")):
+            for i, p in items(c):
+                for j, x in items(p):
+                    yield f"states[{k}][{i}][{j}]", x
+        for k, step in items(obj.get("steps")):
+            for i, mv in items(get(step, "moves")):
+                where = f"steps[{k}].moves[{i}]"
+                yield f"{where}.stop", get(mv, "stop")
+                yield from frame(get(mv, "frame"), where)
+        for k, e in items(obj.get("events")):
+            yield f"events[{k}].to", get(e, "to")
+            yield from frame(get(e, "frame"), f"events[{k}]")
+
+    return ((where, x) for where, x in found() if isinstance(x, str))
+
+
+def _radicands(obj: dict[str, Any]) -> list[int]:
+    """The distinct n of the ``sqrt(n)`` in the file's numbers; at most MAX_RADICANDS
+    (each may be a field to adjoin to the declared one)."""
+    seen: dict[int, None] = {}
+    for where, text in _number_texts(obj):
+        for m in _SQRT.finditer(text):
+            digits = m[1].lstrip("0")
+            if not digits or len(digits) > 31:
+                continue  # the parser refuses it, at its place
+            seen.setdefault(int(digits))
+            if len(seen) > MAX_RADICANDS:
+                raise TraceFormatError(
+                    f"the numbers of this file take sqrt(n) for more than {MAX_RADICANDS} distinct n, the limit",
+                    where,
+                )
+    return list(seen)
+
+
+def decode_field(v: Any, radicands: Sequence[int] = ()) -> dict[str, object]:
+    """The values of the names the numbers of a file with this ``field`` may use: the
+    generators it declares, each checked on its own (its name, an irreducible minimal
+    polynomial within the size limits, an interval isolating exactly one root), and
+    ``sqrt(n)`` for each n of ``radicands``.
+
+    All the values lie in one field, the declared generators' with the square roots the
+    numbers take adjoined (at most degree 64), so that reading a number combines no two
+    fields (the kernel combines a field with one that contains it by linear algebra in the
+    product of their degrees)."""
+    obj = _obj(v, "field")
+    _keys(obj, {"generators"}, "field")
+    if "generators" not in obj:
+        raise TraceFormatError("missing field 'generators' (a list of generators, possibly empty)", "field")
+    raw = _list(obj["generators"], "field.generators", MAX_GENERATORS)
+    declaration: list[tuple[str, str, tuple[str, str]]] = []
+    degrees: list[int] = []
+    for i, g in enumerate(raw):
+        where = f"field.generators[{i}]"
+        gobj = _obj(g, where)
+        _keys(gobj, set(GENERATOR_KEYS), where)
+        for key in GENERATOR_KEYS:
+            if key not in gobj:
+                raise TraceFormatError(f"missing field {key!r}", where)
+        name = _str(gobj["name"], f"{where}.name")
+        if not NAME.fullmatch(name):
+            raise TraceFormatError(
+                f"a generator's name is an identifier of at most 32 letters, digits and _ "
+                f"or sqrt(n) for a positive integer n, got {_kind(name)}",
+                f"{where}.name",
+            )
+        if any(name == d[0] for d in declaration):
+            raise TraceFormatError(f"the generator {name!r} is declared twice", f"{where}.name")
+        poly_text = _str(gobj["minimal_polynomial"], f"{where}.minimal_polynomial")
+        interval = _list(gobj["interval"], f"{where}.interval")
+        if len(interval) != 2:
+            raise TraceFormatError("expected two rationals [lo, hi]", f"{where}.interval")
+        lo, hi = _str(interval[0], f"{where}.interval[0]"), _str(interval[1], f"{where}.interval[1]")
+        try:
+            degree = parse_polynomial(poly_text, f"minimal polynomial of {name}").degree()
+        except NumberFormatError as e:
+            raise TraceFormatError(str(e), f"{where}.minimal_polynomial") from None
+        if degree > MAX_GENERATOR_DEGREE:
+            raise TraceFormatError(
+                f"degree {degree} is above the limit {MAX_GENERATOR_DEGREE} for one generator",
+                f"{where}.minimal_polynomial",
+            )
+        degrees.append(max(degree, 1))
+        problem = declaration_problem(degrees)
+        if problem is not None:  # before any field is built: the product bounds its cost
+            raise TraceFormatError(problem, "field.generators")
+        try:
+            declare([(name, poly_text, (lo, hi))])  # this generator alone: the error names it
+        except (NumberFormatError, FieldError) as e:
+            raise TraceFormatError(str(e), where) from None
+        declaration.append((name, poly_text, (lo, hi)))
+    # sqrt(n) = k * sqrt(m), m square-free: the sqrt(m) not declared are adjoined
+    roots = {n: _square_free_part(n) for n in radicands}
+    for m in sorted(set(roots.values()) - {1}):  # in increasing order, whatever the file's
+        if not any(d[0] == f"sqrt({m})" for d in declaration):
+            declaration.append((f"sqrt({m})", f"x^2 - {m}", (str(math.isqrt(m)), str(math.isqrt(m) + 1))))
     try:
-        return parse_number(v)
-    except NumberFormatError as e:
-        raise TraceFormatError(str(e), where) from None
+        names = _values(declaration)
+    except (NumberFormatError, FieldError) as e:
+        raise TraceFormatError(f"the numbers of this file need a field too large to build: {e}", "field") from None
+    for n, m in roots.items():
+        k = math.isqrt(n // m)
+        names.setdefault(f"sqrt({n})", k * names[f"sqrt({m})"] if m > 1 else k)  # type: ignore[operator]
+    return names
 
 
-def _point(v: Any, where: str) -> Point:
-    try:
-        return parse_point(v)
-    except NumberFormatError as e:
-        raise TraceFormatError(str(e), where) from None
+def _values(declaration: Sequence[tuple[str, str, tuple[str, str]]]) -> dict[str, object]:
+    """The generators' values in the one field they generate. Each was checked on its own
+    (a name sqrt(n) against the square root of n, in its own small field) or adjoined as
+    the positive root of x^2 - m, so :func:`~algorithms.algebraic_text.declare`'s check,
+    which compares in the whole field, is not repeated."""
+    parsed = [
+        (name, parse_polynomial(poly), (parse_interval_end(lo, name), parse_interval_end(hi, name)))
+        for name, poly, (lo, hi) in declaration
+    ]
+    f = field_of(parsed)
+    return {name: element(f, f.generator(name)) for name, _, _ in parsed}
 
 
-def _config(v: Any, where: str, n: int | None = None) -> Configuration:
+def _square_free_part(n: int) -> int:
+    """m with n = k^2 * m and m square-free (the field of sqrt(n) is that of sqrt(m))."""
+    root = sqrt(n)  # the kernel's exact square root names its generator sqrt(m)
+    if type(root) is QSqrt3:
+        return 1 if root.integers()[1] == 0 else 3
+    [name] = cast(Algebraic, root).field.generator_names
+    return int(name[len("sqrt(") : -1])
+
+
+def _config(v: Any, where: str, num: Numbers, n: int | None = None) -> Configuration:
     items = _list(v, where, limits.MAX_ROBOTS)
     if n is not None and len(items) != n:
         raise TraceFormatError(f"expected {n} positions (model.n), got {len(items)}", where)
-    return tuple(_point(p, f"{where}[{i}]") for i, p in enumerate(items))
+    return tuple(num.point(p, f"{where}[{i}]") for i, p in enumerate(items))
 
 
 def _keys(obj: dict[str, Any], allowed: set[str], where: str) -> None:
@@ -160,7 +387,7 @@ def _keys(obj: dict[str, Any], allowed: set[str], where: str) -> None:
         raise TraceFormatError(f"unknown field {extra[0]!r}", where)
 
 
-def _frame(v: Any, where: str) -> Similarity:
+def _frame(v: Any, where: str, num: Numbers) -> Similarity:
     obj = _obj(v, where)
     _keys(obj, {"m", "mirror"}, where)
     if "m" not in obj:
@@ -168,7 +395,7 @@ def _frame(v: Any, where: str) -> Similarity:
     m = _list(obj["m"], f"{where}.m")
     if len(m) != 2:
         raise TraceFormatError("expected two numbers [re, im]", f"{where}.m")
-    ma, mb = _number(m[0], f"{where}.m[0]"), _number(m[1], f"{where}.m[1]")
+    ma, mb = num.number(m[0], f"{where}.m[0]"), num.number(m[1], f"{where}.m[1]")
     mirror = _bool(obj.get("mirror", False), f"{where}.mirror")
     try:
         return Similarity.linear(ma, mb, mirror)
@@ -176,7 +403,7 @@ def _frame(v: Any, where: str) -> Similarity:
         raise TraceFormatError(str(e), where) from None
 
 
-def _move(v: Any, where: str, n: int) -> Move:
+def _move(v: Any, where: str, n: int, num: Numbers) -> Move:
     obj = _obj(v, where)
     _keys(obj, {"robot", "view", "stop", "frame", "choice"}, where)
     for key in ("robot", "view"):
@@ -186,13 +413,13 @@ def _move(v: Any, where: str, n: int) -> Move:
     if not 0 <= robot < n:
         raise TraceFormatError(f"robot {robot} does not exist (robots are 0..{n - 1})", f"{where}.robot")
     view = tuple(_int(j, f"{where}.view[{x}]") for x, j in enumerate(_list(obj["view"], f"{where}.view", n)))
-    stop = _number(obj["stop"], f"{where}.stop") if "stop" in obj else ONE
-    frame = _frame(obj["frame"], f"{where}.frame") if obj.get("frame") is not None else None
+    stop = num.number(obj["stop"], f"{where}.stop") if "stop" in obj else ONE
+    frame = _frame(obj["frame"], f"{where}.frame", num) if obj.get("frame") is not None else None
     choice = _int(obj["choice"], f"{where}.choice") if obj.get("choice") is not None else None
     return Move(robot, view, stop, frame, choice)
 
 
-def _event(v: Any, where: str, n: int) -> Event:
+def _event(v: Any, where: str, n: int, num: Numbers) -> Event:
     obj = _obj(v, where)
     kinds = [k for k in ("look", "move", "end") if k in obj]
     if len(kinds) != 1:
@@ -206,14 +433,14 @@ def _event(v: Any, where: str, n: int) -> Event:
         if "view" not in obj:
             raise TraceFormatError("missing field 'view'", where)
         view = tuple(_int(j, f"{where}.view[{x}]") for x, j in enumerate(_list(obj["view"], f"{where}.view", n)))
-        frame = _frame(obj["frame"], f"{where}.frame") if obj.get("frame") is not None else None
+        frame = _frame(obj["frame"], f"{where}.frame", num) if obj.get("frame") is not None else None
         choice = _int(obj["choice"], f"{where}.choice") if obj.get("choice") is not None else None
         return Look(robot, view, frame, choice)
     if kind == "move":
         _keys(obj, {"move", "to"}, where)
         if "to" not in obj:
             raise TraceFormatError("missing field 'to'", where)
-        return MoveTo(robot, _number(obj["to"], f"{where}.to"))
+        return MoveTo(robot, num.number(obj["to"], f"{where}.to"))
     _keys(obj, {"end"}, where)
     return End(robot)
 
@@ -226,7 +453,7 @@ def _work(n: int, moves: int, where: str) -> None:
         )
 
 
-def _model(v: Any) -> Model:
+def _model(v: Any, num: Numbers) -> Model:
     obj = _obj(v, "model")
     _keys(obj, {"scheduler", "n", "k", "rigid", "delta", "agreement", "view_rule"}, "model")
     for key in ("scheduler", "n", "k", "rigid"):
@@ -246,7 +473,7 @@ def _model(v: Any) -> Model:
             n=n,
             k=kk,
             rigid=_bool(obj["rigid"], "model.rigid"),
-            delta=_number(delta, "model.delta") if delta is not None else None,
+            delta=num.number(delta, "model.delta") if delta is not None else None,
             agreement=_str(obj.get("agreement", "none"), "model.agreement"),
             view_rule=_str(obj.get("view_rule", "others"), "model.view_rule"),
         )
@@ -288,8 +515,9 @@ def decode_trace(data: Any) -> Trace:
                 f"unknown variant {variant!r} of {alg_id}; known: " + ", ".join(algorithms[alg_id].variants),
                 "algorithm.variant",
             )
-    model = _model(obj["model"])
-    initial = _config(obj["initial"], "initial", model.n)
+    num = Numbers(decode_field(obj["field"], _radicands(obj)) if "field" in obj else None)
+    model = _model(obj["model"], num)
+    initial = _config(obj["initial"], "initial", num, model.n)
     steps: list[Step] = []
     events: list[Event] | None = None
     if model.scheduler == "async":
@@ -297,7 +525,7 @@ def decode_trace(data: Any) -> Trace:
             raise TraceFormatError('an async trace lists "events", not "steps"', "file")
         raw_events = _list(obj["events"], "events", limits.MAX_STEPS)
         _work(model.n, len(raw_events), "events")
-        events = [_event(e, f"events[{x}]", model.n) for x, e in enumerate(raw_events)]
+        events = [_event(e, f"events[{x}]", model.n, num) for x, e in enumerate(raw_events)]
     else:
         if "events" in obj or "steps" not in obj:
             raise TraceFormatError(f'a {model.scheduler} trace lists "steps" (rounds), not "events"', "file")
@@ -310,11 +538,11 @@ def decode_trace(data: Any) -> Trace:
             moves = _list(sobj["moves"], f"steps[{x}].moves", model.n)
             total_moves += len(moves)
             _work(model.n, total_moves, f"steps[{x}]")
-            steps.append(Step(tuple(_move(m, f"steps[{x}].moves[{y}]", model.n) for y, m in enumerate(moves))))
+            steps.append(Step(tuple(_move(m, f"steps[{x}].moves[{y}]", model.n, num) for y, m in enumerate(moves))))
     states = None
     if obj.get("states") is not None:
         raw = _list(obj["states"], "states", limits.MAX_STEPS)
-        states = tuple(_config(c, f"states[{i}]", model.n) for i, c in enumerate(raw))
+        states = tuple(_config(c, f"states[{i}]", num, model.n) for i, c in enumerate(raw))
     loop = None
     if obj.get("loop") is not None:
         lobj = _obj(obj["loop"], "loop")

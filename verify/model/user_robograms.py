@@ -16,6 +16,7 @@ import sys
 from collections.abc import Callable, Sequence
 from pathlib import Path
 
+from algorithms.algebraic import Algebraic
 from algorithms.field import QSqrt3
 from algorithms.geometry.point import Point
 from algorithms.registry import AlgorithmSpec, register_user_algorithm
@@ -24,6 +25,11 @@ from verify.errors import UsageError
 __all__ = ["import_function", "load_user_algorithm", "register_robogram"]
 
 _SPEC = re.compile(r"[A-Za-z_][A-Za-z0-9_]*(\.[A-Za-z_][A-Za-z0-9_]*)*:[A-Za-z_][A-Za-z0-9_]*")
+
+
+def _coordinate(x: object) -> bool:
+    """An exact coordinate as points hold them: a QSqrt3, or an Algebraic of another field."""
+    return type(x) is QSqrt3 or type(x) is Algebraic
 
 
 def _points(ps: Sequence[Point]) -> str:
@@ -45,10 +51,10 @@ def _checked(name: str, fn: object):  # type: ignore[no-untyped-def]
     def robogram(own: Point, others: Sequence[Point], variant: str | None = None) -> tuple[Point, ...]:
         seen = tuple(others)
         out = call(own, seen, variant)
-        if type(own.x) is not QSqrt3:  # a symbolic run (verify/symbolic.py) checks its own results
+        if not _coordinate(own.x):  # a symbolic run (verify/proofs/symbolic.py) checks its own results
             return out
         for p in out:
-            if not (isinstance(p, Point) and type(p.x) is QSqrt3 and type(p.y) is QSqrt3):
+            if not (isinstance(p, Point) and _coordinate(p.x) and _coordinate(p.y)):
                 raise UsageError(f"{name} returned {p!r:.80}, not an exact Point (use algorithms.point)")
         # robots are anonymous and oblivious: the answer may depend on neither the order in
         # which the others are listed nor anything kept from an earlier call

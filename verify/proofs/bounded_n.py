@@ -39,7 +39,15 @@ from algorithms.registry import get_algorithm
 from verify.model.asynchrony import End, Look, MoveTo
 from verify.model.model import Model
 from verify.model.trace import Trace
-from verify.proofs.paths_z3 import condition_z3, exact_value, sqrt3_facts, to_z3, z3_feasible
+from verify.proofs.paths_z3 import (
+    condition_z3,
+    constant_facts,
+    exact_value,
+    path_polys,
+    sqrt3_facts,
+    to_z3,
+    z3_feasible,
+)
 from verify.proofs.solvers import Decision, decide_all
 from verify.proofs.symbolic import Path, cross_check, robogram_paths, show
 
@@ -166,7 +174,8 @@ def _prove(claim: str, algorithm: str, variant: str | None, max_n: int) -> Cycle
                 dy = to_z3(dest.y, values, r3) - y0  # type: ignore[arg-type]
                 solver = z3.SolverFor("QF_NRA")
                 solver.set("rlimit", 5_000_000)
-                solver.add(*facts, *distinct, *conds, above, z3.Not(prop(z3, dx, dy)))
+                solver.add(*facts, *constant_facts(z3, path_polys([path])), *distinct, *conds, above)
+                solver.add(z3.Not(prop(z3, dx, dy)))
                 case = (
                     f"; {claim}, {algorithm} {variant or ''}: the observer (v0, v1) and {seen} observed points; "
                     f"path {number} of {len(paths)}, destination {choice + 1}: {show(dest)}\n"

@@ -43,7 +43,7 @@ from algorithms.geometry import Point
 from algorithms.registry import get_algorithm
 from verify.model.model import Model
 from verify.model.views import legal_views
-from verify.proofs.paths_z3 import condition_z3, sqrt3_facts, to_z3, z3_feasible
+from verify.proofs.paths_z3 import condition_z3, constant_facts, sqrt3_facts, to_z3, z3_feasible
 from verify.proofs.symbolic import Condition, Embedding, NotSymbolic, Poly, cross_check, robogram_paths
 
 __all__ = [
@@ -242,18 +242,21 @@ class _Round:
         given = z3.SolverFor("QF_NRA")
         given.add(*self.facts)
         self.dests = []
+        used: list[Poly] = []  # every polynomial the round uses: its constants need their facts
         for i, views in enumerate(views_sharing(model, blocks)):
             options = []
             for view in views:
                 shown = [j for j in view if where[j] != where[i]]
                 t = [x[j] - x[i] for j in shown]
                 for path in line_paths(algorithm, variant, len(shown)):
+                    used += [c.poly for c in path.conditions] + list(path.taus)
                     conds = _needed(z3, given, [condition_z3(c, t, r3) for c in path.conditions])
                     if conds is not None:
                         options += [z3.And(*conds, self.d[i] == x[i] + to_z3(tau, t, r3)) for tau in path.taus]
             self.dests.append(z3.Or(*options))
         if "sqrt3" not in " ".join(map(str, self.dests)):
             self.facts = self.facts[2:]  # sqrt3 and its facts are not needed (they make it nonlinear)
+        self.facts += constant_facts(z3, used)
         self.stops = []
         for xi, di, yi in zip(x, self.d, self.y, strict=True):
             if model.rigid:

@@ -38,7 +38,7 @@ from verify.model.model import Model
 from verify.model.semantics import Move, Step
 from verify.model.trace import Trace
 from verify.model.views import legal_views
-from verify.proofs.paths_z3 import condition_z3, exact_value, sqrt3_facts, to_z3
+from verify.proofs.paths_z3 import condition_z3, constant_facts, exact_value, sqrt3_facts, to_z3
 from verify.proofs.ranking import norm_multiple, partitions, views_sharing
 from verify.proofs.solvers import decide_within
 from verify.proofs.symbolic import Condition, NotSymbolic, Poly, affine_coefficients, cross_check, robogram_paths
@@ -269,6 +269,7 @@ def _query(
     core += [z(p) == 0 for p in _linear_consequences(equal)]
     if any(isinstance(k, QSqrt3) for c in (*conds_u, *conds_v) for k in c.poly.terms.values()):
         core += facts
+    core += constant_facts(z3, (c.poly for c in (*conds_u, *conds_v)))  # those of other fields
     where = " | ".join(",".join(map(str, b)) for b in blocks)
     why = (
         f"robots on each point: {where}; robot {u} (shown {shown_u}) and robot {v} (shown {shown_v}) "

@@ -9,10 +9,13 @@ destinations it returns as polynomials. Infeasible paths are kept (the path set 
 over-approximation); whoever uses the paths either needs no feasibility (a property of
 every path's result) or decides it exactly (z3, :mod:`verify.synthesis`).
 
-Constants of the field (sqrt3) may appear as coefficients, and sets and dicts of
-coordinates work (every polynomial hashes alike, so they compare by ==, which branches). A
-robogram that does something a polynomial cannot (take a square root of a coordinate,
-call a method of the exact kernel) is reported as not symbolically executable, never guessed.
+Exact constants may appear as coefficients: those of Q(sqrt3) (sqrt3), and those of any
+other real number field (an :class:`~algorithms.algebraic.Algebraic` value such as
+``sqrt(2)``, which :mod:`verify.proofs.paths_z3` gives z3 through its minimal polynomial
+and an isolating interval). Sets and dicts of coordinates work (every polynomial hashes
+alike, so they compare by ==, which branches). A robogram that does something a
+polynomial cannot (take a square root of a coordinate, call a method of the exact
+kernel) is reported as not symbolically executable, never guessed.
 
 >>> from algorithms.registry import get_algorithm
 >>> paths = robogram_paths(get_algorithm("gather42"), None, 1)
@@ -29,6 +32,7 @@ from dataclasses import dataclass
 from fractions import Fraction
 from typing import Any
 
+from algorithms.algebraic import Algebraic
 from algorithms.field import QSqrt3, exact
 from algorithms.geometry.point import Point
 from algorithms.registry import AlgorithmSpec
@@ -46,7 +50,7 @@ __all__ = [
 ]
 
 Monomial = tuple[int, ...]  # exponent of each variable
-Coefficient = Fraction | QSqrt3  # rational ones are kept as Fractions
+Coefficient = Fraction | QSqrt3 | Algebraic  # rational ones are kept as Fractions
 
 
 class NotSymbolic(ToolkitError):
@@ -120,8 +124,9 @@ def _fail(decider: _Decider | None, why: str) -> NotSymbolic:
 
 
 class Poly:
-    """A polynomial with coefficients in Q(sqrt3) (rational ones are Fractions; a robogram's
-    constant such as sqrt3 is a QSqrt3); comparisons branch through the decider."""
+    """A polynomial with exact coefficients (rational ones are Fractions; a robogram's
+    constant such as sqrt3 is a QSqrt3, sqrt(2) an Algebraic); comparisons branch through
+    the decider."""
 
     __slots__ = ("terms", "nvars", "decider")
 
@@ -143,6 +148,8 @@ class Poly:
             return other
         if isinstance(other, QSqrt3):  # a constant of the field, such as sqrt3
             return Poly({(0,) * self.nvars: other.a if other.is_rational() else other}, self.nvars, self.decider)
+        if type(other) is Algebraic:  # a constant of another field, such as sqrt(2)
+            return Poly({(0,) * self.nvars: other}, self.nvars, self.decider)
         if isinstance(other, bool) or not isinstance(other, (int, Fraction)):
             raise _fail(self.decider, f"the robogram combined a coordinate with {type(other).__name__} {other!r:.40}")
         return Poly({(0,) * self.nvars: Fraction(other)}, self.nvars, self.decider)

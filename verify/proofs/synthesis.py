@@ -8,8 +8,9 @@ choice is one small conjunction for z3 over the coordinates of the distinct posi
 in a fixed frame (the first two positions at (0, 0) and (1, 0), which every configuration
 with two distinct positions is similar to) with the always-true hint that the positions
 are distinct. Moves are rigid and frames are the global axes: a model that z3 returns is
-one concrete adversary, turned back into exact numbers (rational, or in Q(sqrt3);
-otherwise the model is skipped and counted), built into a trace and confirmed by exact
+one concrete adversary, turned back into exact numbers (rational, in Q(sqrt3) or another
+real number field: :func:`verify.proofs.paths_z3.algebraic_value`; otherwise the model is
+skipped and counted), built into a trace and confirmed by exact
 replay before anyone reports it. Unsat for every choice says only that no violation
 exists with rigid moves and global axes: the search is bounded, not a proof of the claim.
 
@@ -28,15 +29,15 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from algorithms.field import exact
-from algorithms.geometry import Point
+from algorithms.geometry import Point, point
 from algorithms.registry import get_algorithm
 from verify.model.model import Model
 from verify.model.semantics import Move, Step
 from verify.model.trace import Trace
 from verify.model.views import legal_views
-from verify.proofs.paths_z3 import condition_z3, exact_value, sqrt3_facts, to_z3
+from verify.proofs.paths_z3 import algebraic_value, condition_z3, constant_facts, path_polys, sqrt3_facts, to_z3
 from verify.proofs.solvers import decide_within
-from verify.proofs.symbolic import Path, Poly, robogram_paths
+from verify.proofs.symbolic import NotSymbolic, Path, Poly, robogram_paths
 
 __all__ = ["SYNTHESIZERS", "SynthesisOutcome", "set_partitions", "synthesize"]
 
@@ -108,6 +109,8 @@ def _span_search(algorithm: str, variant: str | None, model: Model, claim: str, 
     spec = get_algorithm(algorithm)
     n = model.n
     paths = {s: robogram_paths(spec, variant, s) for s in range(n)}
+    # the robogram's constants outside Q(sqrt3), named by their minimal polynomials
+    constants = constant_facts(z3, path_polys(p for ps in paths.values() for p in ps))
     stats = {"families": 0, "queries": 0, "unsat": 0, "cvc5_unsat": 0, "unknown": 0, "skipped_irrational": 0}
     zero = z3.RealVal(0)
     # the generic family (all points distinct) first: most violations live there
@@ -118,9 +121,9 @@ def _span_search(algorithm: str, variant: str | None, model: Model, claim: str, 
         stats["families"] += 1
         xs = [zero, z3.RealVal(1)] + [z3.Real(f"x{b}") for b in range(2, m)]
         ys = [zero, zero] + [z3.Real(f"y{b}") for b in range(2, m)]
-        distinct = [  # always true: the blocks are distinct points (and sqrt3 is sqrt3)
+        distinct = [  # always true: the blocks are distinct points (and sqrt3 is sqrt3, and so on)
             z3.Or(xs[a] != xs[b], ys[a] != ys[b]) for a, b in itertools.combinations(range(m), 2)
-        ] + sqrt3_facts(z3)[1]
+        ] + sqrt3_facts(z3)[1] + constants
         fast = z3.Solver()
         fast.set("rlimit", FAST_RLIMIT)
         fast.add(*distinct)
@@ -252,11 +255,11 @@ def _trace(
 ) -> Trace | None:
     spots = []
     for x, y in zip(xs, ys, strict=True):
-        ex = exact_value(z3model.evaluate(x, model_completion=True))
-        ey = exact_value(z3model.evaluate(y, model_completion=True))
+        ex = algebraic_value(z3model.evaluate(x, model_completion=True))
+        ey = algebraic_value(z3model.evaluate(y, model_completion=True))
         if ex is None or ey is None:
             return None
-        spots.append(Point(ex, ey))
+        spots.append(point(ex, ey))
     config = tuple(spots[b] for b in blocks)
     moves = []
     for r in range(model.n):
@@ -271,6 +274,9 @@ def _trace(
 def _child(algorithm: str, variant: str | None, model: Model, claim: str, queue: Any) -> None:
     try:
         _span_search(algorithm, variant, model, claim, queue)
+    except NotSymbolic as e:  # a square root of a coordinate, say: nothing for z3 to search
+        why = f"not applicable: the robogram cannot be followed over polynomial coordinates ({e})"
+        queue.put(SynthesisOutcome(None, "error", {"error": why}))
     except Exception as e:  # reported, not waited for until the deadline
         queue.put(SynthesisOutcome(None, "error", {"error": f"the synthesis failed: {type(e).__name__}: {e}"}))
 

@@ -19,11 +19,12 @@ import itertools
 import time
 from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass
+from typing import Any
 
 from algorithms.errors import GeometryError
 from algorithms.field import QSqrt3, exact
 from algorithms.geometry import Point, Similarity, dist2
-from algorithms.geometry.canonical import IntKey, similarity_key, sized_key
+from algorithms.geometry.canonical import SimilarityKey, similarity_key, sized_key
 from algorithms.registry import AlgorithmSpec, get_algorithm
 from verify.model.execution import Run, loop_check
 from verify.model.gathering import stays_gathered
@@ -246,7 +247,7 @@ def explore(
     prune: bool = True,
     visit: Callable[[Configuration], None] | None = None,
     max_work: int | None = None,
-    classes: set[IntKey] | None = None,
+    classes: set[Any] | None = None,
 ) -> ExploreOutcome:
     """Depth-first search for a reachable cycle of configurations that avoids gathering.
 
@@ -280,7 +281,7 @@ def explore(
     alg = get_algorithm(algorithm)
     sized = not model.rigid and any(ZERO < f < ONE for f in stops)
 
-    def keys(config: Configuration) -> tuple[IntKey, object]:
+    def keys(config: Configuration) -> tuple[SimilarityKey, object]:
         """The configuration's class, and the key of its explored subtree (with its size,
         when the rounds it allows depend on it)."""
         if sized:
@@ -293,7 +294,7 @@ def explore(
     # one reached again with more rounds left is explored again
     done: dict[object, int] = {}
     first, first_full = keys(initial)
-    path_keys: list[IntKey] = [first]
+    path_keys: list[SimilarityKey] = [first]
     path_configs: list[Configuration] = [initial]
     path_steps: list[Step] = []
     path_gathered = [stays_gathered(initial, alg, variant)]  # then only configurations not gathered

@@ -24,7 +24,7 @@ from fractions import Fraction
 from hypothesis import HealthCheck, Phase, Verbosity, find, settings
 from hypothesis.errors import NoSuchExample, Unsatisfiable
 
-from algorithms.field import exact
+from algorithms.field import exact, format_number
 from verify.claims.breaks import EVENTUAL
 from verify.claims.properties import violations
 from verify.model.execution import run_steps
@@ -81,18 +81,27 @@ def hypothesis_search(
     seed: int,
     max_examples: int = 300,
     model: Model | None = None,
+    constants: tuple[object, ...] = (),
 ) -> HypothesisOutcome:
-    """Search with Hypothesis for an execution that breaks ``claim``; shrink what it finds."""
+    """Search with Hypothesis for an execution that breaks ``claim``; shrink what it finds.
+
+    ``constants`` (exact numbers such as ``sqrt(2)``): start also from points with
+    coordinates in their field (:func:`verify.searches.strategies.configurations`)."""
     tried = {"examples": 0}
     deadline = time.monotonic() + budget
     m = model or hypothesis_model(algorithm, 4)
+    y_axis = m.agreement == "y-axis"
     if m.scheduler == "async":
         strategy = async_executions(
-            algorithm, m, variant, max_events=30, initial=configurations(m.n, m.agreement == "y-axis")
+            algorithm, m, variant, max_events=30, initial=configurations(m.n, y_axis, constants=constants)
         )
     else:
         shapes = ("collinear",) if claim.startswith("lemma-1") else None
-        initial = configurations(m.n, m.agreement == "y-axis", shapes) if shapes else None
+        initial = None
+        if shapes:
+            initial = configurations(m.n, y_axis, shapes, constants=constants)
+        elif constants:
+            initial = configurations(m.n, y_axis, constants=constants)
         strategy = executions(algorithm, m, variant, initial=initial)
 
     memo: dict[object, bool] = {}
@@ -135,5 +144,6 @@ def hypothesis_search(
         "seed": seed,
         "budget_exhausted": time.monotonic() > deadline,
         "seconds": round(time.perf_counter() - t0, 2),
+        **({"constants": [format_number(c) for c in constants]} if constants else {}),
     }
     return HypothesisOutcome(found, stats)

@@ -14,7 +14,7 @@ import time
 from dataclasses import dataclass, field
 from fractions import Fraction
 
-from algorithms.field import exact
+from algorithms.field import exact, format_number
 from algorithms.geometry import Point, diameter2
 from algorithms.registry import get_algorithm
 from verify.claims.breaks import EVENTUAL
@@ -126,12 +126,15 @@ def random_search(
     reading: tuple[str, str, bool] | None = None,
     rounds_per_run: int = ROUNDS,
     events_per_run: int = EVENTS,
+    constants: tuple[object, ...] = (),
 ) -> SearchOutcome:
     """``max_runs`` random executions (of ``rounds_per_run`` rounds, or ``events_per_run``
     ASYNC events), or fewer if ``budget`` seconds run out first.
 
     ``model`` replaces the generated model and configurations (a user's robogram);
     ``reading`` keeps them but plays by another (scheduler, view rule, rigid) of docs/model.md.
+    ``constants`` (exact numbers such as ``sqrt(2)``): a user's model also starts from points
+    with coordinates a + b*c in their field (:func:`verify.model.generators.configuration`).
 
     The runs are fixed by the seed, so a search that completes its runs is reproducible on
     any machine; the budget only guards against slow ones (the stats then say so).
@@ -146,7 +149,8 @@ def random_search(
             if reading is not None:  # another reading of the model: (scheduler, view rule, rigid)
                 run_model = reading_model(run_model, reading)
         else:
-            run_model, config = model, configuration(rng, model.n, frame=model.agreement == "none")
+            run_model = model
+            config = configuration(rng, model.n, frame=model.agreement == "none", constants=constants)
         run_seed = rng.randrange(2**32)
         rounds = run_model.scheduler != "async"
         if rounds:
@@ -191,5 +195,6 @@ def random_search(
             "seed": seed,
             "per_run": (f"{rounds_per_run} rounds" if rounds else f"{events_per_run} events")
             + ("" if model is not None or alg_id == "gather42" else ", N in 3..6"),
+            **({"constants": [format_number(c) for c in constants]} if constants else {}),
         },
     )

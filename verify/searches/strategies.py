@@ -2,7 +2,8 @@
 
 Public, so that users' own property tests can draw the same degenerate cases the search
 uses: lattice points of Q(sqrt3), equilateral, isosceles and 120-degree triangles with
-centroids, collinear sets, co-located robots, and plain rational points. An execution
+centroids, collinear sets, co-located robots, and plain rational points; and, given
+``constants`` (exact numbers such as ``sqrt(2)``), points with coordinates in their field. An execution
 strategy draws every adversary choice (views, stops, frames, choices, and under ASYNC
 which robot acts next) from the data, so Hypothesis shrinks a failing execution to few
 robots, few steps and small coordinates.
@@ -16,6 +17,7 @@ robots, few steps and small coordinates.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from fractions import Fraction
 from typing import Any
 
@@ -43,11 +45,17 @@ __all__ = [
 _small = st.fractions(min_value=-12, max_value=12, max_denominator=4)
 
 
-def exact_numbers(rational_only: bool = False) -> st.SearchStrategy[QSqrt3]:
-    """Elements a + b*sqrt3 of Q(sqrt3) with small rational parts (b = 0 if asked)."""
+def exact_numbers(rational_only: bool = False, constants: Sequence[object] = ()) -> st.SearchStrategy[QSqrt3]:
+    """Elements a + b*sqrt3 of Q(sqrt3) with small rational parts (b = 0 if asked); with
+    ``constants``, also a + b*c for each constant c (QSqrt3 or Algebraic values)."""
     if rational_only:
-        return _small.map(exact)
-    return st.builds(lambda a, b: exact(a) + exact(b) * SQRT3, _small, st.one_of(st.just(Fraction(0)), _small))
+        base = _small.map(exact)
+    else:
+        base = st.builds(lambda a, b: exact(a) + exact(b) * SQRT3, _small, st.one_of(st.just(Fraction(0)), _small))
+    if not constants:
+        return base
+    mixed = st.builds(lambda a, b, c: exact(a) + b * c, _small, _small.filter(bool), st.sampled_from(list(constants)))
+    return st.one_of(base, mixed)
 
 
 def lattice_points(span: int = 5) -> st.SearchStrategy[Point]:
@@ -59,13 +67,17 @@ def lattice_points(span: int = 5) -> st.SearchStrategy[Point]:
     )
 
 
-def points() -> st.SearchStrategy[Point]:
-    """Lattice points, rational points and points with sqrt3 coordinates."""
-    return st.one_of(
+def points(constants: Sequence[object] = ()) -> st.SearchStrategy[Point]:
+    """Lattice points, rational points and points with sqrt3 coordinates; with
+    ``constants``, also points with coordinates a + b*c in their field."""
+    options = [
         lattice_points(),
         st.builds(Point, exact_numbers(True), exact_numbers(True)),
         st.builds(Point, exact_numbers(), exact_numbers()),
-    )
+    ]
+    if constants:
+        options.append(st.builds(Point, exact_numbers(True, constants), exact_numbers(True, constants)))
+    return st.one_of(*options)
 
 
 def similarities(y_axis: bool = False) -> st.SearchStrategy[Similarity]:
@@ -103,13 +115,17 @@ _SHAPES = ("free", "lattice", "collinear", "equilateral+centre", "isosceles", "1
 
 
 @st.composite
-def configurations(draw: Any, n: int = 4, y_axis: bool = False, shapes: tuple[str, ...] = _SHAPES) -> tuple[Point, ...]:
-    """n labelled robots in a degenerate-biased shape, placed by a random exact similarity."""
+def configurations(
+    draw: Any, n: int = 4, y_axis: bool = False, shapes: tuple[str, ...] = _SHAPES, constants: Sequence[object] = ()
+) -> tuple[Point, ...]:
+    """n labelled robots in a degenerate-biased shape, placed by a random exact similarity;
+    free points also in the field of ``constants``, if given."""
     shape = draw(st.sampled_from(shapes))
     if shape == "lattice":
         base = draw(st.lists(lattice_points(), min_size=n, max_size=n))
     elif shape == "collinear":
-        base = [Point(x, exact(0)) for x in draw(st.lists(exact_numbers(True), min_size=n, max_size=n))]
+        xs = draw(st.lists(exact_numbers(True, constants), min_size=n, max_size=n))
+        base = [Point(x, exact(0)) for x in xs]
     elif shape == "equilateral+centre":
         base = [
             Point(exact(0), exact(0)),
@@ -123,12 +139,12 @@ def configurations(draw: Any, n: int = 4, y_axis: bool = False, shapes: tuple[st
     elif shape == "120-degree":
         base = [Point(exact(0), exact(1)), Point(-SQRT3, exact(0)), Point(SQRT3, exact(0))]
     elif shape == "co-located":
-        p = draw(points())
+        p = draw(points(constants))
         base = [p, p]
     else:
-        base = draw(st.lists(points(), min_size=n, max_size=n))
+        base = draw(st.lists(points(constants), min_size=n, max_size=n))
     while len(base) < n:
-        base.append(draw(st.one_of(points(), st.sampled_from(base))))
+        base.append(draw(st.one_of(points(constants), st.sampled_from(base))))
     s = draw(similarities(y_axis))
     return tuple(draw(st.permutations([s.apply(p) for p in base[:n]])))
 
