@@ -209,9 +209,12 @@ def format_exact(x: object) -> str:
 # -- declarations -------------------------------------------------------------------
 def parse_interval_end(text: object, what: str) -> Fraction:
     """A rational interval end: an integer, p/q, or a decimal such as -0.75."""
-    if isinstance(text, str) and re.fullmatch(r"-?[0-9]+(?:/[0-9]+|\.[0-9]+)?", text[:1000]):
-        if any(len(part) > MAX_COEFFICIENT_DIGITS for part in re.split(r"[-/.]", text)):
-            raise NumberFormatError(f"{what} has a part of more than {MAX_COEFFICIENT_DIGITS} digits")
+    if (
+        isinstance(text, str)
+        and re.fullmatch(r"-?[0-9]+(?:/[0-9]+|\.[0-9]+)?", text[:1000])
+        and any(len(part) > MAX_COEFFICIENT_DIGITS for part in re.split(r"[-/.]", text))
+    ):
+        raise NumberFormatError(f"{what} has a part of more than {MAX_COEFFICIENT_DIGITS} digits")
     if not isinstance(text, str) or not re.fullmatch(r"-?[0-9]{1,200}(?:/[0-9]{1,200}|\.[0-9]{1,200})?", text):
         raise NumberFormatError(f"{what} must be a rational such as \"3/4\" or \"0.75\", got {_excerpt(repr(text))}")
     q = Fraction(text)  # the pattern above admits only integers, p/q and decimals

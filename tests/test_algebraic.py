@@ -60,7 +60,7 @@ def test_sqrt2_sign_against_pell_convergents(k):
     side = p * p - 2 * q * q  # +1: p/q above sqrt2, -1: below
     gap = R2 - Fraction(p, q)
     assert gap.sign() == -side
-    assert (R2 < Fraction(p, q)) == (side > 0)
+    assert (R2 < Fraction(p, q)) == (side > 0)  # noqa: SIM300 (the reflected comparison)
     if k == 55:  # |sqrt2 - p/q| = 1/(q^2 (sqrt2 + p/q)) < 1e-30
         assert q * q > 10**30
 
@@ -110,7 +110,7 @@ def test_cube_root_of_two_with_sqrt3_is_degree_six():
 
 def test_values_of_qsqrt3_held_in_a_bigger_field_equal_and_hash_like_qsqrt3():
     s = (C + SQRT3) - C  # sqrt3 as an element of Q(c, sqrt3)
-    assert s == SQRT3 and SQRT3 == s
+    assert s == SQRT3 and SQRT3 == s  # noqa: SIM300 (both operand orders)
     assert hash(s) == hash(SQRT3)
     assert len({s, SQRT3}) == 1
     half = (C + 1) / 2 - C / 2  # 1/2, a constant polynomial: a QSqrt3 again
@@ -164,7 +164,8 @@ def test_mixed_fields_order_consistently():
     approx = [math.sqrt(2), math.sqrt(3), 2 ** (1 / 3), 1.5, math.sqrt(5) / 2, -(2 ** (1 / 3))]
     order = sorted(range(len(values)), key=lambda i: values[i])
     assert order == sorted(range(len(values)), key=lambda i: approx[i])  # well separated: floats agree
-    assert hash(R2 * SQRT3) == hash(sqrt(6)) and R2 * SQRT3 == sqrt(6)
+    assert hash(R2 * SQRT3) == hash(sqrt(6))
+    assert R2 * SQRT3 == sqrt(6)  # noqa: SIM300
 
 
 def test_floats_are_refused():
@@ -220,7 +221,8 @@ def test_declarations_refused_in_one_line(generators):
 
 @pytest.mark.parametrize(
     "text",
-    ["", "s s", "2s", "s^", "s^100", "s/0", "s/", "+s", "1 +", "t", "sqrt(0)", "sqrt(-2)", "s**2", "(s)", "1.5", "eval"],
+    ["", "s s", "2s", "s^", "s^100", "s/0", "s/", "+s", "1 +", "t", "sqrt(0)", "sqrt(-2)", "s**2", "(s)", "1.5"]
+    + ["eval"],
 )
 def test_numbers_refused_in_one_line(text):
     with pytest.raises(NumberFormatError) as info:

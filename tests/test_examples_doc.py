@@ -7,6 +7,7 @@ from __future__ import annotations
 
 import glob
 import re
+import shlex
 import shutil
 import subprocess
 import sys
@@ -83,7 +84,7 @@ def test_the_walkthroughs_start_from_a_file_of_the_reader_and_end_at_verdicts():
 )
 def test_each_command_prints_what_the_page_shows(project: Path, page: str, index: int):
     command, shown = _sessions(page)[index]
-    words = command.split()
+    words = shlex.split(command)  # as a shell splits it: quoted arguments stay whole
     assert words[0] == "verify"
     args: list[str] = []
     for w in words[1:]:  # a file pattern, as a shell would expand it

@@ -396,7 +396,7 @@ REFUSED = {
     "coefficient-201-digits": (_with_field({"generators": [_gen(poly=f"x^3 - 2{BIG}00")]}), "has more than 200 digits"),
     "interval-201-digits": (
         _with_field({"generators": [_gen(interval=("1", "2" + "0" * 200))]}),
-        "field.generators[0]: the interval's upper end for c must be a rational",
+        "field.generators[0]: the interval's upper end for c has a part of more than 200 digits",
     ),
     "degrees-multiply-past-64": (
         _with_field({"generators": [_gen("a", "x^32 - 2"), _gen("b", "x^3 - 5")]}),
