@@ -90,7 +90,13 @@ PATHS = list(_paths(BASE))
 
 @given(st.lists(st.tuples(st.sampled_from(PATHS), json_values), min_size=1, max_size=3))
 def test_mangled_files_are_rejected_cleanly(tmp_path_factory, edits):
-    data = copy.deepcopy(BASE)
+    _mangle_and_replay(tmp_path_factory, BASE, edits)
+
+
+def _mangle_and_replay(tmp_path_factory, base, edits):
+    """Apply the edits to a copy of ``base``; its replay never raises, refuses whatever the
+    schema refuses, and says why in one line."""
+    data = copy.deepcopy(base)
     for path, value in edits:
         if not path:
             data = value
@@ -236,22 +242,4 @@ def test_files_with_a_field_match_the_schema_and_need_it(tmp_path):
 @settings(max_examples=60)
 @given(st.lists(st.tuples(st.sampled_from(FIELD_PATHS), json_values), min_size=1, max_size=3))
 def test_mangled_field_files_are_rejected_cleanly(tmp_path_factory, edits):
-    data = copy.deepcopy(FIELD_BASE)
-    for path, value in edits:
-        if not path:
-            data = value
-            continue
-        obj = data
-        try:
-            for key in path[:-1]:
-                obj = obj[key]
-            obj[path[-1]] = value
-        except (KeyError, IndexError, TypeError):
-            continue
-    f = tmp_path_factory.mktemp("fuzz") / "t.json"
-    f.write_text(json.dumps(data))
-    result = replay_file(f)  # must not raise
-    if not VALIDATOR.is_valid(data):
-        assert not result.valid
-    if not result.valid:
-        assert result.error and "\n" not in result.error
+    _mangle_and_replay(tmp_path_factory, FIELD_BASE, edits)
