@@ -408,10 +408,20 @@ def _exponents(k: int, limit: int) -> list[tuple[int, ...]]:
 _FIELDS: dict[tuple[object, ...], NumberField] = {}
 
 
+def _presentation(f: NumberField) -> tuple[object, ...]:
+    """The field's key, each generator's name and value, and each declared origin: what makes
+    two field objects interchangeable, so what a file written from either would declare
+    does not depend on which one was made first in the process."""
+    return (
+        f.key,
+        tuple((name, tuple(_frac(c) for c in g.coeffs())) for name, g in f.generators),
+        tuple((name, tuple(_frac(c) for c in p.coeffs()), lo, hi) for name, p, lo, hi in f.origins),
+    )
+
+
 def _intern(f: NumberField) -> NumberField:
-    """One object per field and presentation: the key, and each generator's name and value."""
-    k = (f.key, tuple((name, tuple(_frac(c) for c in g.coeffs())) for name, g in f.generators))
-    return _FIELDS.setdefault(k, f)
+    """One object per field and presentation (:func:`_presentation`)."""
+    return _FIELDS.setdefault(_presentation(f), f)
 
 
 def _short(x: object) -> str:
@@ -516,7 +526,7 @@ def compositum(f1: NumberField, f2: NumberField) -> tuple[NumberField, Embedding
     hit = _COMPOSITA.get((id(f1), id(f2)))
     if hit is not None and hit[0] is f1 and hit[1] is f2:
         return hit[2]
-    ck = (f1.key, f1.generator_names, f2.key, f2.generator_names)
+    ck = (_presentation(f1), _presentation(f2))
     result = _COMPOSITA_BY_KEY.get(ck)
     if result is None:
         result = _compositum(f1, f2)

@@ -335,3 +335,11 @@ def test_a_field_holding_another_under_other_names_absorbs_it():
     total = x + y  # Q(sqrt2, r1, r2): holds Q(sqrt2, r1) where y is named r1
     assert (total - x) == y and (total - y) == x
     assert (total * y).field.degree == total.field.degree
+
+
+def test_a_declared_interval_is_kept_whatever_was_made_before():
+    wide = declare([("s", "x^3 + x^2 - 1", ("0", "1"))])["s"]
+    narrow = declare([("s", "x^3 + x^2 - 1", ("3/4", "1"))])["s"]
+    assert wide == narrow  # one number, one field
+    assert declaration_of([narrow * SQRT3]) == [("s", "x^3 + x^2 - 1", ("3/4", "1"))]
+    assert declaration_of([wide * SQRT3]) == [("s", "x^3 + x^2 - 1", ("0", "1"))]

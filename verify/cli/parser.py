@@ -10,6 +10,7 @@ from verify.claims.readings import MODEL_VARIANTS
 from verify.cli.checking import cmd_all, cmd_check, cmd_list, cmd_report
 from verify.cli.exit_codes import EXIT_CODES
 from verify.cli.export import cmd_export
+from verify.cli.lasso_options import add_lasso_options
 from verify.cli.replay import cmd_replay
 from verify.cli.search import cmd_search
 from verify.cli.show import cmd_show
@@ -274,7 +275,13 @@ def build_parser() -> argparse.ArgumentParser:
         metavar="READING",
         help="search under this reading of the model (default: the paper's, stated; docs/model.md): " + readings_help(),
     )
+    p.add_argument(
+        "--variant",
+        metavar="V",
+        help="search only this variant of the algorithm's text (e.g. prose; default: every variant the claim names)",
+    )
     add_robogram_options(p, runs=False)
+    add_lasso_options(p)
     add_split_arguments(p)
     record_robogram_defaults(p, *_MODEL)
     p.set_defaults(func=cmd_search)

@@ -12,6 +12,7 @@ from verify.claims.readings import require_reading
 from verify.claims.registry import Claim
 from verify.claims.verdict import CheckResult, Verdict
 from verify.cli.checking import named_and_yours, refuse_model_options, result_line, verdict_code
+from verify.cli.lasso_options import lasso_plan
 from verify.cli.split_options import split_results
 from verify.errors import UsageError
 from verify.model.user_robograms import load_user_algorithm
@@ -36,12 +37,30 @@ WORK = {
 }
 
 
+#: Work counters of the lasso synthesis (its facts, ``stats["lasso"]``).
+LASSO_WORK = {"queries": "lasso queries", "z3_work": "z3 resource units"}
+
+
 def _work(stats: dict[str, Any], into: dict[str, int]) -> None:
     for k, v in stats.items():
-        if isinstance(v, dict):
+        if k == "lasso" and isinstance(v, dict):
+            for name, label in LASSO_WORK.items():
+                into[label] = into.get(label, 0) + int(v.get(name, 0))
+        elif isinstance(v, dict):
             _work(v, into)
         elif k in WORK and isinstance(v, int) and not isinstance(v, bool):
-            into[k] = into.get(k, 0) + v
+            into[WORK[k]] = into.get(WORK[k], 0) + v
+
+
+def only_variant(claims: Sequence[Claim], variant: str | None) -> list[str] | None:
+    """``--variant``: the variants searched (None: all), refused for a claim without it."""
+    if variant is None:
+        return None
+    for c in claims:
+        if variant not in (c.variants or ()):
+            names = ", ".join(c.variants) or "none"
+            raise UsageError(f"--variant {variant}: {c.id} is checked under the variants {names}")
+    return [variant]
 
 
 def _search_yours(claims: list[Claim], methods: Sequence[str], args: argparse.Namespace, stdout: TextIO) -> int:
@@ -61,7 +80,17 @@ def _search_yours(claims: list[Claim], methods: Sequence[str], args: argparse.Na
         for m in usable:
             runs = (args.runs, args.rounds, args.events)
             r = search_yours(
-                c, m, algorithm, model, args.budget, args.seed, folder, args.max_depth, args.stops_parsed, runs
+                c,
+                m,
+                algorithm,
+                model,
+                args.budget,
+                args.seed,
+                folder,
+                args.max_depth,
+                args.stops_parsed,
+                runs,
+                lasso_plan(args),
             )
             results.append(r)
             print(json.dumps(r.to_json()) if args.json else result_line(r), file=stdout)
@@ -77,8 +106,12 @@ def cmd_search(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
         raise UsageError("name at least one claim (`verify list` shows them), or --claim MODULE:FUNCTION")
     methods = METHODS if args.method == "all" else (args.method,)
     args.stops_parsed = stops = stop_fractions(args.stops.split(",")) if args.stops else ()
+    lasso = lasso_plan(args)
     if args.algorithm:
+        if args.variant:
+            raise UsageError("--variant names a variant of the paper's algorithms; a robogram of yours has one")
         return _search_yours(claims, methods, args, stdout)
+    variants = only_variant(claims, args.variant)
     folder = Path(args.dir) if args.dir else counterexamples_dir()
     for c in claims:
         if any(applicable(c, m) for m in methods):
@@ -86,7 +119,7 @@ def cmd_search(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
     plan = [(c, m) for c in claims for m in methods if applicable(c, m)]
     results: list[CheckResult] = []
     # Random and exhaustive searches split into tasks, run on local workers or a Dask cluster.
-    split = split_results(claims, methods, args, folder, stderr)
+    split = split_results(claims, methods, args, folder, stderr, variants)
     with progress(stderr, wanted(args, stderr) and not args.json) as report:
         for c in claims:
             if not any(pc is c for pc, _ in plan):
@@ -100,7 +133,16 @@ def cmd_search(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
                 found = split[m][c.id]
             else:
                 found = search_claim(
-                    c, m, args.budget, args.seed, folder, args.max_depth, reading=args.model, stops=stops
+                    c,
+                    m,
+                    args.budget,
+                    args.seed,
+                    folder,
+                    args.max_depth,
+                    reading=args.model,
+                    stops=stops,
+                    plan=lasso,
+                    variants=variants,
                 )
             for r in found:
                 results.append(r)
@@ -113,6 +155,6 @@ def cmd_search(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
             _work(r.stats, work)
         print("Searched: " + ", ".join(f"{v.value} {n}" for v, n in counts.items()), file=stdout)
         if work:
-            spent = ", ".join(f"{n} {WORK[k]}" for k, n in work.items())
+            spent = ", ".join(f"{n} {label}" for label, n in work.items())
             print(f"Work: {spent}", file=stdout)  # no times: the same search prints the same lines
     return verdict_code(results, args.strict)

@@ -77,15 +77,22 @@ def executor_for(args: argparse.Namespace) -> Executor:
 
 
 def split_results(
-    claims: Sequence[Claim], methods: Sequence[str], args: argparse.Namespace, folder: Path, stderr: TextIO
+    claims: Sequence[Claim],
+    methods: Sequence[str],
+    args: argparse.Namespace,
+    folder: Path,
+    stderr: TextIO,
+    variants: Sequence[str] | None = None,
 ) -> dict[str, dict[str, list[CheckResult]]]:
-    """Run the split searches of ``claims`` (one pool for all); results by method and claim."""
+    """Run the split searches of ``claims`` (one pool for all); results by method and claim;
+    ``variants``: only these variants of the algorithm's text (default: all)."""
     groups = [
         g
         for c in claims
         for m in methods
         if m in SPLIT_METHODS and applicable(c, m)
         for g in groups_for(c, m, args.seed, args.model)
+        if variants is None or g.variant in variants
     ]
     if not groups:
         if args.resume:

@@ -37,6 +37,7 @@ from verify.verdicts.bounded import (
 from verify.verdicts.bounds import DEFAULT_BOUNDS, Bounds
 from verify.verdicts.evidence import committed
 from verify.verdicts.exhaustive import EXPLORE_DEPTH, explore_both, explore_verdict
+from verify.verdicts.lasso import CHECK_PLAN, LassoPlan, lasso_verdict
 from verify.verdicts.proved import (
     CONVEXITY_PROOFS,
     collinear_check,
@@ -90,8 +91,32 @@ def check_claim(
         if results[-1].verdict is Verdict.NOT_REFUTED and claim.id in SYNTHESIZERS and model.scheduler != "async":
             guard = max(budget, SYNTHESIS_GUARD)
             results.append(synthesis_verdict(claim, None, guard, folder, save, cmd, _STATED, user))
+        if results[-1].verdict is Verdict.NOT_REFUTED and claim.id in EVENTUAL:
+            results.append(lasso_verdict(claim, None, folder, save, cmd, user=user))
         return [combined(results)]
-    return [_check_variant(claim, v, budget, seed, folder, save) for v in (claim.variants or (None,))]
+    results = [_check_variant(claim, v, budget, seed, folder, save) for v in (claim.variants or (None,))]
+    return cite_strongest(claim, results, folder) if save else results
+
+
+def cite_strongest(claim: Claim, results: list[CheckResult], folder: Path) -> list[CheckResult]:
+    """Each searched cell of ``claim`` (a variant under the reading of its result) cites
+    the strongest file of ``folder``, as a later run would (committed files come first
+    there): a file this run saved for one cell may break another too, and more strongly
+    (the lasso of an intended reading breaks the literal text as well, and needs no
+    degenerate coincidence)."""
+    if claim.method != "search" or not any(r.found_by for r in results):
+        return results  # nothing was saved in this run, or the claim is decided without files
+    out = []
+    for r in results:
+        if r.verdict in (Verdict.PROVED, Verdict.PROVED_FOR_N):
+            out.append(r)
+            continue
+        best = committed(claim, r.variant, folder, r.model)
+        if best is None or best.counterexample == r.counterexample:
+            out.append(r)
+        else:
+            out.append(dataclasses.replace(best, model=r.model, found_by=r.found_by or "a search of this run"))
+    return out
 
 
 def _model_flags(m: Model) -> str:
@@ -138,18 +163,22 @@ def _check_variant(
     if claim.id in SYNTHESIZERS and results[-1].verdict is Verdict.NOT_REFUTED:
         stated = ("fsync", "others", False)
         results.append(synthesis_verdict(claim, variant, max(budget, SYNTHESIS_GUARD), folder, save, cmd, stated))
+    if claim.id in EVENTUAL and results[-1].verdict is Verdict.NOT_REFUTED:
+        results.append(lasso_verdict(claim, variant, folder, save, cmd))
     return combined(results)
 
 
 _STATED = ("fsync", "others", False)  # the view rule and rigidity of the stated model
 
 #: The methods of ``verify search`` and the claims each applies to.
-METHODS = ("random", "hypothesis", "exhaustive", "smt")
+METHODS = ("random", "hypothesis", "exhaustive", "smt", "lasso")
 
 
 def applicable(claim: Claim, method: str) -> bool:
     if method == "smt":
         return claim.method.startswith("smt:") or claim.id in SYNTHESIZERS
+    if method == "lasso":
+        return claim.id in EVENTUAL and claim.algorithm not in (None, "*")
     if method == "exhaustive":
         return claim.algorithm in ("gather42", "golines") and claim.id in PROPERTIES
     return claim.method == "search" and claim.algorithm not in (None, "*")  # random, hypothesis
@@ -161,6 +190,8 @@ def applicable_to_yours(claim: Claim, method: str) -> bool:
         return False
     if method == "smt":
         return claim.id in CONVEXITY_PROOFS or claim.id in SYNTHESIZERS
+    if method == "lasso":
+        return claim.id in EVENTUAL
     return method in ("random", "exhaustive", "hypothesis")
 
 
@@ -175,10 +206,15 @@ def search_yours(
     max_depth: int = EXPLORE_DEPTH,
     stops: tuple[QSqrt3, ...] = (),
     runs: tuple[int, int, int] = (RUNS, ROUNDS, EVENTS),
+    plan: LassoPlan | None = None,
 ) -> CheckResult:
     """A fresh search by one method for a robogram of yours (its id) under ``model``;
-    ``runs``: the random search's executions, and their rounds (or ASYNC events) each."""
+    ``runs``: the random search's executions, and their rounds (or ASYNC events) each;
+    ``plan``: the lasso synthesis's rounds, frames, stops and budget."""
     cmd = f"verify search {claim.id} --method {method} --algorithm {algorithm} {_model_flags(model)} --seed {seed}"
+    if method == "lasso":
+        plan = plan or search_plan(budget)
+        return lasso_verdict(claim, None, folder, True, f"{cmd} {plan.flags()}", user=(algorithm, model), plan=plan)
     if method == "smt":
         proof = convexity_proof(claim, None, model, cmd, algorithm) if claim.id in CONVEXITY_PROOFS else None
         if proof is not None:
@@ -210,17 +246,28 @@ def search_claim(
     save: bool = True,
     reading: str = "stated",
     stops: tuple[QSqrt3, ...] = (),
+    plan: LassoPlan | None = None,
+    variants: Sequence[str] | None = None,
 ) -> list[CheckResult]:
     """A fresh search by one method (committed findings are not consulted), under the
-    paper's model or another ``reading`` of it (docs/model.md)."""
+    paper's model or another ``reading`` of it (docs/model.md); ``plan``: the lasso
+    synthesis's rounds, frames, stops and budget; ``variants``: only these variants of the
+    algorithm's text (default: every one the claim names)."""
     folder = folder if folder is not None else counterexamples_dir()
     out = []
     sched_rule = MODEL_VARIANTS.get(claim.algorithm or "", {}).get(reading) if reading != "stated" else None
     for v in claim.variants or (None,):
+        if variants is not None and v not in variants:
+            continue
         cmd = f"verify search {claim.id} --method {method} --seed {seed}" + (
             f" --model {reading}" if reading != "stated" else ""
         )
-        if method == "smt" and claim.id in SYNTHESIZERS:
+        if variants is not None and v is not None:
+            cmd += f" --variant {v}"
+        if method == "lasso":
+            lasso_plan = plan or search_plan(budget)
+            r = lasso_verdict(claim, v, folder, save, f"{cmd} {lasso_plan.flags()}", reading, plan=lasso_plan)
+        elif method == "smt" and claim.id in SYNTHESIZERS:
             r = synthesis_verdict(claim, v, budget, folder, save, cmd, sched_rule or ("fsync", "others", False))
         elif method == "smt" and reading != "stated":
             r = CheckResult(
@@ -270,7 +317,8 @@ def search(
 
     ``method``: ``random``, ``hypothesis``, ``exhaustive`` (every adversary choice of each
     round, modulo similarity, to ``max_depth`` rounds; with ``stops``, fractions such as
-    ``"1/2"`` where a non-rigid move may also stop) or ``smt``. Committed findings are not consulted; a
+    ``"1/2"`` where a non-rigid move may also stop), ``smt`` or ``lasso`` (a never-gathering
+    lasso of at most 2 rounds solved for, eventual claims only). Committed findings are not consulted; a
     finding is replayed exactly, then saved under ``folder`` (default: the project's
     ``counterexamples/``) unless ``save`` is false. ``budget``: seconds at most.
 
@@ -288,6 +336,18 @@ def search(
             raise UsageError(f"no {method} search applies to {c.id} ({c.method})")
         out.extend(search_claim(c, method, budget, seed, folder, max_depth, save, reading, fractions))
     return out
+
+
+def search_plan(budget: float, **given: object) -> LassoPlan:
+    """The lasso search of ``verify search``: the check's plan with cvc5 on z3's unknowns
+    (300,000 units), no bound on z3's work but the queries', and ``budget`` seconds at
+    most; ``given``: LassoPlan fields or LassoBudget fields to change."""
+    fields = {f.name for f in dataclasses.fields(LassoPlan)}
+    base = dataclasses.replace(
+        CHECK_PLAN.budget, cvc5_rlimit=300_000, max_queries=100_000, max_work=None, guard_seconds=120.0, seconds=budget
+    )
+    spent = dataclasses.replace(base, **{k: v for k, v in given.items() if k not in fields})  # type: ignore[arg-type]
+    return dataclasses.replace(CHECK_PLAN, budget=spent, **{k: v for k, v in given.items() if k in fields})  # type: ignore[arg-type]
 
 
 def stop_fractions(stops: Sequence[str | int | Fraction | QSqrt3]) -> tuple[QSqrt3, ...]:

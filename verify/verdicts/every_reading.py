@@ -18,15 +18,16 @@ from verify.claims.breaks import EVENTUAL
 from verify.claims.properties import PROPERTIES
 from verify.claims.readings import MODEL_VARIANTS, reading_model, require_reading
 from verify.claims.registry import GENERIC_CLAIMS, Claim, claims_named
-from verify.claims.verdict import CheckResult, Verdict
+from verify.claims.verdict import CheckResult, Verdict, combined
 from verify.errors import ModelError, UsageError
 from verify.model.model import Model
 from verify.model.user_robograms import register_robogram
 from verify.project import counterexamples_dir
-from verify.verdicts.bounded import DEFAULT_BUDGET, random_verdict, work_bound
+from verify.verdicts.bounded import DEFAULT_BUDGET, QUICK, random_verdict, work_bound
 from verify.verdicts.check import check_claim
 from verify.verdicts.evidence import committed
 from verify.verdicts.exhaustive import explore_both
+from verify.verdicts.lasso import lasso_verdict
 from verify.verdicts.proved import (
     CONVEXITY_PROOFS,
     collinear_check,
@@ -103,6 +104,8 @@ def check_under(
         return dataclasses.replace(collinear_check(claim, variant, model, folder, True, cmd), model=reading)
     if claim.id in EVENTUAL:
         out = explore_both(claim, variant, budget, seed, folder, True, cmd, target)
+        if out.verdict is Verdict.NOT_REFUTED and budget > QUICK:  # then a lasso solved for
+            out = combined([out, lasso_verdict(claim, variant, folder, True, cmd, reading)])
         return dataclasses.replace(out, model=reading)
     if claim.id in PROPERTIES:
         limit = work_bound(budget)

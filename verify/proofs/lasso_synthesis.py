@@ -1,0 +1,397 @@
+"""Synthesis of non-gathering lassos: discrete choices enumerated, continuous ones solved.
+
+A *lasso* of k rounds is a configuration C0 and k FSYNC or SSYNC rounds after which the
+configuration is a similar copy S(C0) of the first, the robots relabelled (robot i's role
+passes to robot ``robot_map[i]``): robots are oblivious, so the adversary repeats the k
+rounds for ever and, C0 being ungathered, the robots never gather. Every cycle of an
+execution is a lasso from its first configuration, so lassos closing on C0 (``loop.to``
+0) are all there is to look for.
+
+The discrete part of the adversary's choices is enumerated here, depth first
+(:mod:`verify.proofs.lasso_patterns`): C0's coincidences up to relabelling, the frame-fixing
+case (robot 0 at the origin, the first robot elsewhere at a normalised point), then per
+round who is active, each active robot's view, frame (the common axes or their mirror
+image), the path its robogram takes (its own code run on polynomial coordinates), the
+destination and whether it stops short, the next configuration's coincidences, and at
+last the closing similarity's robot map and mirror. The continuous part (the coordinates,
+the stops, S's scale, rotation and translation) is left to the solver: each pattern is one
+small conjunction (:mod:`verify.proofs.lasso_encoding`), asked of a child process
+(:mod:`verify.proofs.lasso_solver_child`: z3's nlsat within a resource limit, cvc5 on z3's
+unknown), prefixes first so that an unsat prefix is never extended; relabelled copies of
+asked patterns and unfair closings are skipped. A sat answer's values become exact numbers
+and a trace (:mod:`verify.proofs.lasso_traces`), which is replayed exactly: only a valid,
+never-gathering loop is a finding. ``docs/lasso-synthesis.md`` gives the encoding, the
+reductions and what each result means; "none" (every pattern unsat) is evidence that no
+lasso of at most k rounds with these frames and stops exists, never a proof of gathering.
+
+>>> from verify.model.model import Model
+>>> from verify.model.user_robograms import register_robogram
+>>> from algorithms.geometry import midpoint
+>>> def halfway(own, others, variant=None):
+...     return tuple(midpoint(own, p) for p in others) or (own,)
+>>> _ = register_robogram(halfway, "doc:midpoint")
+>>> synthesize_lasso("doc:midpoint", None, Model("fsync", 2, (1, 1), True, None), 1).status
+'none'
+>>> r = synthesize_lasso("doc:midpoint", None, Model("ssync", 2, (1, 1), True, None), 1)
+>>> r.status, r.replay.loop.valid, str(r.replay.loop.scale2)
+('found', True, '1/4')
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import itertools
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Any
+
+from algorithms.registry import AlgorithmSpec, get_algorithm
+from verify.claims.replay import ReplayResult, replay_trace
+from verify.errors import ToolkitError, UsageError
+from verify.model.loops import never_acting
+from verify.model.model import Model
+from verify.model.trace import Trace, encode_trace
+from verify.model.trace_reader import decode_trace
+from verify.model.views import legal_view_sizes
+from verify.proofs.lasso_encoding import Constraint, Encoding, Move, Positions
+from verify.proofs.lasso_patterns import (
+    PrefixItem,
+    all_partitions,
+    canonical_partitions,
+    has_smaller_image,
+    paths_at_origin,
+    stabilizer,
+)
+from verify.proofs.lasso_results import FRAMES, STOPS, LassoBudget, LassoCounts, LassoResult
+from verify.proofs.lasso_solver_child import Answer, SolverChild
+from verify.proofs.lasso_traces import describe, field_text, lasso_trace
+
+__all__ = ["LassoBudget", "LassoCounts", "LassoResult", "synthesize_lasso"]
+
+
+@dataclass(frozen=True, slots=True)
+class _Start:
+    """C0's coincidences and frame-fixing case: its block positions and free names, and
+    the relabellings that keep the coincidences (identity first)."""
+
+    p0: tuple[int, ...]
+    pos0: Positions
+    free: tuple[str, ...]
+    label: str
+    group: tuple[tuple[int, ...], ...]
+
+
+@dataclass(frozen=True, slots=True)
+class _Node:
+    """A pattern prefix at the start of round t: the configuration's coincidences and
+    positions, the conjunction so far, the prefix as data, the rounds chosen."""
+
+    t: int
+    partition: tuple[int, ...]
+    pos: Positions
+    cons: tuple[Constraint, ...]
+    prefix: tuple[PrefixItem, ...]
+    rounds: tuple[dict[int, Move], ...]
+
+
+class _Search:
+    """The enumeration for one k: the mutable state of one search (counts, the solver)."""
+
+    def __init__(
+        self,
+        spec: AlgorithmSpec,
+        variant: str | None,
+        model: Model,
+        k: int,
+        options: tuple[str, str],
+        solver: SolverChild,
+        budget: LassoBudget,
+        spent: tuple[int, int],
+        claim: str | None = None,
+        deadline: float | None = None,
+    ) -> None:
+        self.spec, self.variant, self.model, self.k, self.n = spec, variant, model, k, model.n
+        self.solver, self.budget, self.claim, self.deadline = solver, budget, claim, deadline
+        self.spent, self.spent_work = spent  # queries and z3 units of the shorter lassos searched before
+        # the most other positions a view may show (own-point: one may be the robot's own)
+        most = min(max(legal_view_sizes(self.n if model.view_rule == "own-point" else self.n - 1, model)), self.n - 1)
+        self.paths = {s: paths_at_origin(spec, variant, s) for s in range(most + 1)}
+        self.enc = Encoding(model, self.paths, *options)
+        self.counts: dict[str, int] = {f.name: 0 for f in dataclasses.fields(LassoCounts)}
+        self.found: tuple[Trace, ReplayResult, tuple[str, ...]] | None = None
+        self.exhausted = False
+        self.stopped: str | None = None  # which bound ended the search: queries, work or time
+        # a view of two positions may be listed in another order by a relabelling (then
+        # the same path index means another path): rounds are then not pruned, only patterns
+        self.orders_matter = most > 1
+
+    @property
+    def done(self) -> bool:
+        return self.found is not None or self.exhausted
+
+    def _out_of_budget(self) -> str | None:
+        b = self.budget
+        if self.spent + self.counts["patterns"] + self.counts["prefixes"] >= b.max_queries:
+            return "queries"
+        if b.max_work is not None and self.spent_work + self.counts["z3_work"] >= b.max_work:
+            return "work"
+        if self.deadline is not None and time.monotonic() > self.deadline:
+            return "time"
+        return None
+
+    def ask(self, constraints: Sequence[Constraint], names: Sequence[str], kind: str) -> Answer:
+        stop = self._out_of_budget()
+        if stop is not None:
+            self.exhausted, self.stopped = True, stop
+            return Answer("unknown")
+        self.counts[kind] += 1
+        script, soft = self.enc.script(constraints, names)
+        answer = self.solver.ask(script, soft, list(names))
+        self.counts["unknown" if answer.status == "killed" else answer.status] += 1
+        self.counts["killed"] += answer.status == "killed"
+        self.counts["by_cvc5"] += answer.by == "cvc5"
+        self.counts["z3_work"] += answer.work
+        self.counts["z3_peak"] = max(self.counts["z3_peak"], answer.work)
+        return answer
+
+    def possible(self, constraints: Sequence[Constraint]) -> bool:
+        """A prefix query: False only when decided unsat."""
+        return self.ask(constraints, [], "prefixes").status != "unsat"
+
+    def symmetric(self, prefix: Sequence[PrefixItem], start: _Start, complete: bool) -> bool:
+        if (complete or not self.orders_matter) and has_smaller_image(prefix, self.n, start.group):
+            self.counts["symmetric"] += 1
+            return True
+        return False
+
+    # -- enumeration ----------------------------------------------------------------
+    def run(self) -> None:
+        for p0 in canonical_partitions(self.n):
+            group = tuple(stabilizer(p0))
+            for label, spot, names in self.enc.normalisations():
+                if self.done:
+                    return
+                self.counts["starts"] += 1
+                pos0, free = self.enc.start(p0, spot)
+                start = _Start(p0, pos0, (*names, *free), label, group)
+                base = (*self.enc.facts, *self.enc.distinct(pos0))
+                self.round(_Node(0, p0, pos0, base, (), ()), start)
+
+    def round(self, node: _Node, start: _Start) -> None:
+        n = self.n
+        if self.model.scheduler == "fsync":
+            actives = [tuple(range(n))]
+        else:  # every nonempty set of robots, the largest first
+            actives = [a for size in range(n, 0, -1) for a in itertools.combinations(range(n), size)]
+        for active in actives:
+            options: dict[int, list[Move]] = {}
+            for r in active:
+                moves = self.enc.moves(node.t, node.partition, node.pos, r)
+                options[r] = [m for m in moves if self.possible([*node.cons, *m.constraints])]
+                if self.done:
+                    return
+            self.assign(node, start, list(active), options, {}, [])
+            if self.done:
+                return
+
+    def assign(
+        self,
+        node: _Node,
+        start: _Start,
+        todo: list[int],
+        options: dict[int, list[Move]],
+        chosen: dict[int, Move],
+        extra: list[Constraint],
+    ) -> None:
+        """Choose the moves of the active robots one at a time (each prefix asked)."""
+        if not todo:
+            self.close_round(node, start, chosen, extra)
+            return
+        r, rest = todo[0], todo[1:]
+        for m in options[r]:
+            more = [*extra, *m.constraints]
+            if chosen and rest and not self.possible([*node.cons, *more]):
+                continue
+            self.assign(node, start, rest, options, {**chosen, r: m}, more)
+            if self.done:
+                return
+
+    def close_round(self, node: _Node, start: _Start, chosen: dict[int, Move], extra: list[Constraint]) -> None:
+        n = self.n
+        prefix = (*node.prefix, ("round", {r: m.choice for r, m in chosen.items()}))
+        if self.symmetric(prefix, start, complete=False):
+            return
+        cons = (*node.cons, *extra)
+        ends = [chosen[r].end if r in chosen else node.pos[node.partition[r]] for r in range(n)]
+        rounds = (*node.rounds, chosen)
+        if len(chosen) > 1 and not self.possible(cons):
+            return
+        if node.t + 1 == self.k:
+            self.close(cons, prefix, start, rounds, ends)
+            return
+        for nxt in all_partitions(n):
+            pos = self.enc.fresh(node.t + 1, nxt)
+            eqs = [(pos[nxt[r]][i] == ends[r][i], False) for r in range(n) for i in (0, 1)]
+            now = (*cons, *eqs, *self.enc.distinct(pos))
+            pre = (*prefix, ("partition", nxt))
+            if self.symmetric(pre, start, complete=False) or not self.possible(now):
+                continue
+            self.round(_Node(node.t + 1, nxt, pos, now, pre, rounds), start)
+            if self.done:
+                return
+
+    def close(
+        self,
+        cons: tuple[Constraint, ...],
+        prefix: tuple[PrefixItem, ...],
+        start: _Start,
+        rounds: tuple[dict[int, Move], ...],
+        ends: list[tuple[Any, Any]],
+    ) -> None:
+        """Every closing similarity's discrete part: one query each."""
+        n = self.n
+        acting = {r for chosen in rounds for r in chosen}
+        short = any(m.choice.short for chosen in rounds for m in chosen.values())
+        lams = [nm for chosen in rounds for m in chosen.values() for nm in m.names]
+        if len(set(start.p0)) == n and not self.possible([*cons, *self.enc.distinct(dict(enumerate(ends)))]):
+            return  # S(C0) has n distinct points whatever the robot map: asked once
+        for robot_map in itertools.permutations(range(n)):
+            if never_acting(acting, robot_map):
+                self.counts["unfair"] += 2
+                continue
+            for mirror in (False, True):
+                if self.symmetric((*prefix, ("close", (robot_map, mirror))), start, complete=True):
+                    continue
+                eqs, similarity = self.enc.closing(start.p0, start.pos0, ends, robot_map, mirror, short)
+                answer = self.ask([*cons, *eqs], [*similarity, *start.free, *lams], "patterns")
+                if answer.status == "sat":
+                    self.accept(answer, start, rounds, robot_map, mirror)
+                if self.done:
+                    return
+
+    def accept(
+        self,
+        answer: Answer,
+        start: _Start,
+        rounds: tuple[dict[int, Move], ...],
+        robot_map: tuple[int, ...],
+        mirror: bool,
+    ) -> None:
+        """A model becomes a trace, kept if it replays as a valid never-gathering loop."""
+        choices = [{r: m.choice for r, m in chosen.items()} for chosen in rounds]
+        try:
+            built = lasso_trace(
+                self.spec.id, self.variant, self.model, start.p0, start.pos0, choices, robot_map, answer.values or {}
+            )
+        except (ToolkitError, ValueError, ZeroDivisionError):  # counted, and the search goes on
+            built = None
+        if built is None:
+            self.counts["rejected"] += 1
+            return
+        trace, result = built
+        if self.claim is not None:
+            if self.claim not in {v.claim for v in result.violations}:
+                self.counts["passed_over"] += 1  # a lasso, but not one that breaks this claim
+                return
+            trace = dataclasses.replace(trace, claim=self.claim)
+        lines = describe(self.paths, start.p0, start.label, choices, robot_map, mirror)
+        self.found = (trace, result, lines)
+
+
+def synthesize_lasso(
+    robogram_id: str,
+    variant: str | None,
+    model: Model,
+    k: int,
+    budget: LassoBudget | None = None,
+    *,
+    frames: str = "common",
+    stops: str = "rigid",
+    claim: str | None = None,
+) -> LassoResult:
+    """Look for a lasso of at most ``k`` rounds (shortest first) of the robogram
+    ``robogram_id`` (a built-in algorithm or a registered one) under ``model`` (FSYNC or
+    SSYNC rounds), with the given frames and stops (module text); the first found is
+    replayed exactly and returned. ``claim``: the lasso must also break this claim (an
+    eventual one: Lemma 5's "no robot waits for ever" needs a robot that never moves
+    again), and the trace names it; lassos that do not are passed over (and counted)."""
+    if model.scheduler not in ("fsync", "ssync"):
+        raise UsageError(f"the lasso synthesis runs FSYNC and SSYNC rounds, not {model.scheduler!r}")
+    if frames not in FRAMES or stops not in STOPS:
+        raise UsageError(f"frames must be one of {', '.join(FRAMES)} and stops one of {', '.join(STOPS)}")
+    if stops == "short" and model.rigid:
+        raise UsageError("short stops need a non-rigid model (rigid: every move reaches its destination)")
+    if k < 1:
+        raise UsageError(f"a lasso has at least one round, got k = {k}")
+    budget = budget or LassoBudget()
+    spec = get_algorithm(robogram_id)
+    if variant is None and spec.id in ("golines", "gather42"):
+        variant = spec.default_variant
+    t0 = time.perf_counter()
+    deadline = time.monotonic() + budget.seconds if budget.seconds is not None else None
+    per_k: list[LassoCounts] = []
+    found = None
+    exhausted = False
+    stopped = None
+    spent = work = 0
+    with SolverChild(budget.z3_rlimit, budget.cvc5_rlimit, budget.guard_seconds, budget.cvc5_guard_seconds) as solver:
+        for rounds in range(1, k + 1):
+            search = _Search(
+                spec, variant, model, rounds, (frames, stops), solver, budget, (spent, work), claim, deadline
+            )
+            search.run()
+            counts = LassoCounts(**search.counts)
+            per_k.append(counts)
+            spent += counts.queries
+            work += counts.z3_work
+            if search.found is not None:
+                found = search.found
+                break
+            if search.exhausted:
+                exhausted, stopped = True, search.stopped
+                break
+    total = LassoCounts(
+        **{
+            f.name: (max if f.name == "z3_peak" else sum)(getattr(c, f.name) for c in per_k)  # type: ignore[operator]
+            for f in dataclasses.fields(LassoCounts)
+        }
+    )
+    common = {
+        "counts": total,
+        "rounds": k,
+        "algorithm": spec.id,
+        "variant": variant,
+        "model": model,
+        "frames": frames,
+        "stops": stops,
+        "per_k": tuple(per_k),
+        "claim": claim,
+        "budget": budget,
+    }
+    if found is not None:
+        trace, result, lines = found
+        json_replay, json_error = None, None
+        try:
+            json_replay = replay_trace(decode_trace(encode_trace(trace)))
+        except ToolkitError as e:
+            json_error = str(e)
+        return LassoResult(
+            "found",
+            trace,
+            replay=result,
+            json_replay=json_replay,
+            json_error=json_error,
+            pattern=lines,
+            field_text=field_text(trace),
+            seconds=time.perf_counter() - t0,
+            **common,  # type: ignore[arg-type]
+        )
+    complete = not exhausted and total.unknown == 0 and total.rejected == 0
+    return LassoResult(
+        "none" if complete else "incomplete",
+        None,
+        stopped=stopped,
+        seconds=time.perf_counter() - t0,
+        **common,  # type: ignore[arg-type]
+    )
