@@ -38,6 +38,7 @@ from algorithms.numberfield import (
 )
 
 __all__ = [
+    "canonical_text",
     "declare",
     "declaration_of",
     "format_algebraic",
@@ -199,6 +200,25 @@ def format_algebraic(x: object) -> str:
         terms.append((-1 if q < 0 else 1, body))
     head = ("-" if terms[0][0] < 0 else "") + terms[0][1]
     return head + "".join(f" {'-' if s < 0 else '+'} {b}" for s, b in terms[1:])
+
+
+def canonical_text(x: object) -> str:
+    """A text of the value alone, the same whatever field holds it or how that field's
+    generators were named or ordered: format_number for a QSqrt3 or rational, otherwise
+    ``<minimal polynomial>#<k>`` for the k-th real root (from 0, increasing) of the minimal
+    polynomial over Q. For canonical forms and file names, not for reading back."""
+    if type(x) is not Algebraic:
+        return format_number(x)  # type: ignore[arg-type]
+    from algorithms.algebraic import enclosure
+    from algorithms.numberfield import _root_index, count_roots
+
+    mp = x.minimal_polynomial()
+    bits = 16
+    while True:
+        lo, hi = enclosure(x, bits)
+        if count_roots(mp, lo, hi) == 1:
+            return f"{format_polynomial(mp)}#{_root_index(mp, lo, hi)}"
+        bits *= 2
 
 
 def format_exact(x: object) -> str:

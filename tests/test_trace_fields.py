@@ -501,6 +501,8 @@ def test_a_field_with_no_generators_reads_old_numbers_to_the_same_values():
 # -- (d) the committed files: unchanged ---------------------------------------------------
 @pytest.mark.parametrize("path", FILES, ids=lambda p: p.name)
 def test_committed_files_read_and_re_encode_byte_for_byte(path):
+    original = json.loads(path.read_text())
     data = encode_trace(read_trace(path))
-    assert "field" not in data
+    # a field is declared exactly by the files whose numbers leave Q(sqrt3)
+    assert ("field" in data) == ("field" in original)
     assert dumps(data) + "\n" == path.read_text()

@@ -9,7 +9,7 @@ import re
 from collections.abc import Sequence
 from pathlib import Path
 
-from algorithms.field import format_number
+from algorithms.algebraic_text import canonical_text
 from verify.claims.replay import replay_trace
 from verify.errors import TraceFormatError
 from verify.files import write_json_atomic
@@ -24,11 +24,12 @@ def canonical_form(trace: Trace, states: Sequence[Configuration]) -> dict[str, o
     """What two equivalent findings share: the algorithm, its variant, the model, the
     claim, and the execution as the sequence of its configurations, each in the exact
     canonical form modulo the model's frame group and robot relabelling
-    (:func:`verify.explore.canonical_key`), with the loop's target. The same execution
+    (:func:`verify.explore.canonical_key`; a number outside Q(sqrt3) written by its minimal
+    polynomial and root, which no field presentation changes), with the loop's target. The same execution
     in another frame, scale or labelling has the same form."""
     data = encode_trace(trace)
     shapes = [
-        [[format_number(x), format_number(y), c] for x, y, c in canonical_key(config, trace.model.agreement)]
+        [[canonical_text(x), canonical_text(y), c] for x, y, c in canonical_key(config, trace.model.agreement)]
         for config in (trace.initial, *states)
     ]
     return {
