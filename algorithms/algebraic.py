@@ -39,7 +39,7 @@ from algorithms.numberfield import (
     generator_field,
 )
 
-__all__ = ["Algebraic", "element", "enclosure", "field_and_poly", "is_exact_number", "sqrt"]
+__all__ = ["Algebraic", "element", "enclosure", "field_and_poly", "sqrt"]
 
 _RATIONAL_TYPES = (int, Fraction)
 
@@ -104,11 +104,6 @@ def _lift(x: object, y: object) -> tuple[NumberField, fmpq_poly, fmpq_poly]:
         return fx, px, py
     k, ex, ey = compositum(fx, fy)
     return k, ex(px), ey(py)
-
-
-def is_exact_number(x: object) -> bool:
-    """True for the exact kinds of number: int, Fraction, QSqrt3 and Algebraic."""
-    return type(x) in (QSqrt3, Algebraic, Fraction) or (type(x) is int)
 
 
 class Algebraic:

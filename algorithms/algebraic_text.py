@@ -42,7 +42,6 @@ __all__ = [
     "declare",
     "declaration_of",
     "format_algebraic",
-    "format_exact",
     "parse_algebraic",
     "parse_interval_end",
     "NAME",
@@ -221,11 +220,6 @@ def canonical_text(x: object) -> str:
         bits *= 2
 
 
-def format_exact(x: object) -> str:
-    """The text of any exact value (the one function writers call)."""
-    return format_algebraic(x)
-
-
 # -- declarations -------------------------------------------------------------------
 def parse_interval_end(text: object, what: str) -> Fraction:
     """A rational interval end: an integer, p/q, or a decimal such as -0.75."""
@@ -293,5 +287,3 @@ def field_of_values(values: Sequence[object]) -> NumberField | None:
         out = f if out is None else compositum(out, f)[0]
     return out
 
-
-_ = field_of  # re-exported for callers that build a field from parsed generators
