@@ -520,4 +520,3 @@ def _root_field(f: NumberField, p: fmpq_poly, gen: NumberField, name: str) -> Nu
     into = Embedding(f, gen, image)
     gens = tuple((g_name, into(g)) for g_name, g in f.generators) + ((name, fmpq_poly([0, 1])),)
     return _intern(NumberField(gen.modulus, gen.lo, gen.hi, gens, f.origins + gen.origins))
-

@@ -230,7 +230,7 @@ def parse_interval_end(text: object, what: str) -> Fraction:
     ):
         raise NumberFormatError(f"{what} has a part of more than {MAX_COEFFICIENT_DIGITS} digits")
     if not isinstance(text, str) or not re.fullmatch(r"-?[0-9]{1,200}(?:/[0-9]{1,200}|\.[0-9]{1,200})?", text):
-        raise NumberFormatError(f"{what} must be a rational such as \"3/4\" or \"0.75\", got {_excerpt(repr(text))}")
+        raise NumberFormatError(f'{what} must be a rational such as "3/4" or "0.75", got {_excerpt(repr(text))}')
     q = Fraction(text)  # the pattern above admits only integers, p/q and decimals
     return q
 
@@ -286,4 +286,3 @@ def field_of_values(values: Sequence[object]) -> NumberField | None:
             continue
         out = f if out is None else compositum(out, f)[0]
     return out
-

@@ -264,9 +264,11 @@ class NumberField:
         while len(self._points) <= level:
             lo, hi = self.interval(len(self._points))
             self._points.append(
-                (fmpq(((lo + hi) / 2).numerator, ((lo + hi) / 2).denominator),
-                 fmpq(((hi - lo) / 2).numerator, ((hi - lo) / 2).denominator),
-                 fmpq(max(abs(lo), abs(hi)).numerator, max(abs(lo), abs(hi)).denominator))
+                (
+                    fmpq(((lo + hi) / 2).numerator, ((lo + hi) / 2).denominator),
+                    fmpq(((hi - lo) / 2).numerator, ((hi - lo) / 2).denominator),
+                    fmpq(max(abs(lo), abs(hi)).numerator, max(abs(lo), abs(hi)).denominator),
+                )
             )
         return self._points[level]
 
@@ -719,9 +721,7 @@ def _absorbed(
     return (merged, e_big, e_small) if first else (merged, e_small, e_big)
 
 
-def _real_factor(
-    chi: fmpq_poly, f1: NumberField, f2: NumberField, c: int
-) -> tuple[fmpq_poly, Fraction, Fraction]:
+def _real_factor(chi: fmpq_poly, f1: NumberField, f2: NumberField, c: int) -> tuple[fmpq_poly, Fraction, Fraction]:
     """The monic irreducible factor of chi with theta1 + c*theta2 as a root, and an
     interval isolating that root among the factor's roots."""
     _, factors = chi.factor()
@@ -739,4 +739,3 @@ def _real_factor(
         level += 1
         if level > 12:  # pragma: no cover - distinct roots separate long before 2^-130000
             raise FieldError("internal: could not separate the roots of a primitive element")
-

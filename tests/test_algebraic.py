@@ -246,9 +246,7 @@ small = st.fractions(min_value=-20, max_value=20, max_denominator=12)
 def in_k(draw):
     """An element of Q(c, sqrt3), c = cbrt2, drawn by its six rational coordinates."""
     cs = [draw(small) for _ in range(6)]
-    return sum(
-        (cs[2 * i] + cs[2 * i + 1] * SQRT3) * C**i for i in range(3)
-    )
+    return sum((cs[2 * i] + cs[2 * i + 1] * SQRT3) * C**i for i in range(3))
 
 
 @given(in_k(), in_k(), in_k())

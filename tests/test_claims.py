@@ -117,10 +117,12 @@ def test_the_z3_case_split_can_find_a_satisfiable_choice():
     assert _solve([((0, 1), (0, 3), (0, 2), (1, 2))]).status == "proved"
 
 
-def test_exhaustive_collinear_enumeration():
+def test_lemma_1_same_midpoint_is_decided_on_every_order_type():
+    """One z3 query per way 4 robots stand on a line, not all on one point: the 74 ordered
+    partitions of the 4 robots into 2 to 4 points, 37 up to mirror image."""
     assert len(_compositions(4)) == 7
     [r] = check_claim(resolve("lemma-1/same-midpoint")[0], save=False)
-    assert r.verdict is Verdict.PROVED and r.stats["cases"] == 87
+    assert r.verdict is Verdict.PROVED and r.stats["cases"] == 37
 
 
 def test_check_command_golden_output():

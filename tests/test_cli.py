@@ -134,8 +134,9 @@ def test_replay_json_output():
         "step": 0,
         "detail": "a valid loop: the execution repeats for ever and never gathers",
     }
-    # the centre robot waits for ever, and the configuration stays symmetric
-    assert set(listed) == {"lemma-6", "theorem-1", "lemma-5/no-wait", "symmetry-broken", "lemma-6/three-longest"}
+    # the centre robot waits for ever, and the configuration stays symmetric; the centre of an
+    # equilateral triangle is Lemma 6's third case, not its three-longest-lines case
+    assert set(listed) == {"lemma-6", "theorem-1", "lemma-5/no-wait", "symmetry-broken"}
     assert obj["infinite"]["complete"] is True
     assert obj["valid"] and obj["gathered_at"] is None and obj["expect_met"] is True
     assert obj["loop"]["valid"] and obj["loop"]["never_gathers"]

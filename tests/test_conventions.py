@@ -86,7 +86,11 @@ def test_a_closed_pipe_ends_quietly():
     p = subprocess.run(
         f"{sys.executable} -m verify list --json | head -1 && "
         f"{sys.executable} -m verify replay counterexamples/*.json | head -1",
-        shell=True, cwd=ROOT, capture_output=True, text=True, timeout=120,
+        shell=True,
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        timeout=120,
     )
     assert p.returncode == 0 and p.stdout.count("\n") == 2
     assert "Error" not in p.stderr and "internal error" not in p.stderr and "Traceback" not in p.stderr
@@ -125,7 +129,11 @@ def test_the_hypothesis_database_is_never_written_where_the_user_stands(tmp_path
     p = subprocess.run(
         [sys.executable, "-m", "verify", "search", "lemma-5/strict", "--method", "hypothesis", "--budget", "2"]
         + ["--dir", "f"],
-        cwd=tmp_path, capture_output=True, text=True, timeout=120, env=env,
+        cwd=tmp_path,
+        capture_output=True,
+        text=True,
+        timeout=120,
+        env=env,
     )
     assert p.returncode == 0, p.stderr
     assert not (tmp_path / ".hypothesis").exists()

@@ -79,9 +79,7 @@ def test_the_walkthroughs_start_from_a_file_of_the_reader_and_end_at_verdicts():
         assert all(c.startswith("verify ") for c in commands)
 
 
-@pytest.mark.parametrize(
-    ("page", "index"), [(page, i) for page in PAGES for i in range(len(_sessions(page)))]
-)
+@pytest.mark.parametrize(("page", "index"), [(page, i) for page in PAGES for i in range(len(_sessions(page)))])
 def test_each_command_prints_what_the_page_shows(project: Path, page: str, index: int):
     command, shown = _sessions(page)[index]
     words = shlex.split(command)  # as a shell splits it: quoted arguments stay whole

@@ -146,8 +146,9 @@ def _deepening(monkeypatch, tmp_path, work, starts=12):
     monkeypatch.setattr(exhaustive, "EXPLORE_WORK", work)
     monkeypatch.setattr(exhaustive, "EXPLORE_STARTS", starts)
     [claim] = resolve("theorem-2")
-    return exhaustive.explore_verdict(claim, "intended-prose", 600.0, 0, tmp_path, False, "cmd", 6,
-                                      ("async", "others", True), ())
+    return exhaustive.explore_verdict(
+        claim, "intended-prose", 600.0, 0, tmp_path, False, "cmd", 6, ("async", "others", True), ()
+    )
 
 
 def test_the_work_bound_leaves_every_start_searched_to_the_same_depth(monkeypatch, tmp_path):

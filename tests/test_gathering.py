@@ -45,6 +45,8 @@ def robograms():
     """Registered for each test (other tests reset the registry of users' robograms)."""
     for fn, name in ((leave_when_alone, LEAVE), (stay_when_alone, STAY), (go_to_first, FIRST)):
         assert register_robogram(fn, name) == name
+
+
 LINE = (point(0, 0), point(2, 0), point(1, 0))
 HALF_TURN = Similarity.rotation(6)  # 180 degrees
 
@@ -80,9 +82,14 @@ def test_a_meeting_while_a_robot_is_still_moving_away_is_not_gathering():
     model = Model("async", 3, (1, 1), True, None)
     events = (
         Look(0, (1,)),  # robot 0 sees robot 1 at (2, 0): destination (2, 0)
-        Look(1, (0,)), MoveTo(1, exact(1)), End(1),  # robot 1 goes to (0, 0)
-        Look(2, (0,)), MoveTo(2, exact(1)), End(2),  # robot 2 goes to (0, 0): all three meet
-        MoveTo(0, exact(1)), End(0),  # robot 0 leaves for (2, 0)
+        Look(1, (0,)),
+        MoveTo(1, exact(1)),
+        End(1),  # robot 1 goes to (0, 0)
+        Look(2, (0,)),
+        MoveTo(2, exact(1)),
+        End(2),  # robot 2 goes to (0, 0): all three meet
+        MoveTo(0, exact(1)),
+        End(0),  # robot 0 leaves for (2, 0)
     )
     trace = Trace(FIRST, None, model, (point(0, 0), point(2, 0), point(4, 0)), (), events=events)
     r = replay(trace)

@@ -77,11 +77,31 @@ PURE, PURE_CLS = _pure_kernel()
 C_MAKE = compiled.make if field.KERNEL == "c" else None
 
 BIG = 2**63
-edge_ints = st.sampled_from([0, 1, -1, 2, 3, BIG - 1, -(BIG - 1), BIG, -BIG, BIG + 1, 2**62, -(2**62),
-                             3037000499, 3037000500, 2**96, 2**96 + 1, 2**100])
+edge_ints = st.sampled_from(
+    [
+        0,
+        1,
+        -1,
+        2,
+        3,
+        BIG - 1,
+        -(BIG - 1),
+        BIG,
+        -BIG,
+        BIG + 1,
+        2**62,
+        -(2**62),
+        3037000499,
+        3037000500,
+        2**96,
+        2**96 + 1,
+        2**100,
+    ]
+)
 ints = st.one_of(st.integers(-50, 50), st.integers(-(2**70), 2**70), edge_ints)
-dens = st.one_of(st.integers(1, 50), st.integers(1, 2**70), st.sampled_from([BIG - 1, BIG, 2**61 - 1,
-                                                                                 3 * (2**61 - 1), 2**96, 2**97]))
+dens = st.one_of(
+    st.integers(1, 50), st.integers(1, 2**70), st.sampled_from([BIG - 1, BIG, 2**61 - 1, 3 * (2**61 - 1), 2**96, 2**97])
+)
 triples = st.tuples(ints, ints, dens)
 others = st.one_of(
     ints,
@@ -126,8 +146,11 @@ def _same(c, p):
 
 @needs_c
 @settings(max_examples=400, deadline=None)
-@given(triples, st.one_of(triples.map(lambda t: ("value", t)), others.map(lambda o: ("other", o))),
-       st.sampled_from(BINARY + COMPARE))
+@given(
+    triples,
+    st.one_of(triples.map(lambda t: ("value", t)), others.map(lambda o: ("other", o))),
+    st.sampled_from(BINARY + COMPARE),
+)
 def test_every_binary_operation_gives_the_same_triple_in_both_kernels(t, other, op):
     x_c, x_p = C_MAKE(*t), PURE.make(*t)
     assert x_c.integers() == x_p.integers()  # make reduces alike
@@ -152,8 +175,14 @@ def test_unary_operations_hashes_and_parts_agree(t):
 
 @needs_c
 @settings(max_examples=150, deadline=None)
-@given(st.lists(st.tuples(st.sampled_from(["add", "sub", "mul", "truediv"]), st.integers(0, 7), st.integers(0, 7)),
-                min_size=1, max_size=30), st.lists(triples, min_size=8, max_size=8))
+@given(
+    st.lists(
+        st.tuples(st.sampled_from(["add", "sub", "mul", "truediv"]), st.integers(0, 7), st.integers(0, 7)),
+        min_size=1,
+        max_size=30,
+    ),
+    st.lists(triples, min_size=8, max_size=8),
+)
 def test_programs_of_operations_stay_identical(program, seeds):
     # Long chains make the parts grow past int64 and past the reduction bound.
     pool_c = [C_MAKE(*t) for t in seeds]
@@ -169,9 +198,20 @@ def test_programs_of_operations_stay_identical(program, seeds):
             assert (pool_c[i] == pool_c[k]) == (pool_p[i] == pool_p[k])
 
 
-EDGES = [(-(2**62), 0, 1), (-(2**62), -(2**62), 5), (2**62, 2**62, 5), (-(2**31), 0, 1), (2**32, -(2**31), 1),
-         (BIG - 1, 1, 1), (-(BIG - 1), -1, BIG - 1), (1, 1, 2**62), (0, 1, 2**48), (3037000499, 3037000499, 1),
-         (-1, 0, 1), (1, 0, 2**61 - 1)]
+EDGES = [
+    (-(2**62), 0, 1),
+    (-(2**62), -(2**62), 5),
+    (2**62, 2**62, 5),
+    (-(2**31), 0, 1),
+    (2**32, -(2**31), 1),
+    (BIG - 1, 1, 1),
+    (-(BIG - 1), -1, BIG - 1),
+    (1, 1, 2**62),
+    (0, 1, 2**48),
+    (3037000499, 3037000499, 1),
+    (-1, 0, 1),
+    (1, 0, 2**61 - 1),
+]
 
 
 @needs_c

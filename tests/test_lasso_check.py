@@ -107,7 +107,7 @@ def test_verify_check_theorem_2_with_no_files_is_refuted_by_a_synthesized_lasso(
     assert code == 0, err
     results = {r["variant"]: r for r in map(json.loads, out.splitlines())}
     assert {v: r["verdict"] for v, r in results.items()} == dict.fromkeys(
-        ["pseudocode", "prose", "intended-pseudocode", "intended-prose"], "refuted"
+        ["pseudocode", "prose", "intended-pseudocode", "intended-prose", "intended-meet-top"], "refuted"
     )
     prose, intended = results["prose"], results["intended-prose"]
     assert prose["counterexample"] == intended["counterexample"]  # one lasso for both prose readings

@@ -3,6 +3,7 @@
 
 from __future__ import annotations
 
+import itertools
 from fractions import Fraction
 
 import pytest
@@ -10,12 +11,19 @@ import pytest
 from algorithms.algebraic import Algebraic
 from algorithms.field import QSqrt3, exact
 from algorithms.geometry import Point, midpoint
+from algorithms.registry import get_algorithm
 from verify.claims.replay import replay_trace
 from verify.model.model import Model
 from verify.model.trace import encode_trace
 from verify.model.trace_reader import decode_trace
 from verify.model.user_robograms import register_robogram
-from verify.proofs.lasso_patterns import all_partitions, canonical_partitions
+from verify.proofs.lasso_patterns import (
+    all_partitions,
+    canonical_partitions,
+    closing_classes,
+    order_invariant,
+    stabilizer,
+)
 from verify.proofs.lasso_solver_child import SolverChild
 from verify.proofs.lasso_synthesis import LassoBudget, synthesize_lasso
 from verify.proofs.lasso_values import common_presentation, nice_interval, real_root, root_in_interval
@@ -134,6 +142,34 @@ def test_one_start_per_multiset_of_block_sizes_covers_every_ungathered_pattern(n
     assert sizes == every
 
 
+@pytest.mark.parametrize("p0, count", [((0, 1, 2, 3), 5), ((0, 0, 1, 2), 10), ((0, 0, 1, 1), 8), ((0, 1, 2), 3)])
+def test_robot_maps_up_to_relabelling_one_per_class_and_every_map_conjugate_to_one(p0, count):
+    group = stabilizer(p0)
+    reps = closing_classes(len(p0), group)
+    assert len(reps) == count and reps[-1] == tuple(range(len(p0)))  # the identity last
+
+    def conjugates(pi):
+        out = set()
+        for sigma in group:
+            image = [0] * len(pi)
+            for i, j in enumerate(pi):
+                image[sigma[i]] = sigma[j]
+            out.add(tuple(image))
+        return out
+
+    classes = [conjugates(pi) for pi in reps]
+    assert sum(len(c) for c in classes) == len(set().union(*classes))  # no two reps conjugate
+    assert set().union(*classes) == set(itertools.permutations(range(len(p0))))  # every map covered
+    assert [len(c) for c in classes] == sorted((len(c) for c in classes), reverse=True)  # largest first
+    assert all(pi == min(c) for pi, c in zip(reps, classes, strict=True))
+
+
+def test_algorithm_1_gives_the_same_destination_in_whatever_order_it_sees_two_robots():
+    # z3 shows it for every pair of paths: robot maps may then be taken up to conjugacy
+    assert order_invariant(get_algorithm("gather42"), None, 2)
+    assert order_invariant(get_algorithm("golines"), "prose", 1)  # one position: nothing to reorder
+
+
 # -- planted robograms ------------------------------------------------------------------
 @pytest.mark.parametrize("agreement", ["none", "y-axis"])
 def test_two_fsync_robots_going_to_the_midpoint_have_no_lasso(agreement):
@@ -248,6 +284,41 @@ def test_three_fsync_robots_going_halfway_round_a_triangle_converge_without_meet
     result = _replays_as_a_never_gathering_loop(r.trace)
     assert result.loop.scale2 == Fraction(1, 4)
     assert len(set(r.trace.initial)) == 3
+
+
+def test_with_views_of_two_positions_the_closing_comes_first_and_prunes_the_choices():
+    # three robots each shown both others may go halfway to either: with the closing
+    # chosen first, three queries find the medial triangle (turned by 180 degrees, halved)
+    model = Model("fsync", 3, (2, 2), True, None, "none")
+    r = synthesize_lasso(MIDPOINT, None, model, 1)
+    assert r.status == "found"
+    result = _replays_as_a_never_gathering_loop(r.trace)
+    assert result.loop.scale2 == Fraction(1, 4) and len(set(r.trace.initial)) == 3
+    assert r.trace.loop.robot_map == (0, 2, 1)  # the class of the transpositions, the largest, first
+    assert (r.counts.patterns, r.counts.prefixes, r.counts.unsat) == (1, 2, 1)
+
+
+# -- the paper's Algorithm 1 ---------------------------------------------------------
+@pytest.mark.slow
+def test_theorem_1_fails_by_a_synthesized_one_round_lasso_within_the_check_plan():
+    # Algorithm 1, 4 robots, (4,2) views, FSYNC, rigid, no agreement, with verify check's
+    # budget: a lasso of the Figure-10 type (one round, three robots turning round a
+    # fourth, the configuration turned by 180 degrees and halved)
+    from verify.verdicts.lasso import CHECK_PLAN, lasso_model
+
+    model = lasso_model("gather42", ("fsync", "others", True))
+    r = synthesize_lasso("gather42", None, model, CHECK_PLAN.rounds, CHECK_PLAN.budget, claim="theorem-1")
+    assert r.status == "found" and r.trace.claim == "theorem-1"
+    result = _replays_as_a_never_gathering_loop(r.trace)
+    assert "theorem-1" in {v.claim for v in result.violations}
+    s = result.loop.similarity
+    assert not s.mirror and (s.ma, s.mb) == (Fraction(-1, 2), 0)
+    robot_map = r.trace.loop.robot_map
+    assert sorted(len({i, robot_map[i], robot_map[robot_map[i]]}) for i in range(4)) == [1, 3, 3, 3]
+    assert len(r.trace.steps) == 1 and len(set(r.trace.initial)) == 4
+    c = r.counts
+    assert (c.patterns, c.prefixes, c.unknown, c.z3_work) == (14, 177, 0, 2_345_542)
+    assert c.queries <= CHECK_PLAN.budget.max_queries and c.z3_work <= CHECK_PLAN.budget.max_work
 
 
 @pytest.mark.parametrize(

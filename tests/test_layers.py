@@ -170,8 +170,13 @@ def test_a_shared_module_that_imports_a_wing_is_found(tmp_path):
 def test_a_clean_tree_has_no_problems(tmp_path):
     package = _plant(
         tmp_path,
-        {"errors.py": "", "model/__init__.py": "", "model/a.py": "from verify.errors import X\n",
-         "cli/__init__.py": "", "cli/main.py": "from verify.model.a import X\nfrom verify import errors\n"},
+        {
+            "errors.py": "",
+            "model/__init__.py": "",
+            "model/a.py": "from verify.errors import X\n",
+            "cli/__init__.py": "",
+            "cli/main.py": "from verify.model.a import X\nfrom verify import errors\n",
+        },
     )
     assert layer_problems(package) == []
 

@@ -62,9 +62,7 @@ def test_unknown_variants_are_refused():
 def test_float_screening_follows_the_exact_robogram(own, others, variant, expected):
     got = golines.float_destinations(fpoint(*own), tuple(fpoint(*q) for q in others), variant)
     assert close(got, expected)
-    exact_got = golines.destinations(
-        point(*map(int, own)), tuple(point(*map(int, q)) for q in others), variant
-    )
+    exact_got = golines.destinations(point(*map(int, own)), tuple(point(*map(int, q)) for q in others), variant)
     assert close([fpoint(float(p.x), float(p.y)) for p in exact_got], expected)
 
 

@@ -240,7 +240,7 @@ def test_powers():
     assert x**-2 == 1 / (4 + 2 * SQRT3)
     assert (2 * SQRT3) ** 6 == 1728  # 2^6 * 27
     with pytest.raises(ExactnessError, match="exponent must be an int"):
-        _ = x**Fraction(1, 2)
+        _ = x ** Fraction(1, 2)
     with pytest.raises(ExactnessError, match="exponent"):
         _ = x**2.0
 

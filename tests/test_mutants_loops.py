@@ -144,8 +144,10 @@ def test_each_refused_loop_is_explained():
     out = check_loop([tri2, TRI], 0, ident, FREE, acting={0, 1, 2}, partial=True)
     assert out.valid and out.scale2 == 4
     out = check_loop(positions, 1, ident, FREE, acting={0, 2}, partial=False)
-    assert out.valid is False and out.to == 1 and out.reason == (
-        "robots [1] never act in the repeated part, so the infinite execution would not be fair"
+    assert (
+        out.valid is False
+        and out.to == 1
+        and out.reason == ("robots [1] never act in the repeated part, so the infinite execution would not be fair")
     )
     assert out.similarity is not None
 

@@ -119,8 +119,7 @@ def test_check_stop_contract():
     with pytest.raises(IllegalChoice) as e:
         check_stop(own, dest, exact(1) / 51, SSYNC, 1)
     assert str(e.value) == (
-        "robot 1 stops at 1/51 of its way, travelling less than delta = 1/10 "
-        "(squared distance 25/2601 < 1/100)"
+        "robot 1 stops at 1/51 of its way, travelling less than delta = 1/10 (squared distance 25/2601 < 1/100)"
     )
     # only the length counts, not the direction
     check_stop(point(1, 1), point(-2, -3), exact(1) / 50, SSYNC, 0)

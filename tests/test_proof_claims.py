@@ -2,9 +2,7 @@
 
 from __future__ import annotations
 
-from fractions import Fraction
 from pathlib import Path
-from types import SimpleNamespace
 
 import pytest
 
@@ -17,13 +15,11 @@ from verify.claims.proof_claims import (
     permutation_order,
     top_line_apex,
 )
-from verify.claims.records import MoveRecord
 from verify.claims.registry import CLAIMS
 from verify.claims.replay import replay_file
 
 ROOT = Path(__file__).resolve().parent.parent
 FIG10 = ROOT / "counterexamples" / "theorem-1-8e985c382cef.json"
-H = Fraction(1, 2)
 
 
 def pts(*xy):
@@ -75,23 +71,7 @@ def test_figure_10_breaks_the_waiting_and_symmetry_claims():
     assert found["symmetry-broken"].step == 0
 
 
-def _apex_violations(start, seen, dest):
-    initial = pts((0, 0), (2, 0), (1, -1))  # line 1 through (0, 0), line 2 through (2, 0), T = (1, sqrt3)
-    record = MoveRecord(0, 1, start, seen, dest, dest)
-    check = PROOF_PROPERTIES["lemma-9/extremal-apex"][1]
-    return check(SimpleNamespace(initial=initial), None, [record], None)
-
-
-def test_extremal_apex():
-    t = Point(exact(1), SQRT3)
-    # with the extremal robot of the other line: the apex is T, as claimed
-    assert _apex_violations(point(0, 0), pts((2, 0)), t) == []
-    # with the non-extremal robot (1, -1): the upper apex (1/2 + sqrt3/2, -1/2 + sqrt3/2) is off line 1
-    apex = Point(H + SQRT3 / 2, -H + SQRT3 / 2)
-    [v] = _apex_violations(point(0, 0), pts((1, -1)), apex)
-    assert "off its own extremal line" in v.detail
-    # a destination that is no equilateral apex is not this claim's business
-    assert _apex_violations(point(0, 0), pts((1, -1)), point(0, 1)) == []
+# lemma-9/extremal-apex and lemma-9/formula: tests/test_alg2_checkers.py
 
 
 def test_every_proof_claim_is_registered_with_its_checker():

@@ -189,6 +189,7 @@ def test_go_lines_are_those_the_destinations_lie_on(trace):
         assert {seg.b.x > look.own.x for seg in look.go_lines} == {True, False}
         dx, dy = look.dest.x - look.own.x, look.dest.y - look.own.y
         assert look.dest == look.own or dx == 0 < dy or (dy > 0 and dy * dy == 3 * dx * dx)
+
     def d2(p, q):
         return (p.x - q.x) ** 2 + (p.y - q.y) ** 2
 

@@ -52,6 +52,39 @@ def test_an_eventual_claim_is_broken_by_a_loop_that_never_reaches_the_goal():
     assert "t:four-places" not in found  # reached at once
 
 
+#: A lasso with a prefix: 15 rounds before the loop's start, a cycle of 9 rounds after it.
+PREFIXED = ROOT / "counterexamples" / "lemma-1-gathers-039b72892449.json"
+
+
+def test_the_temporal_kinds_mean_their_names():
+    from verify.claims.proof_claims import has_symmetry
+    from verify.model.trace_reader import load_trace
+
+    initial = load_trace(PREFIXED).initial
+    goals = {
+        "start": lambda config: tuple(config) == tuple(initial),  # reached at state 0 only
+        "symmetric": has_symmetry,  # reached in the cycle (state 20), missed elsewhere in it
+        "anything": lambda config: True,
+    }
+    kinds = ("eventually", "infinitely-often", "eventually-always")
+    for goal, fn in goals.items():
+        for kind in kinds:
+            verify.register_claim(fn, kind, f"t:{goal}.{kind}")
+    found = {v.claim: v.step for v in verify.replay(PREFIXED).violations if v.claim.startswith("t:")}
+    assert found == {
+        # the start reaches the goal: eventually holds; never again in the loop: the others fail
+        "t:start.infinitely-often": 15,
+        "t:start.eventually-always": 15,
+        # reached again and again, but missed again and again too
+        "t:symmetric.eventually-always": 15,
+    }
+
+
+def test_an_unknown_kind_is_one_clear_error():
+    with pytest.raises(UsageError, match="eventually-always"):
+        verify.register_claim(lambda config: True, "always-eventually", "t:bad")
+
+
 def test_replay_json_reports_your_claims_like_the_built_in_ones():
     code, out, _ = run("replay", "--json", str(FIG10), "--claim", "examples.claims:two_places_or_fewer")
     listed = {v["claim"] for v in json.loads(out)["violations"]}

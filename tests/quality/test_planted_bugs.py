@@ -9,7 +9,7 @@ import pytest
 
 from algorithms import gather42, golines
 from algorithms.field import SQRT3
-from algorithms.geometry import Point, centroid, dist2, is_collinear, is_equilateral
+from algorithms.geometry import Point, centroid, cross, dist2, is_collinear, is_equilateral, midpoint
 from algorithms.registry import ALGORITHMS
 from verify.claims.registry import resolve
 from verify.claims.verdict import Verdict
@@ -56,6 +56,29 @@ def go_lines_at_45_degrees(own, others, variant=None):
         else:
             out.append(d)
     return tuple(out)
+
+
+def collinear_two_to_one(own, others, variant=None):
+    """Planted: on a line, when both points seen lie on one side and the farther is exactly
+    twice as far as the nearer (a 2:1 ratio), go halfway to the nearer one instead."""
+    if len(others) == 2 and cross(own, *others) == 0:
+        a, b = others
+        da, db = dist2(own, a), dist2(own, b)
+        same_side = (a.x - own.x) * (b.x - own.x) + (a.y - own.y) * (b.y - own.y) > 0
+        if same_side and (db == 4 * da or da == 4 * db):
+            return (midpoint(own, a if da < db else b),)
+    return gather42.destinations(own, others, variant)
+
+
+def scalene_shortest_side(own, others, variant=None):
+    """Planted: in a scalene triangle whose first shown point is the nearer, go to the
+    midpoint of the shortest side instead of the longest."""
+    if len(others) == 2 and cross(own, *others) != 0:
+        a, b = others
+        da, db, dab = dist2(own, a), dist2(own, b), dist2(a, b)
+        if da != db and da != dab and db != dab and da < db:
+            return (midpoint(own, a) if da < dab else midpoint(a, b),)
+    return gather42.destinations(own, others, variant)
 
 
 def _plant(monkeypatch, algorithm, robogram):
@@ -116,14 +139,15 @@ def _wrong_views(config, i, model, sizes):
 
 
 def test_a_planted_bug_turns_the_per_cycle_proof_into_a_replaying_refutation(monkeypatch, tmp_path):
-    """Lemma 7's Go-line claim is proved for N <= 4 for Algorithm 2; with Go-lines at 45
-    degrees the proof's z3 query has a model, which becomes an execution that replays."""
+    """Lemma 7's Go-line claim holds per cycle for Algorithm 2's intended texts (for every N:
+    tests/test_lemma7_every_n.py; here the bounded proof, the first step of it); with Go-lines
+    at 45 degrees the proof's z3 query has a model, which becomes an execution that replays."""
     from verify.claims.replay import replay_file
+    from verify.proofs.bounded_n import prove_per_cycle
     from verify.verdicts.check import check_claim
 
     [target] = resolve("lemma-7/go-lines")
-    [proved] = [r for r in check_claim(target, folder=tmp_path, save=False) if r.variant == "pseudocode"]
-    assert proved.verdict is Verdict.PROVED_FOR_N
+    assert prove_per_cycle(target.id, "golines", "intended-pseudocode").status == "proved"
     _plant(monkeypatch, "golines", go_lines_at_45_degrees)
     results = check_claim(target, folder=tmp_path)
     assert all(r.verdict is Verdict.REFUTED for r in results), [r.evidence for r in results]
@@ -164,3 +188,52 @@ def test_a_planted_bug_turns_the_strict_span_proof_into_a_replaying_refutation(m
     assert refuted.verdict is Verdict.REFUTED and (refuted.found_by or "").startswith("symbolic execution and z3")
     replayed = replay_file(tmp_path / refuted.counterexample.split("/")[-1])
     assert replayed.valid and any(v.claim == "lemma-5/strict" for v in replayed.violations)
+
+
+def test_a_planted_2_to_1_branch_turns_the_collinear_proof_into_a_replaying_refutation(monkeypatch, tmp_path):
+    """Lemma 1's first part is decided from the robogram's code, not at fixed positions: a
+    collinear branch that changes at a 2:1 distance ratio (which the positions 0, 1, 4, 13 do
+    not have) gives z3 a model, four robots with four destinations, which replays."""
+    from verify.claims.replay import replay_file
+    from verify.verdicts.check import check_claim
+
+    [target] = resolve("lemma-1/same-midpoint")
+    [proved] = check_claim(target, folder=tmp_path, save=False)
+    assert proved.verdict is Verdict.PROVED and proved.method.startswith("symbolic execution and z3")
+    assert "37 queries, each unsat" in proved.evidence
+    _plant(monkeypatch, "gather42", collinear_two_to_one)
+    [refuted] = check_claim(target, folder=tmp_path)
+    assert refuted.verdict is Verdict.REFUTED and refuted.counterexample, refuted.evidence
+    assert (refuted.found_by or refuted.method).startswith("symbolic execution and z3")
+    replayed = replay_file(tmp_path / refuted.counterexample.split("/")[-1])
+    [hit] = [v for v in replayed.violations if v.claim == "lemma-1/same-midpoint"]
+    assert replayed.valid and hit.detail == "collinear robots compute pairwise different destinations"
+
+
+def test_lemma_4_rests_on_its_premise_decided_from_the_code():
+    from verify.verdicts.check import check_claim
+
+    [target] = resolve("lemma-4/scalene")
+    [proved] = check_claim(target, save=False)
+    assert proved.verdict is Verdict.PROVED, proved.evidence
+    assert "(1) the premise, decided from the robogram's code" in proved.evidence
+    assert proved.stats["premise_queries"] == 36 and proved.stats["split_queries"] == 30
+
+
+def test_a_planted_scalene_bug_turns_lemma_4_into_a_replaying_refutation(monkeypatch, tmp_path):
+    """A scalene branch that goes to the midpoint of the shortest side for one order of the
+    points shown breaks the premise of Lemma 4's case split; z3's model of the broken premise,
+    extended by a fourth point, is a round with four different destinations, which replays."""
+    from verify.claims.replay import replay_file
+    from verify.verdicts.check import check_claim
+    from verify.verdicts.proved import smt_check
+
+    [target] = resolve("lemma-4/scalene")
+    _plant(monkeypatch, "gather42", scalene_shortest_side)
+    [checked] = check_claim(target, folder=tmp_path, save=False)
+    assert checked.verdict is Verdict.REFUTED, checked.evidence
+    saved = smt_check(target, "pseudocode", 60.0, "verify check lemma-4/scalene", tmp_path, True)
+    assert saved.verdict is Verdict.REFUTED and saved.counterexample, saved.evidence
+    replayed = replay_file(tmp_path / saved.counterexample.split("/")[-1])
+    [hit] = [v for v in replayed.violations if v.claim == "lemma-4/scalene"]
+    assert replayed.valid and hit.detail == "no two robots compute the same destination"

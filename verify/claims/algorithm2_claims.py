@@ -7,8 +7,9 @@ from verify.claims.claim import ALG2_MODEL, Claim
 __all__ = ["ALGORITHM2_CLAIMS"]
 
 _A2 = ("pseudocode", "prose")
-#: Algorithm 2's correctness claims are also checked under the intended reading (docs/algorithm2.md).
-_A2_INTENDED = (*_A2, "intended-pseudocode", "intended-prose")
+#: Algorithm 2's correctness claims are also checked under the intended reading, and under it with
+#: the third gap closed (intended-meet-top; docs/algorithm2.md).
+_A2_INTENDED = (*_A2, "intended-pseudocode", "intended-prose", "intended-meet-top")
 
 ALGORITHM2_CLAIMS: tuple[Claim, ...] = (
     Claim(
@@ -72,10 +73,10 @@ ALGORITHM2_CLAIMS: tuple[Claim, ...] = (
         "Section 6.3, Lemma 9 (2.3)",
         "If the distance between extremal points on L1(t0) is d, then all the robots definitely gather at the "
         "intersection T of both extremal lines, located at Y_new = Y_max(0) + sqrt(3)/2 d.",
-        "robots that gather do so at the apex of the equilateral triangle over the extremal points of the "
-        "topmost line L1(t0): midway between them, at Y_max(0) + sqrt(3)/2 d (a claim of its own beside "
-        "lemma-9: the meeting point of the tightest extremal lines is this point only when those lines pass "
-        "through L1's corners)",
+        "robots that gather do so at the height Y_max(0) + sqrt(3)/2 d, d the distance between the extremal "
+        "points (leftmost and rightmost) of the topmost line L1(t0): the formula fixes a height, where on it "
+        "is T's (lemma-9); a claim of its own beside lemma-9, since the meeting point of the tightest "
+        "extremal lines is at this height only when those lines pass through L1's corners",
         "golines",
         _A2_INTENDED,
         ALG2_MODEL,
@@ -87,9 +88,11 @@ ALGORITHM2_CLAIMS: tuple[Claim, ...] = (
         "If any extremal robot computes the equilateral triangle with a non-extremal position, then it always "
         "computes the vertex at the extremal line along which it is moving. If it computes the triangle vertex "
         "with extremal robots, then it must be the intersection T of both the extremal lines.",
-        "a robot on exactly one extremal line of the initial configuration whose destination is the upper apex "
-        "of an equilateral triangle over itself and a position it sees: with a position on neither extremal "
-        "line, the apex is on the robot's own extremal line; with one on the other extremal line, it is T",
+        "a robot on exactly one extremal line of the initial configuration that computes the equilateral "
+        "triangle (Case B(1.2)(ii), the algorithm's only such rule: external on its topmost line, it goes to "
+        "the upper apex over itself and the farthest position it sees there): with that position on neither "
+        "extremal line, the apex is on the robot's own extremal line; with it on the other extremal line, it "
+        "is T",
         "golines",
         _A2_INTENDED,
         ALG2_MODEL,

@@ -9,9 +9,17 @@ says what it speaks of (``about``):
   before and after, and the Look-Compute-Move cycles completed in it);
 - ``"execution"``: ``claim(execution)`` once, an :class:`ExecutionInfo` (every state,
   every completed cycle, where the robots gathered for good, the loop if there is one);
-- ``"eventually"``: ``claim(config)`` returns True for a configuration that reaches the
-  goal (for this kind a truth value, not a message); broken by a valid loop in which no
-  state from the loop's start on reaches it: an infinite execution that never does.
+- the temporal kinds, where ``claim(config)`` returns True for a configuration that
+  reaches the goal (a truth value, not a message) and only an infinite execution, a valid
+  loop, can break the claim:
+
+  - ``"eventually"``: some state reaches the goal; broken by a valid loop of which no
+    state, the prefix before the loop included, reaches it;
+  - ``"infinitely-often"``: the goal is reached again and again; broken by a valid loop
+    whose repeated part (from the loop's start on) never reaches it, whatever the prefix did;
+  - ``"eventually-always"``: from some time on every state reaches the goal (gathering is
+    of this kind: gathered, and staying gathered); broken by a valid loop whose repeated
+    part has a state that does not, since the loop comes back to such a state for ever.
 
 A claim may also return several messages (a list), and an ``"execution"`` claim may say
 where it fails: a pair ``(state_index, message)``. The paper's own claims are written
@@ -32,9 +40,11 @@ from verify.model.execution import Run
 from verify.model.loops import LoopCheck
 from verify.model.trace import Trace
 
-__all__ = ["ABOUT", "ExecutionInfo", "StepInfo", "checker", "claim"]
+__all__ = ["ABOUT", "TEMPORAL", "ExecutionInfo", "StepInfo", "checker", "claim"]
 
-ABOUT = ("configuration", "step", "execution", "eventually")
+#: The temporal kinds: a truth value per configuration, broken only by a valid loop.
+TEMPORAL = ("eventually", "infinitely-often", "eventually-always")
+ABOUT = ("configuration", "step", "execution", *TEMPORAL)
 
 F = TypeVar("F", bound=Callable[..., Any])
 
@@ -104,6 +114,35 @@ def _call(name: str, fn: Callable[..., object], arg: object) -> object:
         raise UsageError(f"claim {name} raised {type(e).__name__}: {e}") from None
 
 
+def _temporal(
+    name: str, about: str, fn: Callable[..., object], positions: tuple[tuple[Point, ...], ...], start: int
+) -> list[Violation]:
+    """A temporal claim on a valid loop: ``positions`` are the states of the infinite
+    execution read so far (the prefix, the recorded pass of the cycle and the passes the
+    claims are read on), the cycle repeating for ever from state ``start``."""
+
+    def reaches(k: int) -> bool:
+        return bool(_call(name, fn, positions[k]))
+
+    if about == "eventually":
+        if not any(reaches(k) for k in range(len(positions))):
+            return [Violation(name, start, "a valid loop: no state of the execution ever reaches the goal")]
+    elif about == "infinitely-often":
+        if not any(reaches(k) for k in range(start, len(positions))):
+            return [Violation(name, start, f"a valid loop: from state {start} on the goal is never reached again")]
+    else:  # eventually-always
+        missed = next((k for k in range(start, len(positions)) if not reaches(k)), None)
+        if missed is not None:
+            return [
+                Violation(
+                    name,
+                    missed,
+                    "a valid loop: this state misses the goal, and the loop comes back to such a state for ever",
+                )
+            ]
+    return []
+
+
 def checker(name: str, about: str, fn: Callable[..., object]) -> Checker:
     """The checker of the claim ``fn`` about ``about``, reporting violations as ``name``."""
     if about not in ABOUT:
@@ -125,10 +164,8 @@ def checker(name: str, about: str, fn: Callable[..., object]) -> Checker:
         elif about == "execution":
             whole = ExecutionInfo(positions, tuple(records), run.gathered_at(), loop, trace.algorithm, trace.model)
             out += [Violation(name, k, m) for k, m in _messages(name, _call(name, fn, whole), None, True)]
-        elif (
-            loop is not None and loop.valid and not any(bool(_call(name, fn, c)) for c in positions[loop.to :])
-        ):  # eventually: a valid loop that never reaches the goal
-            out.append(Violation(name, loop.to, "a valid loop: the execution never reaches the goal"))
+        elif loop is not None and loop.valid:
+            out += _temporal(name, about, fn, positions, loop.to)
         return out
 
     check.__wrapped__ = fn  # type: ignore[attr-defined]

@@ -13,6 +13,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
+from algorithms import golines
 from algorithms.field import SQRT3, brief
 from algorithms.geometry import (
     Point,
@@ -27,7 +28,7 @@ from algorithms.geometry import (
     midpoint,
 )
 from verify.claims.api import ExecutionInfo, StepInfo, claim
-from verify.claims.records import extremal_apex, extremal_lines, horizontal_width
+from verify.claims.records import extremal_apex, extremal_lines, horizontal_width, on_extremal_lines, top_line
 from verify.model.semantics import is_gathered
 
 __all__ = [
@@ -36,6 +37,8 @@ __all__ = [
     "collinear_gathers",
     "collinear_same_destination",
     "diagonal_midpoint",
+    "extremal_apex_vertex",
+    "formula_height",
     "gathers",
     "gathers_at_T",
     "hull_same_destination",
@@ -201,8 +204,10 @@ def within_delta_gathers(execution: ExecutionInfo) -> tuple[int, str] | None:
 def _progress(step: StepInfo, bounded: bool) -> list[str]:
     """Vertical progress of completed cycles of robots below their topmost observed line.
 
-    ``bounded``: the gain is at least sin(60 degrees) times the guaranteed travel
-    min(delta, |d - s|); otherwise: the gain is positive.
+    ``bounded``: the robot moves (its destination is not its own position: the proof of
+    Lemma 7 says it "moves at least delta along the 60 degree line") and the gain is at
+    least sin(60 degrees) times the guaranteed travel min(delta, |d - s|); otherwise: the
+    gain is positive (a robot that stays gains nothing).
     """
     delta = getattr(step.model, "delta", None)
     out = []
@@ -210,6 +215,9 @@ def _progress(step: StepInfo, bounded: bool) -> list[str]:
         if not any(q.y > r.start.y for q in r.seen):
             continue  # on its topmost observed line
         gain = r.end.y - r.start.y
+        if bounded and r.dest == r.start:
+            out.append(f"robot {r.robot}, below its top line, does not move (its destination is its own position)")
+            continue
         if bounded:
             way = dist2(r.start, r.dest)
             travel2 = way if delta is None or way < delta * delta else delta * delta
@@ -231,16 +239,20 @@ def positive_progress(step: StepInfo) -> list[str]:
 
 @claim("step")
 def bounded_progress(step: StepInfo) -> list[str]:
-    """Lemma 7, bounded reading: it gains at least sqrt(3)/2 of its guaranteed travel."""
+    """Lemma 7, bounded reading: it moves, and gains at least sqrt(3)/2 of its guaranteed travel."""
     return _progress(step, bounded=True)
 
 
 @claim("step")
 def along_go_lines(step: StepInfo) -> list[str]:
-    """Lemma 7: robots below their top line move vertically or along a 60/120-degree Go-line."""
+    """Lemma 7: robots below their top line move ("always moves", its proof says), vertically
+    or along a 60/120-degree Go-line; a robot whose destination is its own position does not."""
     out = []
     for r in step.moves:
         if not any(q.y > r.start.y for q in r.seen):
+            continue
+        if r.dest == r.start:
+            out.append(f"robot {r.robot}, below its top line, does not move (its destination is its own position)")
             continue
         dx, dy = r.end.x - r.start.x, r.end.y - r.start.y
         if dy < 0 or (dx and dy * dy != 3 * dx * dx):
@@ -277,3 +289,64 @@ def gathers_at_T(execution: ExecutionInfo) -> tuple[int, str] | None:
     if k is not None and execution.positions[k][0] != t:
         return k, f"gathered at {execution.positions[k][0]}, not at T = {t}"
     return None
+
+
+@claim("execution")
+def formula_height(execution: ExecutionInfo) -> tuple[int, str] | None:
+    """Lemma 9's formula: robots that gather do so at the height Y_max(0) + sqrt3/2 d, d the
+    distance between the extremal points (leftmost and rightmost) of the initial top line.
+    Only the height: where on that line the meeting point lies is T's business (lemma-9)."""
+    k = execution.gathered_at
+    if k is None:
+        return None
+    y_max, lo, hi = top_line(execution.positions[0])
+    height = y_max + SQRT3 / 2 * (hi - lo)
+    at = execution.positions[k][0]
+    if at.y == height:
+        return None
+    return k, f"gathered at {at}, not at the height Y_max(0) + sqrt3/2 d = {brief(height)} (d = {brief(hi - lo)})"
+
+
+@claim("execution")
+def extremal_apex_vertex(execution: ExecutionInfo) -> list[tuple[int, str]]:
+    """Lemma 9's proof: an extremal robot that computes the equilateral triangle computes the
+    vertex on its own extremal line when its partner is non-extremal, and T when the partner is
+    on the other extremal line.
+
+    Judged only on the cycles that compute the triangle: those whose case is
+    :data:`algorithms.golines.APEX` (B(1.2)(ii), the algorithm's one equilateral rule), whose
+    partner is the farthest position the robot saw on its line and whose destination is the
+    apex. A destination that happens to make an equilateral triangle with some position (a
+    vertical B(2.1) move, a Go-line point) is no apex the robot computed. "Extremal": on
+    exactly one extremal line of the initial configuration.
+    """
+    lines = extremal_lines(execution.positions[0])
+    t = extremal_apex(*lines)
+    out = []
+    for r in execution.moves:
+        mine = on_extremal_lines(r.start, lines)
+        others = [q for q in r.seen if q != r.start]
+        if len(mine) != 1 or golines.case(r.start, others) != golines.APEX:
+            continue
+        [line] = mine
+        partner = max(others, key=lambda q: q.x - r.start.x if q.x > r.start.x else r.start.x - q.x)
+        if not (is_equilateral(r.start, partner, r.dest) and r.dest.y > r.start.y):
+            continue  # not the apex (a replayed cycle of this case always goes there)
+        theirs = on_extremal_lines(partner, lines)
+        if theirs and line not in theirs and r.dest != t:
+            out.append(
+                (
+                    r.step,
+                    f"robot {r.robot} on an extremal line computes the apex {r.dest} with the extremal position "
+                    f"{partner} of the other line, not T = {t}",
+                )
+            )
+        elif not theirs and line not in on_extremal_lines(r.dest, lines):
+            out.append(
+                (
+                    r.step,
+                    f"robot {r.robot} on an extremal line computes the apex {r.dest} with the non-extremal position "
+                    f"{partner}, off its own extremal line",
+                )
+            )
+    return out

@@ -3,16 +3,19 @@
 - ``lemma-5/no-wait`` (proof of Lemma 5): "no robot in the hull waits indefinitely";
   broken by a lasso in which some robot never moves again;
 - ``symmetry-broken`` (Section 4.1): the waiting rules ensure "that symmetry is
-  eventually broken"; broken by a lasso that never gathers and in which every
-  configuration has a nontrivial symmetry;
+  eventually broken", read as "infinitely often asymmetric" (a symmetry that comes back
+  for good is not broken); broken by a lasso that never gathers and in which every
+  configuration of the repeated part has a nontrivial symmetry;
 - ``lemma-6/three-longest`` and ``lemma-6/four-longest`` (proof of Lemma 6): single robots
   within delta whose four triangles have three (four) longest lines gather within two
   rounds;
-- ``lemma-9/formula`` (Lemma 9's formula): the robots gather at the apex of the
-  equilateral triangle over the extremal points of L1(t0), Y_max(0) + sqrt3/2 d;
-- ``lemma-9/extremal-apex`` (proof of Lemma 9): an extremal robot computing an
-  equilateral apex with a non-extremal position computes a vertex on its own extremal
-  line, and with an extremal robot of the other line computes T.
+- ``lemma-9/formula`` (Lemma 9's formula): the robots gather at the height
+  Y_max(0) + sqrt3/2 d, d the distance between the extremal points of L1(t0);
+- ``lemma-9/extremal-apex`` (proof of Lemma 9): an extremal robot computing the
+  equilateral triangle (Case B(1.2)(ii)) with a non-extremal position computes a vertex on
+  its own extremal line, and with an extremal robot of the other line computes T.
+
+The last two are claims-API functions of :mod:`verify.claims.paper`, registered here.
 """
 
 from __future__ import annotations
@@ -22,9 +25,12 @@ from math import lcm
 
 from algorithms.errors import GeometryError
 from algorithms.field import SQRT3
-from algorithms.geometry import Point, Similarity, diameter2, dist2, is_equilateral
-from verify.claims.records import Checker, MoveRecord, Violation, extremal_apex, extremal_lines
+from algorithms.geometry import Point, Similarity, diameter2, dist2
+from verify.claims import paper
+from verify.claims.api import checker
+from verify.claims.records import Checker, MoveRecord, Violation
 from verify.model.execution import Run
+from verify.model.generators import inside_isosceles
 from verify.model.loops import LoopCheck
 from verify.model.trace import Trace
 
@@ -115,6 +121,11 @@ def longest_lines(config: Sequence[Point]) -> set[frozenset[Point]]:
 
 
 def _within_delta_gathers(claim: str, lines: int) -> Checker:
+    """A case of Lemma 6's proof: exactly ``lines`` longest lines, and not the proof's third
+    case (a robot inside an isosceles or equilateral triangle), which the proof treats apart
+    ("If one robot is located inside an isosceles or an equilateral triangle", in at most
+    three rounds): a sub-claim of a proof is judged only on configurations of its case."""
+
     def check(trace: Trace, run: Run, records: list[MoveRecord], loop: LoopCheck | None) -> list[Violation]:
         delta = trace.model.delta
         if delta is None:
@@ -122,7 +133,7 @@ def _within_delta_gathers(claim: str, lines: int) -> Checker:
         for k, config in enumerate(run.positions):
             if len(set(config)) != len(config) or len(config) != 4 or diameter2(config) > delta * delta:
                 continue
-            if len(longest_lines(config)) != lines:
+            if len(longest_lines(config)) != lines or inside_isosceles(config):
                 continue
             window = run.gathered[k : k + 3]
             if any(window):
@@ -143,60 +154,15 @@ def top_line_apex(config: Sequence[Point]) -> Point:
     return Point((lo + hi) / 2, top + SQRT3 / 2 * (hi - lo))
 
 
-def _formula(trace: Trace, run: Run, records: list[MoveRecord], loop: LoopCheck | None) -> list[Violation]:
-    k = run.gathered_at()
-    t = top_line_apex(trace.initial)
-    if k is not None and run.positions[k][0] != t:
-        return [Violation("lemma-9/formula", k, f"gathered at {run.positions[k][0]}, not at Y_max(0) + sqrt3/2 d: {t}")]
-    return []
-
-
-def _extremal_apex(trace: Trace, run: Run, records: list[MoveRecord], loop: LoopCheck | None) -> list[Violation]:
-    c1, c2 = extremal_lines(trace.initial)
-    t = extremal_apex(c1, c2)
-
-    def side(p: Point) -> set[int]:
-        return {n for n, on in ((1, p.y - SQRT3 * p.x == c1), (2, p.y + SQRT3 * p.x == c2)) if on}
-
-    out = []
-    for r in records:
-        mine = side(r.start)
-        if len(mine) != 1 or r.dest == r.start:
-            continue
-        [line] = mine
-        for q in r.seen:
-            if not is_equilateral(r.start, q, r.dest) or r.dest.y <= max(r.start.y, q.y):
-                continue
-            other = side(q)
-            if other and line not in other and r.dest != t:
-                out.append(
-                    Violation(
-                        "lemma-9/extremal-apex",
-                        r.step,
-                        f"robot {r.robot} on an extremal line computes the apex {r.dest} with an extremal robot "
-                        f"of the other line, not T = {t}",
-                    )
-                )
-            elif not other and line not in side(r.dest):
-                out.append(
-                    Violation(
-                        "lemma-9/extremal-apex",
-                        r.step,
-                        f"robot {r.robot} on an extremal line computes the apex {r.dest} with a non-extremal "
-                        "position, off its own extremal line",
-                    )
-                )
-    return out
-
-
 #: claim id -> (algorithm, checker), merged into verify.claims.properties.PROPERTIES
 PROOF_PROPERTIES: dict[str, tuple[str, Checker]] = {
     "lemma-5/no-wait": ("gather42", _no_wait),
     "symmetry-broken": ("gather42", _symmetry_kept),
     "lemma-6/three-longest": ("gather42", _within_delta_gathers("lemma-6/three-longest", 3)),
     "lemma-6/four-longest": ("gather42", _within_delta_gathers("lemma-6/four-longest", 4)),
-    "lemma-9/formula": ("golines", _formula),
-    "lemma-9/extremal-apex": ("golines", _extremal_apex),
+    # Algorithm 2's checkers are written with the claims API, beside the lemmas' (verify/claims/paper.py)
+    "lemma-9/formula": ("golines", checker("lemma-9/formula", "execution", paper.formula_height)),
+    "lemma-9/extremal-apex": ("golines", checker("lemma-9/extremal-apex", "execution", paper.extremal_apex_vertex)),
 }
 
 

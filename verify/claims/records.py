@@ -15,7 +15,17 @@ from verify.model.execution import Run
 from verify.model.loops import LoopCheck
 from verify.model.trace import Trace
 
-__all__ = ["Checker", "MoveRecord", "Violation", "extremal_apex", "extremal_lines", "horizontal_width", "move_records"]
+__all__ = [
+    "Checker",
+    "MoveRecord",
+    "Violation",
+    "extremal_apex",
+    "extremal_lines",
+    "horizontal_width",
+    "move_records",
+    "on_extremal_lines",
+    "top_line",
+]
 
 
 @dataclass(frozen=True, slots=True)
@@ -91,6 +101,20 @@ def extremal_lines(config: Sequence[Point]) -> tuple[QSqrt3, QSqrt3]:
 def extremal_apex(c1: QSqrt3, c2: QSqrt3) -> Point:
     """T, where the extremal lines y - sqrt3 x = c1 and y + sqrt3 x = c2 meet."""
     return Point((c2 - c1) / (2 * SQRT3), (c1 + c2) / 2)
+
+
+def on_extremal_lines(p: Point, lines: tuple[QSqrt3, QSqrt3]) -> frozenset[int]:
+    """Which of the extremal lines (1: y - sqrt3 x = c1, 2: y + sqrt3 x = c2) pass through p."""
+    c1, c2 = lines
+    return frozenset(n for n, on in ((1, p.y - SQRT3 * p.x == c1), (2, p.y + SQRT3 * p.x == c2)) if on)
+
+
+def top_line(config: Sequence[Point]) -> tuple[QSqrt3, QSqrt3, QSqrt3]:
+    """The topmost line L1 of a configuration: its height Y_max and the abscissae of its
+    extremal points (its leftmost and rightmost positions), d = their difference."""
+    y_max = max(p.y for p in config)
+    xs = [p.x for p in config if p.y == y_max]
+    return y_max, min(xs), max(xs)
 
 
 #: A claim's checker: the trace, its run, its completed cycles and its loop (if valid) ->

@@ -141,7 +141,8 @@ CLAIMS: tuple[Claim, ...] = (
         "Section 4.3, proof of Lemma 6",
         "If there are three longest lines: ... In all these scenarios, gathering will be achieved in at most 2 rounds.",
         "4 single robots within delta of each other whose four triangles have exactly three distinct longest "
-        "sides (tied longest sides all counted) are gathered at most 2 rounds later",
+        "sides (tied longest sides all counted), none of them inside an isosceles or equilateral triangle of the "
+        "other three (the proof's third case, treated apart), are gathered at most 2 rounds later",
         "gather42",
         _A1,
         ALG1_MODEL,
@@ -154,7 +155,8 @@ CLAIMS: tuple[Claim, ...] = (
         "triangle. Now, according to Lemma 16 discussed in [kim2023gathering], that type of configuration can be "
         "gathered in two rounds.",
         "4 single robots within delta of each other whose four triangles have four distinct longest sides "
-        "(tied longest sides all counted) are gathered at most 2 rounds later",
+        "(tied longest sides all counted), none of them inside an isosceles or equilateral triangle of the other "
+        "three (the proof's third case, treated apart), are gathered at most 2 rounds later",
         "gather42",
         _A1,
         ALG1_MODEL,

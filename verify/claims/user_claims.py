@@ -2,7 +2,8 @@
 
 A claim is a function that returns a violation message, or None when the claim holds,
 and says what it speaks of: each configuration, each step or event, the whole execution,
-or a goal reached "eventually" (:mod:`verify.claims.api` has the details). The paper's own
+or a goal reached eventually, again and again, or for good (the temporal kinds;
+:mod:`verify.claims.api` has the details). The paper's own
 claims are written the same way (:mod:`verify.claims.paper`).
 
 For a valid loop the states and cycles go on past the recorded ones, as many passes of the
@@ -17,7 +18,7 @@ from __future__ import annotations
 import re
 from collections.abc import Callable, Sequence
 
-from verify.claims.api import ABOUT, ExecutionInfo, StepInfo, checker, claim
+from verify.claims.api import ABOUT, TEMPORAL, ExecutionInfo, StepInfo, checker, claim
 from verify.claims.breaks import EVENTUAL
 from verify.claims.claim import Claim
 from verify.claims.properties import PROPERTIES
@@ -63,7 +64,7 @@ def register_claim(fn: Callable[..., object] | str, about: str | None = None, na
     words = doc[0] if doc else f"your claim {name}"
     USER_CLAIMS[name] = Claim(name, "your claim", words, words, "*", (), "the model you give", "search")
     PROPERTIES[name] = ("**", checker(name, about, fn))
-    if about in ("eventually", "execution"):
+    if about in (*TEMPORAL, "execution"):
         EVENTUAL.add(name)
     else:
         EVENTUAL.discard(name)

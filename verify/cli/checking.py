@@ -25,8 +25,10 @@ from verify.model.model import Model
 from verify.model.user_robograms import load_user_algorithm
 from verify.project import counterexamples_dir, project_root, seed_counterexamples
 from verify.verdicts.bounds import DEFAULT_BOUNDS, EXPLORE_STOPS, Bounds
-from verify.verdicts.check import check_claim, cite_strongest, stop_fractions
+from verify.verdicts.check import check_claim, cite_strongest
 from verify.verdicts.every_reading import check_under, only_generic, user_model
+from verify.verdicts.evidence import no_contradiction
+from verify.verdicts.plans import stop_fractions
 from verify.verdicts.report import load_results, write_report
 
 
@@ -135,6 +137,7 @@ def run_checks(
                 found = ([] if reading else found) + extra
                 if not algorithm:  # a file saved for one cell may be the strongest of another
                     found = cite_strongest(c, found, folder)
+                    no_contradiction(c, found, folder)  # nor may it refute a cell proved (an internal error)
                 if stop is not None:
                     stop.check()  # an interrupt swallowed on the way: keep nothing it may have cut short
                 if partial is not None:

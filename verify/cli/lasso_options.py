@@ -6,8 +6,8 @@ import argparse
 
 from verify.cli.split_options import positive
 from verify.proofs.lasso_results import FRAMES, STOPS
-from verify.verdicts.check import search_plan
 from verify.verdicts.lasso import CHECK_PLAN, LassoPlan
+from verify.verdicts.plans import search_plan
 
 __all__ = ["add_lasso_options", "lasso_plan"]
 

@@ -176,7 +176,7 @@ def build_parser() -> argparse.ArgumentParser:
         "--variant",
         metavar="VARIANT",
         help="replay under this variant of the algorithm's text (gather42: pseudocode; golines: pseudocode, "
-        "prose, intended-pseudocode, intended-prose), the adversary's choices unchanged",
+        "prose, intended-pseudocode, intended-prose, intended-meet-top), the adversary's choices unchanged",
     )
     p.add_argument(
         "--model",

@@ -25,7 +25,8 @@ def write_proofs(claims: Sequence[Claim], results: Sequence[CheckResult], folder
     """The SMT-LIB 2 queries and manifest of every claim proved by a case split, and of each
     reading proved for N <= B by its per-cycle invariant (one folder per variant)."""
     for c in claims:
-        bounded = [r for r in results if r.claim == c.id and r.verdict is Verdict.PROVED_FOR_N and r.model == "stated"]
+        per_cycle = (Verdict.PROVED_FOR_N, Verdict.PROVED)  # PROVED: every N; the files are the N <= 4 queries
+        bounded = [r for r in results if r.claim == c.id and r.verdict in per_cycle and r.model == "stated"]
         if c.id in PER_CYCLE and bounded:
             for r in bounded:
                 _write_per_cycle(c, r.variant, folder, stdout)

@@ -15,7 +15,7 @@ from verify.cli.checking import named_and_yours, refuse_model_options, result_li
 from verify.cli.lasso_options import lasso_plan
 from verify.cli.split_options import split_results
 from verify.errors import UsageError
-from verify.model.user_robograms import load_user_algorithm
+from verify.model.user_robograms import load_user_algorithm, require_contract
 from verify.project import counterexamples_dir
 from verify.verdicts.check import (
     METHODS,
@@ -23,9 +23,9 @@ from verify.verdicts.check import (
     applicable_to_yours,
     search_claim,
     search_yours,
-    stop_fractions,
 )
 from verify.verdicts.every_reading import only_generic, user_model
+from verify.verdicts.plans import stop_fractions
 
 #: Work counters of the search methods, summed in ``verify search``'s statistics line.
 WORK = {
@@ -71,6 +71,7 @@ def _search_yours(claims: list[Claim], methods: Sequence[str], args: argparse.Na
     model = user_model(
         args.scheduler, args.n, tuple(args.k) if args.k else None, args.agreement, args.rigid, args.delta
     )
+    require_contract(algorithm, model)  # order and state: refused before any search
     folder = Path(args.dir) if args.dir else Path("findings")
     results = []
     for c in claims:

@@ -8,20 +8,87 @@ constant c, so a search starts in the field those constants generate too."""
 
 from __future__ import annotations
 
+import itertools
 import random
 from collections.abc import Sequence
 from fractions import Fraction
 
 from algorithms.field import SQRT3, QSqrt3, exact
-from algorithms.geometry import Point, Similarity
+from algorithms.geometry import Point, Similarity, cross, is_equilateral, isosceles_vertex
 from verify.model.semantics import Configuration
 
-__all__ = ["SHAPES", "configuration", "lattice_point"]
+__all__ = [
+    "LONGEST_SHAPES",
+    "SHAPES",
+    "configuration",
+    "inside_isosceles",
+    "lattice_point",
+    "longest_sides",
+    "shrink_within",
+]
 
 
 def lattice_point(i: int, j: int) -> Point:
     """i*(1, 0) + j*(1/2, sqrt3/2): the triangular lattice."""
     return Point(exact(i) + exact(j) / 2, SQRT3 * j / 2)
+
+
+def longest_sides(config: Sequence[Point]) -> int:
+    """How many distinct segments are a longest side (ties all counted) of one of the
+    triangles of three of the points: the case split of Lemma 6's proof."""
+    found: set[frozenset[Point]] = set()
+    for tri in itertools.combinations(config, 3):
+        sides = [(tri[0], tri[1]), (tri[1], tri[2]), (tri[0], tri[2])]
+        lengths = [(a.x - b.x) ** 2 + (a.y - b.y) ** 2 for a, b in sides]
+        top = max(lengths)
+        found.update(frozenset(side) for side, d in zip(sides, lengths, strict=True) if d == top)
+    return len(found)
+
+
+def inside_isosceles(config: Sequence[Point]) -> bool:
+    """Lemma 6's third case: one robot strictly inside the triangle of the other three, an
+    isosceles or equilateral one."""
+    for i, p in enumerate(config):
+        a, b, c = (q for j, q in enumerate(config) if j != i)
+        if not (isosceles_vertex(a, b, c) is not None or is_equilateral(a, b, c)):
+            continue
+        sides = [cross(a, b, p), cross(b, c, p), cross(c, a, p)]
+        if all(s > 0 for s in sides) or all(s < 0 for s in sides):
+            return True
+    return False
+
+
+#: Four distinct points with exactly this many longest sides and no robot inside an isosceles
+#: or equilateral triangle of the others (the first two cases of Lemma 6's proof).
+LONGEST_SHAPES = {"three-longest": 3, "four-longest": 4}
+#: The points they are drawn from: the triangular lattice and the square grid near the origin.
+_NEAR = tuple(
+    dict.fromkeys(
+        [lattice_point(i, j) for i in range(-2, 3) for j in range(-2, 3)]
+        + [Point(exact(i), exact(j)) for i in range(-2, 3) for j in range(-2, 3)]
+    )
+)
+
+
+def _with_longest_sides(rng: random.Random, lines: int) -> list[Point]:
+    """Four distinct points with exactly ``lines`` longest sides, drawn until they have."""
+    while True:  # about one draw in five has three longest sides, one in thirty four
+        pts = rng.sample(_NEAR, 4)
+        if longest_sides(pts) == lines and not inside_isosceles(pts):
+            return pts
+
+
+def shrink_within(config: Sequence[Point], delta: QSqrt3) -> tuple[Point, ...]:
+    """The configuration scaled about its first robot by a power of 1/2 (times 1/20) until
+    every distance between robots is at most delta (Lemma 6's premise)."""
+    d2 = max(((a.x - b.x) ** 2 + (a.y - b.y) ** 2 for a in config for b in config), default=exact(0))
+    if not d2:
+        return tuple(config)
+    k = exact(Fraction(1, 20))
+    while k * k * d2 > delta * delta:
+        k = k / 2
+    o = config[0]
+    return tuple(Point(o.x + k * (p.x - o.x), o.y + k * (p.y - o.y)) for p in config)
 
 
 def _rat(rng: random.Random, span: int = 20, den: int = 4) -> QSqrt3:
@@ -57,6 +124,8 @@ def _shape(name: str, n: int, rng: random.Random, constants: Sequence[object] = 
     elif name == "co-located":
         p = free()
         base = [p, p] + [free() for _ in range(max(0, n - 2))]
+    elif name in LONGEST_SHAPES:
+        base = _with_longest_sides(rng, LONGEST_SHAPES[name])
     elif name == "levels":  # robots on a few horizontal lines, for the Go-line rules
         ys = [exact(rng.randint(0, 6)) for _ in range(3)]
         base = [Point(exact(rng.randint(-8, 8)), rng.choice(ys)) for _ in range(n)]

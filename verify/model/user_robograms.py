@@ -21,8 +21,11 @@ from algorithms.field import QSqrt3
 from algorithms.geometry.point import Point
 from algorithms.registry import AlgorithmSpec, register_user_algorithm
 from verify.errors import UsageError
+from verify.model.contract import check_contract, importable
+from verify.model.model import Model
+from verify.model.views import legal_view_sizes
 
-__all__ = ["import_function", "load_user_algorithm", "register_robogram"]
+__all__ = ["import_function", "load_user_algorithm", "register_robogram", "require_contract"]
 
 _SPEC = re.compile(r"[A-Za-z_][A-Za-z0-9_]*(\.[A-Za-z_][A-Za-z0-9_]*)*:[A-Za-z_][A-Za-z0-9_]*")
 
@@ -95,9 +98,25 @@ def import_function(spec: str, flag: str, example: str) -> tuple[Callable[..., o
     return fn, getattr(module, "__file__", module_name) or module_name
 
 
+#: id -> (the function as given, the module:function a fresh interpreter imports it by).
+_RAW: dict[str, tuple[Callable[..., object], str | None]] = {}
+
+
+def require_contract(algorithm: str, model: Model) -> str | None:
+    """Refuse a robogram of yours that breaks the robogram contract on the observations
+    ``model`` can show (verify/model/contract.py); what was checked, in words (None for
+    the paper's robograms)."""
+    if algorithm not in _RAW:
+        return None
+    fn, importable_as = _RAW[algorithm]
+    sizes = sorted({s for m in range(1, model.n) for s in legal_view_sizes(m, model) if s >= 1})
+    return check_contract(algorithm, fn, sizes, importable_as)  # type: ignore[arg-type]
+
+
 def load_user_algorithm(spec: str) -> AlgorithmSpec:
     """Import ``module:function`` and register it as an algorithm with that id."""
     fn, where = import_function(spec, "--algorithm", "examples.centroid:robogram")
+    _RAW[spec] = (fn, spec)
     algorithm = AlgorithmSpec(
         id=spec,
         title=f"user robogram {spec}",
@@ -112,6 +131,16 @@ def load_user_algorithm(spec: str) -> AlgorithmSpec:
 
 
 _NAME = re.compile(r"[A-Za-z_][A-Za-z0-9_.]*(:[A-Za-z_][A-Za-z0-9_.]*)?")
+
+
+def _import_path(fn: Callable[..., object]) -> str | None:
+    """The module:function a fresh interpreter would import ``fn`` by, if there is one."""
+    module, qualname = getattr(fn, "__module__", None), getattr(fn, "__qualname__", "")
+    path = f"{module}:{qualname}"
+    if not module or not _SPEC.fullmatch(path) or not importable(path):
+        return None
+    loaded = sys.modules.get(module)
+    return path if loaded is not None and getattr(loaded, qualname, None) is fn else None
 
 
 def register_robogram(robogram: Callable[..., object] | str, name: str | None = None) -> str:
@@ -141,6 +170,7 @@ def register_robogram(robogram: Callable[..., object] | str, name: str | None = 
         name = f"{module}:{getattr(robogram, '__name__', '')}"
     if not _NAME.fullmatch(name):
         raise UsageError(f"a robogram's name is a dotted name or module:function, got {name!r}; pass name=")
+    _RAW[name] = (robogram, _import_path(robogram))
     algorithm = AlgorithmSpec(
         id=name,
         title=f"user robogram {name}",

@@ -6,9 +6,11 @@ of the frame-fixing case. An active robot's move (:meth:`Encoding.moves`) is its
 positions as offsets in its frame (mirrored: x negated), the branch conditions of its
 robogram's path on them (:func:`verify.proofs.paths_z3.condition_z3`), and where it ends:
 its destination brought back to global axes, or a point lam of the way there. The closing
-(:meth:`Encoding.closing`) says ``C_k[robot_map[i]] = S(C0[i])`` for the model's frame
-group. Each constraint carries whether it is a disequality, which the solver child first
-leaves out (nlsat finds them hard). :meth:`Encoding.script` writes a conjunction as
+similarity (:meth:`Encoding.similarity`) is S of the model's frame group, and
+:meth:`Encoding.lands` says ``C_k[robot_map[i]] = S(C0[i])`` for one robot, so that each
+robot's closing equation can join the query of its own choice. Each constraint carries
+whether it is a disequality, which the solver child first leaves out (nlsat finds them
+hard). :meth:`Encoding.script` writes a conjunction as
 SMT-LIB 2 text, each constraint's text computed once and never simplified, so one pattern
 always gives one text.
 """
@@ -172,6 +174,40 @@ class Encoding:
             fx, fy = ends[robot_map[i]]
             out += [(fx == ma * x - mb * y + tx, False), (fy == mb * x + ma * y + ty, False)]
         return out, ["ma", "mb", "tx", "ty"]
+
+    def similarity(self, mirror: bool) -> tuple[Any, list[Constraint], list[str]]:
+        """The closing similarity S of the frame group (y-axis: (x, y) -> (±s x + tx, s y + ty),
+        s > 0; otherwise z -> m z + t or m conj(z) + t, m nonzero): a function applying it to
+        a point's terms, the constraint that it is a similarity, and its unknowns' names."""
+        z3 = self.z3
+        tx, ty = z3.Real("tx"), z3.Real("ty")
+        if self.model.agreement == "y-axis":
+            s = z3.Real("s")
+            sx = -s if mirror else s
+
+            def apply_y(p: tuple[Any, Any]) -> tuple[Any, Any]:
+                return sx * p[0] + tx, s * p[1] + ty
+
+            return apply_y, [(s > 0, False)], ["s", "tx", "ty"]
+        ma, mb = z3.Real("ma"), z3.Real("mb")
+
+        def apply(p: tuple[Any, Any]) -> tuple[Any, Any]:
+            x, y = p[0], -p[1] if mirror else p[1]
+            return ma * x - mb * y + tx, mb * x + ma * y + ty
+
+        return apply, [(ma * ma + mb * mb > 0, False)], ["ma", "mb", "tx", "ty"]
+
+    def not_shrinking(self) -> Constraint:
+        """S does not shrink (a short stop repeated for ever must keep travelling delta)."""
+        if self.model.agreement == "y-axis":
+            return (self.z3.Real("s") >= 1, False)
+        ma, mb = self.z3.Real("ma"), self.z3.Real("mb")
+        return (ma * ma + mb * mb >= 1, False)
+
+    @staticmethod
+    def lands(end: tuple[Any, Any], image: tuple[Any, Any]) -> list[Constraint]:
+        """A robot's end point is its role's image under S: one closing equation per axis."""
+        return [(end[0] == image[0], False), (end[1] == image[1], False)]
 
     def script(self, constraints: Sequence[Constraint], names: Sequence[str]) -> tuple[str, list[int]]:
         """SMT-LIB 2 declarations and assertions of the conjunction, and the indices of its

@@ -33,7 +33,7 @@ from algorithms.geometry.point import Point
 from algorithms.registry import AlgorithmSpec, get_algorithm
 from verify.model.model import Model
 from verify.model.views import legal_view_sizes
-from verify.proofs.paths_z3 import z3_feasible
+from verify.proofs.paths_z3 import condition_z3, constant_facts, path_polys, sqrt3_facts, to_z3, z3_feasible
 from verify.proofs.symbolic import Path, Poly, cross_check, robogram_paths
 from verify.proofs.synthesis import set_partitions
 
@@ -42,7 +42,9 @@ __all__ = [
     "View",
     "all_partitions",
     "canonical_partitions",
+    "closing_classes",
     "has_smaller_image",
+    "order_invariant",
     "paths_at_origin",
     "stabilizer",
     "views",
@@ -223,6 +225,32 @@ def has_smaller_image(prefix: Sequence[PrefixItem], n: int, group: Sequence[tupl
     return False
 
 
+def closing_classes(n: int, group: Sequence[tuple[int, ...]]) -> list[tuple[int, ...]]:
+    """One robot map per class of conjugacy under ``group`` (the relabellings keeping C0's
+    coincidences): the lexicographically least of each class. Relabelling a lasso by sigma
+    conjugates its robot map (robot_map -> sigma robot_map sigma^-1), so a lasso with any
+    map of the class has a relabelled twin with the least one. The largest classes come
+    first (each stands for that many robot maps; the identity, whose closing admits whole
+    families of solutions with S the identity, comes last), the least map first among
+    classes of one size.
+
+    >>> [''.join(map(str, p)) for p in closing_classes(4, list(itertools.permutations(range(4))))]
+    ['0231', '0132', '1230', '1032', '0123']
+    """
+    size: dict[tuple[int, ...], int] = {}
+    for robot_map in itertools.permutations(range(n)):
+        images = set()
+        for sigma in group:
+            image = [0] * n
+            for i in range(n):
+                image[sigma[i]] = sigma[robot_map[i]]
+            images.add(tuple(image))
+        if min(images) == robot_map:
+            size[robot_map] = len(images)
+    identity = tuple(range(n))
+    return sorted(size, key=lambda p: (p == identity, -size[p], p))
+
+
 # -- the robogram's paths ---------------------------------------------------------------
 def _at_origin(seen: int) -> tuple[int, Any]:
     """The robogram's input for a robot at the origin of its frame seeing ``seen`` points:
@@ -253,3 +281,53 @@ def paths_at_origin(spec: AlgorithmSpec, variant: str | None, seen: int) -> tupl
     inputs (:func:`verify.proofs.symbolic.cross_check`); variables x1, y1, x2, y2, ... of the
     positions seen, in the order seen. Kept per robogram function."""
     return _paths(spec.id, id(spec.robogram), variant, seen)
+
+
+@lru_cache(maxsize=64)
+def _order_invariant(algorithm: str, robogram: int, variant: str | None, seen: int, rlimit: int) -> bool:
+    import z3
+
+    paths = _paths(algorithm, robogram, variant, seen)
+    r3, facts = sqrt3_facts(z3)
+    v = [z3.Real(f"v{j}") for j in range(2 * seen)]
+    points = [(v[2 * j], v[2 * j + 1]) for j in range(seen)]
+    apart = [z3.Or(x != 0, y != 0) for x, y in points]
+    apart += [z3.Or(p[0] != q[0], p[1] != q[1]) for p, q in itertools.combinations(points, 2)]
+    consts = constant_facts(z3, path_polys(paths))
+    for j in range(seen - 1):  # adjacent transpositions generate every order
+        w = list(v)
+        w[2 * j : 2 * j + 4] = v[2 * j + 2 : 2 * j + 4] + v[2 * j : 2 * j + 2]
+        for a, b in itertools.product(paths, repeat=2):
+            da = [(to_z3(d.x, v, r3), to_z3(d.y, v, r3)) for d in a.destinations]  # type: ignore[arg-type]
+            db = [(to_z3(d.x, w, r3), to_z3(d.y, w, r3)) for d in b.destinations]  # type: ignore[arg-type]
+
+            def missing(xs: list[tuple[Any, Any]], ys: list[tuple[Any, Any]]) -> Any:
+                return z3.Or(*(z3.And(*(z3.Or(p[0] != q[0], p[1] != q[1]) for q in ys)) for p in xs))
+
+            solver = z3.SolverFor("QF_NRA")
+            solver.set("rlimit", rlimit)
+            solver.add(*facts, *consts, *apart)
+            solver.add(*(condition_z3(c, v, r3) for c in a.conditions))
+            solver.add(*(condition_z3(c, w, r3) for c in b.conditions))
+            solver.add(z3.Or(missing(da, db), missing(db, da)))
+            if solver.check() != z3.unsat:  # unknown counts against: the reduction is then not used
+                return False
+    return True
+
+
+def order_invariant(spec: AlgorithmSpec, variant: str | None, seen: int, rlimit: int = 2_000_000) -> bool:
+    """Whether the robogram's allowed destinations for a robot at its origin seeing
+    ``seen`` distinct positions (none its own) are the same set in whatever order it is
+    given them: z3 shows, for every two paths and every transposition of neighbouring
+    positions, that no input takes the one path in one order and the other in the other
+    with another set of destinations (unknown: False). Then relabelling the robots of a
+    lasso, which reorders what they perceive, gives a lasso of this enumeration again
+    (each robot takes whatever path its robogram takes on the new order, to the same
+    destinations); kept per robogram function.
+
+    >>> order_invariant(get_algorithm("gather42"), None, 2)
+    True
+    """
+    if seen < 2:
+        return True
+    return _order_invariant(spec.id, id(spec.robogram), variant, seen, rlimit)

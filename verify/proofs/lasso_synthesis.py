@@ -35,6 +35,10 @@ lasso of at most k rounds with these frames and stops exists, never a proof of g
 >>> r = synthesize_lasso("doc:midpoint", None, Model("ssync", 2, (1, 1), True, None), 1)
 >>> r.status, r.replay.loop.valid, str(r.replay.loop.scale2)
 ('found', True, '1/4')
+
+The module is over 400 lines: the enumeration is one depth-first search whose orders
+(closing first for views of two or more positions, closing last for one) and prunings share
+its state; the patterns, encoding, solver, values and traces live in the lasso_* modules.
 """
 
 from __future__ import annotations
@@ -42,6 +46,7 @@ from __future__ import annotations
 import dataclasses
 import itertools
 import time
+from collections import Counter
 from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
@@ -59,7 +64,9 @@ from verify.proofs.lasso_patterns import (
     PrefixItem,
     all_partitions,
     canonical_partitions,
+    closing_classes,
     has_smaller_image,
+    order_invariant,
     paths_at_origin,
     stabilizer,
 )
@@ -83,6 +90,19 @@ class _Start:
 
 
 @dataclass(frozen=True, slots=True)
+class _Closing:
+    """The closing similarity's discrete part, chosen before the rounds: the robot map, the
+    mirror, where each robot must end (``targets[robot_map[i]] = S(C0[i])``), the
+    constraint that S is a similarity, and S's unknowns."""
+
+    robot_map: tuple[int, ...]
+    mirror: bool
+    targets: tuple[tuple[Any, Any], ...]
+    similarity: tuple[Constraint, ...]
+    names: tuple[str, ...]
+
+
+@dataclass(frozen=True, slots=True)
 class _Node:
     """A pattern prefix at the start of round t: the configuration's coincidences and
     positions, the conjunction so far, the prefix as data, the rounds chosen."""
@@ -93,6 +113,17 @@ class _Node:
     cons: tuple[Constraint, ...]
     prefix: tuple[PrefixItem, ...]
     rounds: tuple[dict[int, Move], ...]
+
+
+def _end_text(m: Move) -> str:
+    """Where a move ends, as text: moves of one robot with the same end share a closing
+    equation."""
+    return f"{m.end[0].sexpr()} {m.end[1].sexpr()}"
+
+
+#: One active robot's option: its move and the constraints it adds to the query (the
+#: move's own and, in the last round, its closing equation).
+_Option = tuple[Move, tuple[Constraint, ...]]
 
 
 class _Search:
@@ -125,6 +156,14 @@ class _Search:
         # a view of two positions may be listed in another order by a relabelling (then
         # the same path index means another path): rounds are then not pruned, only patterns
         self.orders_matter = most > 1
+        # robot maps up to conjugacy: a relabelled lasso is one of this enumeration again
+        # when no robot's destinations depend on the order it perceives its positions in
+        self.by_class = all(order_invariant(spec, variant, s) for s in range(2, most + 1))
+        # where relabelling prunes whole rounds (views of at most one position) the rounds
+        # are enumerated once and the closings last; otherwise the closing comes first and
+        # each robot's closing equation joins the query of its choice
+        self.closing_first = self.orders_matter
+        self._moves: dict[tuple[Any, ...], list[Move]] = {}
 
     @property
     def done(self) -> bool:
@@ -167,8 +206,10 @@ class _Search:
 
     # -- enumeration ----------------------------------------------------------------
     def run(self) -> None:
-        for p0 in canonical_partitions(self.n):
+        n = self.n
+        for p0 in canonical_partitions(n):
             group = tuple(stabilizer(p0))
+            maps = closing_classes(n, group) if self.by_class else list(itertools.permutations(range(n)))
             for label, spot, names in self.enc.normalisations():
                 if self.done:
                     return
@@ -176,55 +217,139 @@ class _Search:
                 pos0, free = self.enc.start(p0, spot)
                 start = _Start(p0, pos0, (*names, *free), label, group)
                 base = (*self.enc.facts, *self.enc.distinct(pos0))
-                self.round(_Node(0, p0, pos0, base, (), ()), start)
+                if not self.closing_first:
+                    self.round(_Node(0, p0, pos0, base, (), ()), start, None)
+                    continue
+                for robot_map in maps:
+                    for mirror in (False, True):
+                        apply, similarity, snames = self.enc.similarity(mirror)
+                        targets: list[tuple[Any, Any]] = [(None, None)] * n
+                        for i in range(n):
+                            targets[robot_map[i]] = apply(pos0[p0[i]])
+                        closing = _Closing(robot_map, mirror, tuple(targets), tuple(similarity), tuple(snames))
+                        prefix: tuple[PrefixItem, ...] = (("close", (robot_map, mirror)),)
+                        self.round(_Node(0, p0, pos0, base, prefix, ()), start, closing)
+                        if self.done:
+                            return
 
-    def round(self, node: _Node, start: _Start) -> None:
+    def round(self, node: _Node, start: _Start, closing: _Closing | None) -> None:
         n = self.n
+        last = closing is not None and node.t + 1 == self.k
         if self.model.scheduler == "fsync":
             actives = [tuple(range(n))]
         else:  # every nonempty set of robots, the largest first
             actives = [a for size in range(n, 0, -1) for a in itertools.combinations(range(n), size)]
+        acting = {r for chosen in node.rounds for r in chosen}
         for active in actives:
-            options: dict[int, list[Move]] = {}
+            cons = node.cons
+            if last:
+                assert closing is not None
+                if never_acting(acting | set(active), closing.robot_map):
+                    self.counts["unfair"] += 1  # some robot would never act: not a fair execution
+                    continue
+                # the robots that wait land on their targets; the others' equations join their moves
+                waiting = [c for r in range(n) if r not in active for c in self._lands(node, closing, r, None)]
+                cons = (*cons, *closing.similarity, *waiting)
+            options: dict[int, list[_Option]] = {}
             for r in active:
-                moves = self.enc.moves(node.t, node.partition, node.pos, r)
-                options[r] = [m for m in moves if self.possible([*node.cons, *m.constraints])]
+                moves = self._possible_moves(node, start, r, closing is not None)
                 if self.done:
                     return
-            self.assign(node, start, list(active), options, {}, [])
+                options[r] = [(m, (*m.constraints, *(self._lands(node, closing, r, m) if last else ()))) for m in moves]
+            order = list(active)
+            if closing is not None:
+                order.sort(key=lambda r: (len(options[r]), r))  # the robot with the fewest options first
+            self.assign(node, cons, start, closing, order, options, {}, [])
             if self.done:
                 return
+
+    def _possible_moves(self, node: _Node, start: _Start, r: int, ordered: bool) -> list[Move]:
+        """Robot r's moves whose own constraints are not unsat with the prefix; with the
+        closing first, the same for every closing (asked once, before C0's first closing
+        in the first round), the paths with the fewest unknowns first."""
+        key = (start.label, start.p0, node.t, r, repr(node.prefix[1:]))
+        hit = self._moves.get(key) if ordered else None
+        if hit is not None:
+            return hit
+        moves = self.enc.moves(node.t, node.partition, node.pos, r)
+        if ordered:
+            moves.sort(key=self._fewest_unknowns_first)
+        out = []
+        for m in moves:
+            if ordered or self.possible([*node.cons, *m.constraints]):
+                out.append(m)
+            if self.done:
+                return out
+        if ordered:
+            self._moves[key] = out
+        return out
+
+    def _fewest_unknowns_first(self, m: Move) -> int:
+        """The order of one robot's moves: a path with more equalities among its branch
+        conditions leaves fewer unknowns free, and is asked first (a stable sort: the
+        enumeration's order is kept among equals)."""
+        path = self.paths[len(m.choice.view.seen)][m.choice.path]
+        return -sum(c.relation == "==" and c.holds for c in path.conditions)
+
+    def _lands(self, node: _Node, closing: _Closing | None, r: int, m: Move | None) -> list[Constraint]:
+        assert closing is not None
+        end = node.pos[node.partition[r]] if m is None else m.end
+        return self.enc.lands(end, closing.targets[r])
 
     def assign(
         self,
         node: _Node,
+        cons: tuple[Constraint, ...],
         start: _Start,
+        closing: _Closing | None,
         todo: list[int],
-        options: dict[int, list[Move]],
+        options: dict[int, list[_Option]],
         chosen: dict[int, Move],
         extra: list[Constraint],
     ) -> None:
         """Choose the moves of the active robots one at a time (each prefix asked)."""
         if not todo:
-            self.close_round(node, start, chosen, extra)
+            self.close_round(node, cons, start, closing, chosen, extra)
             return
         r, rest = todo[0], todo[1:]
-        for m in options[r]:
-            more = [*extra, *m.constraints]
-            if chosen and rest and not self.possible([*node.cons, *more]):
+        relaxed: dict[str, bool] = {}  # the closing first: a destination's closing equation alone, asked once
+        last = closing is not None and node.t + 1 == self.k
+        ends = Counter(_end_text(m) for m, _ in options[r]) if last and chosen else Counter()
+        for m, mc in options[r]:
+            more = [*extra, *mc]
+            end = _end_text(m)
+            if ends[end] > 1:
+                if end not in relaxed:
+                    relaxed[end] = self.possible([*cons, *extra, *self._lands(node, closing, r, m)])
+                    if self.done:
+                        return
+                if not relaxed[end]:
+                    continue
+            if chosen and rest and not self.possible([*cons, *more]):
                 continue
-            self.assign(node, start, rest, options, {**chosen, r: m}, more)
+            self.assign(node, cons, start, closing, rest, options, {**chosen, r: m}, more)
             if self.done:
                 return
 
-    def close_round(self, node: _Node, start: _Start, chosen: dict[int, Move], extra: list[Constraint]) -> None:
+    def close_round(
+        self,
+        node: _Node,
+        base: tuple[Constraint, ...],
+        start: _Start,
+        closing: _Closing | None,
+        chosen: dict[int, Move],
+        extra: list[Constraint],
+    ) -> None:
         n = self.n
         prefix = (*node.prefix, ("round", {r: m.choice for r, m in chosen.items()}))
+        rounds = (*node.rounds, chosen)
+        cons = (*base, *extra)
+        if closing is not None and node.t + 1 == self.k:
+            self.complete(cons, prefix, start, closing, rounds)
+            return
         if self.symmetric(prefix, start, complete=False):
             return
-        cons = (*node.cons, *extra)
         ends = [chosen[r].end if r in chosen else node.pos[node.partition[r]] for r in range(n)]
-        rounds = (*node.rounds, chosen)
         if len(chosen) > 1 and not self.possible(cons):
             return
         if node.t + 1 == self.k:
@@ -237,9 +362,28 @@ class _Search:
             pre = (*prefix, ("partition", nxt))
             if self.symmetric(pre, start, complete=False) or not self.possible(now):
                 continue
-            self.round(_Node(node.t + 1, nxt, pos, now, pre, rounds), start)
+            self.round(_Node(node.t + 1, nxt, pos, now, pre, rounds), start, closing)
             if self.done:
                 return
+
+    def complete(
+        self,
+        cons: tuple[Constraint, ...],
+        prefix: tuple[PrefixItem, ...],
+        start: _Start,
+        closing: _Closing,
+        rounds: tuple[dict[int, Move], ...],
+    ) -> None:
+        """A complete pattern of the closing-first order: one query, its closing equations
+        already in it."""
+        if self.symmetric(prefix, start, complete=True):
+            return
+        short = any(m.choice.short for chosen in rounds for m in chosen.values())
+        lams = [nm for chosen in rounds for m in chosen.values() for nm in m.names]
+        more = [self.enc.not_shrinking()] if short else []
+        answer = self.ask([*cons, *more], [*closing.names, *start.free, *lams], "patterns")
+        if answer.status == "sat":
+            self.accept(answer, start, rounds, closing.robot_map, closing.mirror)
 
     def close(
         self,
@@ -249,7 +393,7 @@ class _Search:
         rounds: tuple[dict[int, Move], ...],
         ends: list[tuple[Any, Any]],
     ) -> None:
-        """Every closing similarity's discrete part: one query each."""
+        """The closing-last order: every closing similarity's discrete part, one query each."""
         n = self.n
         acting = {r for chosen in rounds for r in chosen}
         short = any(m.choice.short for chosen in rounds for m in chosen.values())

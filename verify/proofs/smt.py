@@ -9,6 +9,11 @@ such assignment, so "unsat for every choice" proves the statement for all point 
 Each query is an SMT-LIB 2 script decided by both solvers (verify/proofs/solvers.py). The
 proof runs in a child process that is killed at its deadline (z3 can overrun its
 own timeout), with a fresh solver per query.
+
+Lemma 4's split is about longest sides; it is about the robogram only through the premise
+that each robot goes to the midpoint of the longest side of the triangle it is shown. That
+premise is decided from the robogram's own code (verify/proofs/code_premises.py), and the
+verdict (verify/verdicts/proved.py, ``smt_check``) is "proved" only when both are.
 """
 
 from __future__ import annotations

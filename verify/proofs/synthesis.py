@@ -121,9 +121,13 @@ def _span_search(algorithm: str, variant: str | None, model: Model, claim: str, 
         stats["families"] += 1
         xs = [zero, z3.RealVal(1)] + [z3.Real(f"x{b}") for b in range(2, m)]
         ys = [zero, zero] + [z3.Real(f"y{b}") for b in range(2, m)]
-        distinct = [  # always true: the blocks are distinct points (and sqrt3 is sqrt3, and so on)
-            z3.Or(xs[a] != xs[b], ys[a] != ys[b]) for a, b in itertools.combinations(range(m), 2)
-        ] + sqrt3_facts(z3)[1] + constants
+        distinct = (
+            [  # always true: the blocks are distinct points (and sqrt3 is sqrt3, and so on)
+                z3.Or(xs[a] != xs[b], ys[a] != ys[b]) for a, b in itertools.combinations(range(m), 2)
+            ]
+            + sqrt3_facts(z3)[1]
+            + constants
+        )
         fast = z3.Solver()
         fast.set("rlimit", FAST_RLIMIT)
         fast.add(*distinct)

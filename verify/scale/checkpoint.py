@@ -26,7 +26,19 @@ FORMAT = "defected-view-search-checkpoint"
 VERSION = 1
 MAX_FINDINGS_PER_TASK = 100
 MAX_STAT = 10**15
-STAT_KEYS = {"runs", "steps", "gathered_runs", "complete", "rounds_applied", "canonical_states", "exhausted"}
+STAT_KEYS = {
+    "runs",
+    "steps",
+    "gathered_runs",
+    "complete",
+    "rounds_applied",
+    "canonical_states",
+    "exhausted",
+    # the states that met the claim's premise, and the states it was asked of (verify/claims/premises.py)
+    "premise_states",
+    "states",
+    "premise_met",
+}
 
 
 def signature_digest(signature: dict[str, Any]) -> str:

@@ -20,6 +20,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, TextIO
 
+from verify.claims.premises import PREMISES, premise_note
 from verify.claims.registry import Claim, resolve
 from verify.claims.replay import replay_trace
 from verify.claims.verdict import CheckResult, Verdict
@@ -243,6 +244,8 @@ def _verdict(run: SearchRun, g: Group, folder: Path) -> CheckResult:
             f"no violation in {total.get('runs', 0)} random executions ({total.get('steps', 0)} {unit}, "
             f"seed {g.seed}, {len(tasks)} batches of {b.batch}{cut}); {total.get('gathered_runs', 0)} of them gathered"
         )
+        if "premise_states" in total:
+            evidence += "; " + premise_note(g.claim, total["premise_states"], total["states"])
         method = "random search (bounded, split)"
     else:
         evidence = (
@@ -254,5 +257,9 @@ def _verdict(run: SearchRun, g: Group, folder: Path) -> CheckResult:
             f"from each: {total.get('rounds_applied', 0)} rounds applied, {total.get('exhausted', 0)} starts "
             f"whose whole reachable space was explored{cut})"
         )
+        if "premise_met" in total:
+            unit = "starts" if PREMISES[g.claim].start_only else "distinct configurations (counted per start)"
+            seen = len(results) if PREMISES[g.claim].start_only else total.get("canonical_states", 0)
+            evidence += "; " + premise_note(g.claim, total["premise_met"], seen, unit)
         method = "exhaustive search (bounded, split)"
     return CheckResult(g.claim, g.variant, Verdict.NOT_REFUTED, method, evidence, cmd, None, stats, g.reading)

@@ -21,15 +21,17 @@ from dataclasses import dataclass
 from typing import Any
 
 from algorithms.field import parse_number
+from algorithms.geometry.canonical import sized_key
 from algorithms.geometry.point import Point, parse_point
 from verify.claims.breaks import RELATIVE_TO_START, lasso_breaks, step_breaks_as
+from verify.claims.premises import PREMISES
 from verify.claims.readings import MODEL_VARIANTS
 from verify.claims.registry import Claim
 from verify.claims.replay import replay_trace
-from verify.model.generators import SHAPES, configuration
+from verify.model.generators import SHAPES, configuration, shrink_within
 from verify.model.trace import encode_config, encode_trace, rounds_as_events
 from verify.searches.explore import explore
-from verify.searches.random_search import random_search, shapes_for
+from verify.searches.random_search import DELTA, random_search, shapes_for, within_delta
 from verify.verdicts.exhaustive import explore_model
 
 __all__ = [
@@ -126,7 +128,10 @@ def search_tasks(group: Group, budget: Budget) -> list[Task]:
         shapes = shapes_for(group.claim) or SHAPES
         tasks = []
         for i in range(budget.starts):
-            start = tuple((x, y) for x, y in encode_config(configuration(rng, 4, shapes)))
+            config = configuration(rng, 4, shapes)
+            if within_delta(group.claim):  # Lemma 6's premise: all within delta of each other
+                config = shrink_within(config, DELTA)
+            start = tuple((x, y) for x, y in encode_config(config))
             tasks.append(Task(f"{group.name}/start-{i:04d}", group, i, budget, start))
         return tasks
     raise ValueError(f"the {group.method} search does not split into tasks")
@@ -167,6 +172,8 @@ def _random_task(task: Task, deadline: float | None) -> TaskResult:
             "gathered_runs": int(str(s["gathered_runs"])),
             "complete": int(not s["budget_exhausted"]),
         }
+        if "premise_states" in s:
+            stats.update(premise_states=int(str(s["premise_states"])), states=int(str(s["states"])))
     return {"id": task.id, "findings": findings, "stats": stats}
 
 
@@ -181,6 +188,13 @@ def _explore_task(task: Task, deadline: float | None) -> TaskResult:
     t_end = time.monotonic() + _left(deadline)
     rule = reading[1] if as_events else None
     breaks = step_breaks_as(g.claim, rule)
+    premise = PREMISES.get(g.claim)
+    met: set[object] = set()  # the classes reached that meet the claim's premise
+
+    def visit(config: tuple[Point, ...]) -> None:
+        if premise is not None and premise.holds(config, model.delta):
+            met.add(sized_key(config, model.agreement))
+
     out = explore(
         g.algorithm,
         g.variant,
@@ -194,6 +208,7 @@ def _explore_task(task: Task, deadline: float | None) -> TaskResult:
         stops,
         lasso_breaks(g.claim, rule),
         g.claim not in RELATIVE_TO_START,
+        visit if premise is not None and not premise.start_only else None,
     )
     findings = []
     if out.found is not None:
@@ -220,6 +235,8 @@ def _explore_task(task: Task, deadline: float | None) -> TaskResult:
         "exhausted": int(out.complete),
         "complete": int(finished),
     }
+    if premise is not None:
+        stats["premise_met"] = int(premise.holds(start, model.delta)) if premise.start_only else len(met)
     return {"id": task.id, "findings": findings, "stats": stats}
 
 

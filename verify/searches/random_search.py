@@ -15,15 +15,16 @@ from dataclasses import dataclass, field
 from fractions import Fraction
 
 from algorithms.field import exact, format_number
-from algorithms.geometry import Point, diameter2
+from algorithms.geometry import Point
 from algorithms.registry import get_algorithm
 from verify.claims.breaks import EVENTUAL
+from verify.claims.premises import PREMISES
 from verify.claims.properties import violations
 from verify.claims.readings import reading_model
 from verify.claims.replay import breaks_claim
 from verify.model.adversary import simulate, simulate_async
 from verify.model.execution import Run, run_steps
-from verify.model.generators import configuration
+from verify.model.generators import configuration, shrink_within
 from verify.model.model import Model
 from verify.model.trace import Loop, Trace
 from verify.searches.explore import canonical_key, robot_maps
@@ -47,11 +48,24 @@ class SearchOutcome:
 
 
 def shapes_for(claim: str) -> tuple[str, ...] | None:
+    """The start shapes a search of the claim draws from, when they are not all of them:
+    shapes that meet the claim's premise (None: every shape)."""
     if claim.startswith("lemma-1"):
         return ("collinear",)
     if claim in ("lemma-3", "lemma-4/as-stated"):
         return ("random", "lattice")
+    if claim == "lemma-4/scalene":  # generic points: no two equal sides
+        return ("random",)
+    if claim == "lemma-6/three-longest":
+        return ("three-longest",)
+    if claim == "lemma-6/four-longest":
+        return ("four-longest",)
     return None
+
+
+def within_delta(claim: str) -> bool:
+    """Whether a search of the claim starts within delta (Lemma 6's premise)."""
+    return claim == "lemma-6" or claim.startswith("lemma-6/")
 
 
 def _initial(claim: str, alg: str, rng: random.Random) -> tuple[Model, tuple[Point, ...]]:
@@ -59,14 +73,8 @@ def _initial(claim: str, alg: str, rng: random.Random) -> tuple[Model, tuple[Poi
         model = Model("fsync", 4, (2, 2), rng.random() < 0.3, DELTA)
         shapes = shapes_for(claim)
         config = configuration(rng, 4, shapes) if shapes else configuration(rng, 4)
-        if claim == "lemma-6":  # shrink into a delta-ball around the first robot
-            d2 = diameter2(config)
-            if d2:
-                k = exact(Fraction(1, 20))
-                while k * k * d2 > DELTA * DELTA:
-                    k = k / 2
-                o = config[0]
-                config = tuple(Point(o.x + k * (p.x - o.x), o.y + k * (p.y - o.y)) for p in config)
+        if within_delta(claim):  # shrink into a delta-ball around the first robot
+            config = shrink_within(config, DELTA)
         return model, config
     n = rng.randint(3, 6)
     model = Model("async", n, (1, n - 2), False, DELTA, "y-axis")
@@ -142,7 +150,8 @@ def random_search(
     alg = get_algorithm(alg_id)
     rng = random.Random(f"{claim}/{variant}/{seed}")
     t0 = time.perf_counter()
-    runs = steps = gathered = 0
+    runs = steps = gathered = met = seen = 0
+    premise = PREMISES.get(claim)
     while runs < max_runs and time.perf_counter() - t0 < budget:
         if model is None:
             run_model, config = _initial(claim, alg_id, rng)
@@ -163,6 +172,10 @@ def random_search(
             trace, run = simulate_async(alg, variant, run_model, config, events_per_run, run_seed)
             steps += len(trace.events or ())
         runs += 1
+        if premise is not None:  # the states the claim judges: each step's first (or the start)
+            judged = run.positions[:1] if premise.start_only else run.positions[:-1] or run.positions
+            seen += len(judged)
+            met += sum(1 for c in judged if premise.holds(c, model_used.delta if rounds else run_model.delta))
         if run.gathered_at() is not None:  # for good, not a meeting the robots leave
             gathered += 1
         lasso = run_lasso(trace, run, claim) if claim in EVENTUAL or claim in LASSO_CLAIMS else None
@@ -196,5 +209,6 @@ def random_search(
             "per_run": (f"{rounds_per_run} rounds" if rounds else f"{events_per_run} events")
             + ("" if model is not None or alg_id == "gather42" else ", N in 3..6"),
             **({"constants": [format_number(c) for c in constants]} if constants else {}),
+            **({"premise_states": met, "states": seen} if premise is not None else {}),
         },
     )

@@ -6,6 +6,7 @@ import dataclasses
 from pathlib import Path
 
 from verify.claims.breaks import EVENTUAL
+from verify.claims.premises import premise_note
 from verify.claims.readings import reading_model
 from verify.claims.registry import Claim
 from verify.claims.replay import replay_trace
@@ -74,6 +75,11 @@ def random_verdict(
         f"no violation in {s['runs']} random executions ({s[unit]} {unit}, {s['per_run']} each, seed {seed}"
         + ("; the time budget ran out first" if s["budget_exhausted"] else "")
         + f"); {s['gathered_runs']} of them gathered"
+        + (
+            f"; {premise_note(claim.id, int(str(s['premise_states'])), int(str(s['states'])))}"
+            if "premise_states" in s
+            else ""
+        )
         + (
             "; a run refutes an eventual property only through a loop, and none of them reached a "
             "configuration similar to an earlier one of the same run"

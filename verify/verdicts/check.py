@@ -12,8 +12,8 @@ from collections.abc import Sequence
 from fractions import Fraction
 from pathlib import Path
 
-from algorithms.errors import NumberFormatError
-from algorithms.field import QSqrt3, exact, format_number, parse_number
+from algorithms.field import QSqrt3, format_number
+from algorithms.registry import get_algorithm
 from verify.claims.breaks import EVENTUAL
 from verify.claims.properties import PROPERTIES
 from verify.claims.readings import MODEL_VARIANTS, require_reading
@@ -21,9 +21,12 @@ from verify.claims.registry import Claim, claims_named
 from verify.claims.verdict import CheckResult, Verdict, combined
 from verify.errors import UsageError
 from verify.model.model import Model
+from verify.model.user_robograms import require_contract
 from verify.project import counterexamples_dir
+from verify.proofs.convexity import convex_certificate
+from verify.proofs.symbolic import NotSymbolic
 from verify.proofs.synthesis import SYNTHESIZERS
-from verify.searches.random_search import EVENTS, ROUNDS, RUNS
+from verify.searches.random_search import EVENTS, ROUNDS, RUNS, within_delta
 from verify.verdicts.bounded import (
     DEFAULT_BUDGET,
     GUARD,
@@ -35,9 +38,10 @@ from verify.verdicts.bounded import (
     work_bound,
 )
 from verify.verdicts.bounds import DEFAULT_BOUNDS, Bounds
-from verify.verdicts.evidence import committed
+from verify.verdicts.evidence import Scope, committed, no_contradiction, unrefuted
 from verify.verdicts.exhaustive import EXPLORE_DEPTH, explore_both, explore_verdict
-from verify.verdicts.lasso import CHECK_PLAN, LassoPlan, lasso_verdict
+from verify.verdicts.lasso import LassoPlan, lasso_verdict
+from verify.verdicts.plans import search_plan, stop_fractions
 from verify.verdicts.proved import (
     CONVEXITY_PROOFS,
     collinear_check,
@@ -74,28 +78,84 @@ def check_claim(
     if claim.algorithm == "*":
         if algorithm is None or model is None:
             raise UsageError(f"{claim.id} is checked for your own robogram: pass --algorithm module:function")
+        require_contract(algorithm, model)  # order and state: refused before any verdict
         flags = f"{_model_flags(model)} {bounds.flags()}".rstrip()
         cmd = f"verify check {claim.id} --algorithm {algorithm} {flags} --seed {seed}"
         proof = convexity_proof(claim, None, model, cmd, algorithm) if claim.id in CONVEXITY_PROOFS else None
         if proof is not None:
-            return [proof]
-        runs = (bounds.runs, bounds.rounds, bounds.events)
-        first = random_verdict(claim, algorithm, None, work_bound(budget), seed, folder, save, model, cmd, None, runs)
-        if first.verdict is not Verdict.NOT_REFUTED or budget <= QUICK:
-            return [first]
-        user = (algorithm, model)
-        results = [first, explore_both(claim, None, budget, seed, folder, save, cmd, user=user, bounds=bounds)]
-        if results[-1].verdict is Verdict.NOT_REFUTED:
-            guard = max(budget, GUARD)
-            results.append(hypothesis_verdict(claim, None, guard, seed, folder, save, cmd, user=user))
-        if results[-1].verdict is Verdict.NOT_REFUTED and claim.id in SYNTHESIZERS and model.scheduler != "async":
-            guard = max(budget, SYNTHESIS_GUARD)
-            results.append(synthesis_verdict(claim, None, guard, folder, save, cmd, _STATED, user))
-        if results[-1].verdict is Verdict.NOT_REFUTED and claim.id in EVENTUAL:
-            results.append(lasso_verdict(claim, None, folder, save, cmd, user=user))
-        return [combined(results)]
-    results = [_check_variant(claim, v, budget, seed, folder, save) for v in (claim.variants or (None,))]
+            return [unrefuted(claim, proof, folder, algorithm, user_scope(claim, model))]
+        note = no_proof_note(claim, algorithm, model)
+        searched = _search_yours(claim, budget, seed, folder, save, algorithm, model, bounds, cmd)
+        return [with_note(r, note) for r in searched]
+    results = [
+        _stated(claim, v, _check_variant(claim, v, budget, seed, folder, save), folder)
+        for v in (claim.variants or (None,))
+    ]
+    no_contradiction(claim, results, folder)  # a file this run saved for one variant may break another
     return cite_strongest(claim, results, folder) if save else results
+
+
+def _stated(claim: Claim, variant: str | None, result: CheckResult, folder: Path) -> CheckResult:
+    """The stated model's cell: a finding saved under another reading (the exhaustive search's
+    rigid moves, which the stated model allows too) is cited as the stated cell cites files,
+    replayed under the stated model; ``result`` itself when that does not replay."""
+    if result.model == "stated" or result.verdict is not Verdict.REFUTED:
+        return result
+    best = committed(claim, variant, folder, "stated")
+    return dataclasses.replace(best, found_by=result.found_by or result.method) if best is not None else result
+
+
+def user_scope(claim: Claim, model: Model) -> Scope:
+    """What a convexity proof for a robogram of yours covers: executions of at most
+    ``model.n`` robots (it follows every observation of up to n - 1 points), under the
+    schedulers the claim follows from convexity for."""
+    return Scope(model.n, CONVEXITY_PROOFS[claim.id])
+
+
+def no_proof_note(claim: Claim, algorithm: str, model: Model) -> str | None:
+    """Why no convexity proof applies to a robogram of yours when symbolic execution refused
+    it (the operation it cannot follow), or None (a destination that is no convex
+    combination leaves the verdict to the searches' finding)."""
+    if claim.id not in CONVEXITY_PROOFS or model.scheduler not in CONVEXITY_PROOFS[claim.id]:
+        return None
+    try:
+        convex_certificate(get_algorithm(algorithm), None, model.n - 1)
+    except NotSymbolic as e:
+        return f"no convexity proof: symbolic execution refused the robogram ({e})"
+    return None
+
+
+def with_note(result: CheckResult, note: str | None) -> CheckResult:
+    return result if note is None else dataclasses.replace(result, evidence=f"{result.evidence}; {note}")
+
+
+def _search_yours(
+    claim: Claim,
+    budget: float,
+    seed: int,
+    folder: Path,
+    save: bool,
+    algorithm: str,
+    model: Model,
+    bounds: Bounds,
+    cmd: str,
+) -> list[CheckResult]:
+    """The searches of ``verify check --algorithm`` when no proof applies."""
+    runs = (bounds.runs, bounds.rounds, bounds.events)
+    first = random_verdict(claim, algorithm, None, work_bound(budget), seed, folder, save, model, cmd, None, runs)
+    if first.verdict is not Verdict.NOT_REFUTED or budget <= QUICK:
+        return [first]
+    user = (algorithm, model)
+    results = [first, explore_both(claim, None, budget, seed, folder, save, cmd, user=user, bounds=bounds)]
+    if results[-1].verdict is Verdict.NOT_REFUTED:
+        guard = max(budget, GUARD)
+        results.append(hypothesis_verdict(claim, None, guard, seed, folder, save, cmd, user=user))
+    if results[-1].verdict is Verdict.NOT_REFUTED and claim.id in SYNTHESIZERS and model.scheduler != "async":
+        guard = max(budget, SYNTHESIS_GUARD)
+        results.append(synthesis_verdict(claim, None, guard, folder, save, cmd, _STATED, user))
+    if results[-1].verdict is Verdict.NOT_REFUTED and claim.id in EVENTUAL:
+        results.append(lasso_verdict(claim, None, folder, save, cmd, user=user))
+    return [combined(results)]
 
 
 def cite_strongest(claim: Claim, results: list[CheckResult], folder: Path) -> list[CheckResult]:
@@ -129,29 +189,30 @@ def _check_variant(
 ) -> CheckResult:
     cmd = f"verify check {claim.id}"
     if claim.method.startswith("smt:"):
-        return smt_check(claim, variant, budget, cmd)
+        return smt_check(claim, variant, budget, cmd, folder, save)
     if claim.method == "exhaustive:collinear":
         return collinear_check(claim, variant, default_model(), folder, save, cmd)
     if claim.method == "simulation":
         return check_simulation_claim(claim, variant, cmd)
-    if claim.id in CONVEXITY_PROOFS:
-        proof = convexity_proof(claim, variant, default_model(), cmd)
-        if proof is not None:
-            return proof
+    # Both the committed files and the proof: a proof a file refutes is a contradiction (an
+    # internal error), never a verdict; with a file, the proof's own finding is not saved.
     known = committed(claim, variant, folder)
+    proof = convexity_proof(claim, variant, default_model(), cmd) if claim.id in CONVEXITY_PROOFS else None
+    keep = save and known is None
+    if proof is None:
+        proof = per_cycle_proof(claim, variant, cmd, folder=folder, save=keep)
+    if proof is None:
+        proof = ranking_proof(claim, variant, default_model(), cmd)
+    if proof is None:
+        proof = strict_span_proof(claim, variant, default_model(), cmd, folder=folder, save=keep)
+    if proof is not None:
+        proof = unrefuted(claim, proof, folder)
     if known is not None:
-        return known
-    bounded = per_cycle_proof(claim, variant, cmd, folder=folder, save=save)
-    if bounded is not None:
-        return bounded
-    ranked = ranking_proof(claim, variant, default_model(), cmd)
-    if ranked is not None:
-        return ranked
-    strict = strict_span_proof(claim, variant, default_model(), cmd, folder=folder, save=save)
-    if strict is not None:
-        return strict
+        return known  # the file (a proof for N <= B leaves a larger N open)
+    if proof is not None:
+        return proof
     cmd += f" --seed {seed}"
-    if claim.algorithm == "gather42" and claim.id in EVENTUAL:
+    if claim.algorithm == "gather42" and (claim.id in EVENTUAL or within_delta(claim.id)):
         first = explore_both(claim, variant, budget, seed, folder, save, cmd)
     else:
         first = random_verdict(claim, claim.algorithm or "", variant, work_bound(budget), seed, folder, save, None, cmd)
@@ -218,7 +279,7 @@ def search_yours(
     if method == "smt":
         proof = convexity_proof(claim, None, model, cmd, algorithm) if claim.id in CONVEXITY_PROOFS else None
         if proof is not None:
-            return proof
+            return unrefuted(claim, proof, folder, algorithm, user_scope(claim, model))
         if claim.id in SYNTHESIZERS:
             return synthesis_verdict(claim, None, budget, folder, True, cmd, _STATED, (algorithm, model))
         return CheckResult(
@@ -336,30 +397,3 @@ def search(
             raise UsageError(f"no {method} search applies to {c.id} ({c.method})")
         out.extend(search_claim(c, method, budget, seed, folder, max_depth, save, reading, fractions))
     return out
-
-
-def search_plan(budget: float, **given: object) -> LassoPlan:
-    """The lasso search of ``verify search``: the check's plan with cvc5 on z3's unknowns
-    (300,000 units), no bound on z3's work but the queries', and ``budget`` seconds at
-    most; ``given``: LassoPlan fields or LassoBudget fields to change."""
-    fields = {f.name for f in dataclasses.fields(LassoPlan)}
-    base = dataclasses.replace(
-        CHECK_PLAN.budget, cvc5_rlimit=300_000, max_queries=100_000, max_work=None, guard_seconds=120.0, seconds=budget
-    )
-    spent = dataclasses.replace(base, **{k: v for k, v in given.items() if k not in fields})  # type: ignore[arg-type]
-    return dataclasses.replace(CHECK_PLAN, budget=spent, **{k: v for k, v in given.items() if k in fields})  # type: ignore[arg-type]
-
-
-def stop_fractions(stops: Sequence[str | int | Fraction | QSqrt3]) -> tuple[QSqrt3, ...]:
-    """Stop fractions strictly between 0 and 1, each once, largest first (numbers as text are
-    parsed by the strict grammar of trace files)."""
-    out = set()
-    for s in stops:
-        try:
-            f = parse_number(s.strip()) if isinstance(s, str) else exact(s)
-        except (NumberFormatError, TypeError) as e:
-            raise UsageError(f"a stop fraction is a number such as 1/2, got {s!r} ({e})") from None
-        if not exact(0) < f < exact(1):
-            raise UsageError(f"stop fractions lie strictly between 0 and 1, got {s!r}")
-        out.add(f)
-    return tuple(sorted(out, reverse=True))

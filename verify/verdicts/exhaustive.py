@@ -9,16 +9,18 @@ from fractions import Fraction
 from pathlib import Path
 
 from algorithms.field import QSqrt3, exact, format_number
-from algorithms.geometry.canonical import IntKey
+from algorithms.geometry.canonical import IntKey, sized_key
 from verify.claims.breaks import EVENTUAL, RELATIVE_TO_START, lasso_breaks, step_breaks_as
+from verify.claims.premises import PREMISES, premise_note
 from verify.claims.registry import Claim
 from verify.claims.replay import replay_trace
 from verify.claims.verdict import CheckResult, Verdict, combined
-from verify.model.generators import SHAPES, configuration
+from verify.model.generators import SHAPES, configuration, shrink_within
 from verify.model.model import Model
+from verify.model.semantics import Configuration
 from verify.model.trace import Trace, rounds_as_events
 from verify.searches.explore import explore
-from verify.searches.random_search import shapes_for
+from verify.searches.random_search import shapes_for, within_delta
 from verify.verdicts.bounded import work_bound
 from verify.verdicts.bounds import (
     DEFAULT_BOUNDS,
@@ -175,8 +177,17 @@ def explore_verdict(
     t_end = time.monotonic() + budget
     n = 4 if user is None else model.n
     initial = [configuration(rng, n, shapes) for _ in range(EXPLORE_STARTS)]
+    if within_delta(claim.id) and model.delta is not None:  # Lemma 6's premise: all within delta
+        initial = [shrink_within(c, model.delta) for c in initial]
     classes: set[IntKey] = set()
     states = computed = 0
+    premise = PREMISES.get(claim.id)
+    premise_classes: set[object] = set()  # the classes reached that meet the claim's premise
+
+    def visit(config: Configuration) -> None:
+        if premise is not None and premise.holds(config, model.delta):
+            premise_classes.add(sized_key(config, model.agreement))  # a premise may speak of size (delta)
+
     # Iterative deepening over the starts: every start one round deep, then every start two
     # rounds deep, and so on, so that the work bound leaves every start searched to the same
     # depth (and some a round deeper) rather than a few starts searched deep and the rest not
@@ -206,12 +217,26 @@ def explore_verdict(
                 accept=lasso_breaks(claim.id, reading[1] if as_events else None),
                 prune=claim.id not in RELATIVE_TO_START,
                 classes=classes,
+                visit=visit if premise is not None and not premise.start_only else None,
             )
             states += out.states
             computed += out.computed
             if out.found is not None:
-                return _confirm_found(claim, variant, out.found, reading, as_events, seed, d, folder, save, cmd,
-                                      {"starts": i + 1, "rounds_applied": states}, user, algorithm)
+                return _confirm_found(
+                    claim,
+                    variant,
+                    out.found,
+                    reading,
+                    as_events,
+                    seed,
+                    d,
+                    folder,
+                    save,
+                    cmd,
+                    {"starts": i + 1, "rounds_applied": states},
+                    user,
+                    algorithm,
+                )
             if time.monotonic() > t_end or computed >= EXPLORE_WORK:
                 out_of_work = True  # this start's search to depth d was cut short
                 break
@@ -232,6 +257,15 @@ def explore_verdict(
         "depth_of_every_start": full,
         "starts_one_round_deeper": deeper,
     }
+    note = ""
+    if premise is not None:
+        if premise.start_only:
+            met = sum(1 for c in initial if premise.holds(c, model.delta))
+            note = "; " + premise_note(claim.id, met, len(initial), "starts")
+        else:
+            met = len(premise_classes)
+            note = "; " + premise_note(claim.id, met, len(classes), "distinct configurations")
+        stats["premise_met"] = met
     moves = (
         "rigid moves"
         if model.rigid
@@ -252,7 +286,8 @@ def explore_verdict(
         f"({states} rounds applied, {computed} configurations computed, {len(classes)} distinct configurations"
         + (f"; cut short by the bound of {EXPLORE_WORK} configurations computed, or by time" if out_of_work else "")
         + ")"
-        + (" (SSYNC rounds, which are ASYNC executions)" if as_events else ""),
+        + (" (SSYNC rounds, which are ASYNC executions)" if as_events else "")
+        + note,
         cmd,
         None,
         stats,

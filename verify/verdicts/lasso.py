@@ -86,7 +86,7 @@ class LassoPlan:
 #: The lasso search of ``verify check`` and ``verify all``: lassos of one and two rounds,
 #: rigid moves in the common frames, z3 alone (1,000,000 units a query), at most 5,000
 #: queries and 3,000,000 z3 units in all (Theorem 2's prose lasso takes 368 queries and
-#: 351,689 units; Algorithm 1 spends the bound in about 40 s without a lasso). The guard
+#: 351,689 units; Algorithm 1's rigid FSYNC lasso 191 queries and 2,345,542). The guard
 #: per query (600 s) only protects: z3 keeps to its limit well within it.
 CHECK_PLAN = LassoPlan(
     2,

@@ -1,4 +1,4 @@
-"""Verdicts from the decision procedures: z3 case splits, exhaustive enumeration, symbolic execution."""
+"""Verdicts from the decision procedures: z3 case splits, symbolic execution and z3 on every case."""
 
 from __future__ import annotations
 
@@ -10,7 +10,8 @@ from algorithms.registry import get_algorithm
 from verify.claims.registry import Claim
 from verify.claims.verdict import CheckResult, Verdict
 from verify.model.model import Model
-from verify.proofs.bounded_n import PER_CYCLE, prove_per_cycle
+from verify.proofs.bounded_n import PER_CYCLE, prove_every_n, prove_per_cycle
+from verify.proofs.code_premises import prove_scalene_premise
 from verify.proofs.convexity import convex_certificate
 from verify.proofs.enumeration import collinear_same_destination
 from verify.proofs.ranking import RANKED, prove_ranking
@@ -25,23 +26,40 @@ def default_model() -> Model:
 
 
 def collinear_check(claim: Claim, variant: str | None, model: Model, folder: Path, save: bool, cmd: str) -> CheckResult:
-    """Lemma 1's one-round statement by exhaustive enumeration under ``model``."""
-    ex = collinear_same_destination(model, variant)
-    stats = {"cases": ex.cases}
-    if ex.holds:
-        return CheckResult(
-            claim.id,
-            variant,
-            Verdict.PROVED,
-            "exhaustive enumeration",
-            ex.detail + " (the collinear branch depends only on the order of the points)",
-            cmd,
-            None,
-            stats,
+    """Lemma 1's one-round statement under ``model``, decided from the robogram's code
+    (verify/proofs/enumeration.py): proved, refuted by z3's model replayed, or unknown."""
+    out = collinear_same_destination(model, variant, claim.algorithm or "gather42")
+    stats: dict[str, object] = {"cases": out.cases, "queries": out.queries, "solver": "z3", "paths": out.paths}
+    method = "symbolic execution and z3, every order type"
+    if out.status == "proved":
+        seen = ", ".join(f"{k} point{'s' * (k != 1)}: {v} path{'s' * (v != 1)}" for k, v in out.paths.items())
+        views = (
+            "the stated view rule's views (distance-based views are among them)"
+            if model.view_rule == "distance"
+            else f"every view of the {model.view_rule!r} rule"
         )
-    assert ex.counterexample is not None
-    trace = dataclasses.replace(ex.counterexample, claim=claim.id, expect={"gathered": False})
-    return confirm(claim, variant, trace, folder, save, "exhaustive enumeration, replayed", stats, cmd)
+        negated = (
+            f"the {model.n} destinations pairwise different"
+            if model.scheduler == "fsync"
+            else "two robots (which the scheduler may activate alone) with different destinations"
+        )
+        evidence = (
+            f"decided from the robogram's code (docs/proofs.md): (1) frames: on a line, in any frame, every branch "
+            f"of the robogram depends on the observed points alone and every destination lies on the line "
+            f"(symbolic execution; {seen}, each cross-checked against the robogram on exact inputs), so a robot's "
+            f"destination is a function of the positions alone; (2) for each of the {out.cases} ways {model.n} "
+            "robots stand on a line, not all on one point (which of them share a point, the order of the points, up "
+            f"to mirror image), one z3 query: the positions free reals in that order, each robot's destination any "
+            f"path of {views}, listed in any order ({out.options} choices of robot, ordered view, path and "
+            f"destination in all), and {negated}: {out.queries} queries, each unsat (and every case has a round: "
+            f"{out.cases} more queries, each sat)"
+        )
+        return CheckResult(claim.id, variant, Verdict.PROVED, method, evidence, cmd, None, stats)
+    if out.status == "fails" and out.found is not None:
+        trace = dataclasses.replace(out.found, claim=claim.id, expect={"gathered": False})
+        found = "symbolic execution and z3: a model of collinear robots with pairwise different destinations, replayed"
+        return confirm(claim, variant, trace, folder, save, found, stats, cmd)
+    return CheckResult(claim.id, variant, Verdict.UNKNOWN, method, f"not proved: {out.detail}", cmd, None, stats)
 
 
 #: Claims that follow from "every destination is a convex combination of what the robot
@@ -89,28 +107,62 @@ def convexity_proof(
     )
 
 
-def smt_check(claim: Claim, variant: str | None, budget: float, cmd: str) -> CheckResult:
-    """Lemma 2 or Lemma 4 (scalene) by z3 and cvc5 on a complete case split (verify/proofs/smt.py)."""
+def smt_check(
+    claim: Claim, variant: str | None, budget: float, cmd: str, folder: Path | None = None, save: bool = True
+) -> CheckResult:
+    """Lemma 2, or Lemma 4 (scalene), by z3 and cvc5 on a complete case split
+    (verify/proofs/smt.py); for Lemma 4, first the split's premise, decided from the
+    robogram's code (verify/proofs/code_premises.py). A failing premise gives z3's round,
+    replayed (saved under ``folder`` when one is given and ``save``), or an unknown verdict."""
+    lemma4 = claim.method != "smt:lemma-2"
+    premise = prove_scalene_premise(claim.algorithm or "gather42", variant, default_model()) if lemma4 else None
+    if premise is not None and premise.status != "proved":
+        stats: dict[str, object] = {"queries": premise.queries, "paths": premise.paths}
+        if premise.status == "fails" and premise.found is not None:
+            trace = dataclasses.replace(premise.found, claim=claim.id, expect={"gathered": False})
+            method = "symbolic execution and z3: the premise's counterexample extended to a round, replayed"
+            keep = save and folder is not None
+            return confirm(claim, variant, trace, folder or Path("."), keep, method, stats, cmd)
+        return CheckResult(
+            claim.id,
+            variant,
+            Verdict.UNKNOWN,
+            "symbolic execution, z3 and cvc5: the premise of the case split",
+            f"not proved: {premise.detail}",
+            cmd,
+            None,
+            stats,
+        )
     prover = lemma2 if claim.method == "smt:lemma-2" else lemma4_scalene
     out = prover(max(budget, 60.0))
     stats = {"queries": out.queries}
     if out.status == "proved":
         split = "choice of the longest side of each of the 4 triangles"
-        if claim.method != "smt:lemma-2":
+        if lemma4:
             split += " and of the triangle each robot is shown"
-        return CheckResult(
-            claim.id,
-            variant,
-            Verdict.PROVED,
-            "z3 and cvc5, complete case split",
+        evidence = (
             f"every {split} that would break the claim is unsat over the six squared distances taken as "
             f"free positive reals (a relaxation of every configuration of 4 points with no two equal sides "
             f"in a triangle, degenerate triangles included): {out.queries} queries, each unsat ({out.detail}; "
-            f"`verify check {claim.id} --proof-dir DIR` writes them as SMT-LIB 2 files)",
-            cmd,
-            None,
-            stats,
+            f"`verify check {claim.id} --proof-dir DIR` writes them as SMT-LIB 2 files)"
         )
+        method = "z3 and cvc5, complete case split"
+        if premise is not None:
+            method = "symbolic execution, z3 and cvc5: the premise, then a complete case split"
+            evidence = (
+                "(1) the premise, decided from the robogram's code (docs/proofs.md): a robot shown a triangle with no "
+                "two equal sides goes to the midpoint of its longest side. Symbolic execution of the robogram for a "
+                "robot at the origin of its frame shown two free points (so every frame and both orders), z3 ruling "
+                f"out branch outcomes no input takes: {premise.paths} paths, each cross-checked against the robogram "
+                "on exact inputs; for each path, destination and choice of the longest side one query (the path's "
+                "conditions, the three sides pairwise unequal, a degenerate triangle included and a collinear triple "
+                "with one point midway excluded, that side strictly longest, the destination not its midpoint): "
+                f"{premise.queries} queries, each unsat ({premise.detail}); a similarity keeps midpoints and the "
+                "order of lengths, so it holds in global coordinates. (2) The case split: " + evidence
+            )
+            stats = {"queries": out.queries + premise.queries, "premise_queries": premise.queries}
+            stats["split_queries"], stats["paths"] = out.queries, premise.paths
+        return CheckResult(claim.id, variant, Verdict.PROVED, method, evidence, cmd, None, stats)
     return CheckResult(
         claim.id,
         variant,
@@ -131,10 +183,11 @@ def per_cycle_proof(
     folder: Path | None = None,
     save: bool = True,
 ) -> CheckResult | None:
-    """Lemma 7's claims for every N up to N_BOUND (verify/proofs/bounded_n.py). When a
-    destination breaks the property, the cycle z3 found is replayed and (with ``folder``)
-    saved as the refutation; None when the proof does not apply or z3 gives up (the
-    searches then look for an execution)."""
+    """Lemma 7's claims for every N up to N_BOUND, then for every N (verify/proofs/bounded_n.py):
+    proved when the abstract observation's queries are all unsat too, proved for N <= N_BOUND
+    when only the bounded ones are. When a destination breaks the property, the cycle z3 found
+    is replayed and (with ``folder``) saved as the refutation; None when the proof does not
+    apply or z3 gives up (the searches then look for an execution)."""
     if claim.id not in PER_CYCLE:
         return None
     try:
@@ -153,6 +206,32 @@ def per_cycle_proof(
         return confirm(claim, variant, trace, folder, save, method, stats, cmd)
     if out.status != "proved":
         return None
+    try:  # the same property for observations of any size: every N (docs/proofs.md)
+        every = prove_every_n(claim.id, claim.algorithm or "", variant)
+    except NotSymbolic as exc:
+        every = None
+        why = f"; not for every N: {exc}"
+    if every is not None and every.status == "proved":
+        evidence = (
+            "for every N, under every scheduler, view rule, stop, frame and ASYNC interleaving (pending moves "
+            "included). The invariant: every cycle of a robot below its topmost observed line moves from its start "
+            f"s along the segment to its destination d, by at least min(delta, |d - s|) (or all of it), and "
+            f"{every.detail}; the frames (translation, positive scale, mirrored x) keep it. Decided for every "
+            "observation, of any number of points, with one above the robot: the robogram's own code run on an "
+            "abstract observation S of unknown size, each aggregate it calls on S (max, min, sorted, any, all, len, "
+            "the first and last entries of a sorted list) described exactly by fresh values and the facts every "
+            "finite set satisfies, each comparison a branch z3 rules out when no input takes it "
+            f"({every.paths[0]} paths, cross-checked against the robogram on exact observations of 1 to 6 points), "
+            f"then one z3 query per path and destination, {every.queries} in all, each unsat (z3); observations of "
+            f"1 to {out.max_n - 2} points also by the bounded proof ({out.queries} queries, each unsat; `verify "
+            f"check {claim.id} --proof-dir DIR` writes those as SMT-LIB 2 files, which z3 and cvc5 decide again)"
+        )
+        stats = {"every_n": True, "max_n": out.max_n, "queries": every.queries, "unsat": every.queries}
+        stats |= {"solver": "z3", "paths": every.paths[0], "bounded_queries": out.queries}
+        method = "symbolic execution over an abstract observation and z3, per-cycle invariant"
+        return CheckResult(claim.id, variant, Verdict.PROVED, method, evidence, cmd, None, stats, reading)
+    if every is not None:
+        why = f"; not for every N: {every.detail}"
     seen = ", ".join(f"{k} point{'s' * (k > 1)}: {v} paths" for k, v in out.paths.items())
     evidence = (
         f"for every N <= {out.max_n}, under every scheduler, view rule, stop, frame and ASYNC interleaving "
@@ -163,7 +242,7 @@ def per_cycle_proof(
         f"under every reading): symbolic execution of the robogram with z3 ruling out impossible branch "
         f"outcomes ({seen}, each path cross-checked against the robogram on exact inputs), then one z3 "
         f"query per path and destination, {out.queries} in all, each unsat (z3; `verify check {claim.id} "
-        "--proof-dir DIR` writes them as SMT-LIB 2 files, which z3 and cvc5 decide again)"
+        "--proof-dir DIR` writes them as SMT-LIB 2 files, which z3 and cvc5 decide again)" + why
     )
     stats = {"max_n": out.max_n, "queries": out.queries, "unsat": out.queries, "solver": "z3", "paths": out.paths}
     method = "symbolic execution and z3, per-cycle invariant"

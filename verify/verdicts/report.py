@@ -101,9 +101,13 @@ def render(results: Sequence[CheckResult]) -> str:
         return ", ".join(f"{v.value} {sum(r.verdict is v for r in rs)}" for v in Verdict)
 
     lines.append("")
+    stated = [r for r in results if r.model == "stated"]
     lines.append(
-        f"Totals under the paper's models: {totals([r for r in results if r.model == 'stated'])}; "
-        f"under every reading: {totals(results)}."
+        f"Totals under the paper's models: {totals(stated)}; under every reading: {totals(results)}. "
+        f"A total counts cells: under the paper's models one per claim and variant of its algorithm's "
+        f"text ({len(stated)} cells for {len({r.claim for r in stated})} claims; a claim about Algorithm 2 has "
+        f"one per variant: {', '.join(_golines_variants())}); under every reading one per claim, variant and "
+        f"reading of the model ({len(results)} cells)."
     )
     lines.append(_readings_tables(results))
     lines.append(_cited_files(results))
@@ -113,6 +117,11 @@ def render(results: Sequence[CheckResult]) -> str:
         lines.append(_claim_section(c))
     lines.append(AMBIGUITIES)
     return "\n".join(lines).rstrip() + "\n"
+
+
+def _golines_variants() -> list[str]:
+    """The variants Algorithm 2's claims are checked under (the registry's)."""
+    return next((list(c.variants) for c in CLAIMS if c.algorithm == "golines" and c.variants), [])
 
 
 def refutes_text(cells: Sequence[tuple[str | None, str]]) -> str:

@@ -32,7 +32,17 @@ from verify.model.trace import Trace
 from verify.model.trace_reader import read_trace
 from verify.project import relative
 
-__all__ = ["Cell", "Reread", "Strongest", "reread", "refuted_readings", "strongest", "replay_command"]
+__all__ = [
+    "Cell",
+    "Reread",
+    "Strongest",
+    "cached_trace",
+    "read_cached",
+    "reread",
+    "refuted_readings",
+    "strongest",
+    "replay_command",
+]
 
 #: (variant of the algorithm's text, reading of the model)
 Cell = tuple[str | None, str]
@@ -65,7 +75,7 @@ def reread(path: str, variant: str | None, reading: str) -> Reread | None:
 
 @functools.lru_cache(maxsize=8192)
 def _reread(path: str, size: int, mtime_ns: int, variant: str | None, reading: str) -> Reread | None:
-    own = _read(path, size, mtime_ns)
+    own = read_cached(path, size, mtime_ns)
     if own is None:
         return None
     try:
@@ -85,14 +95,14 @@ def _reread(path: str, size: int, mtime_ns: int, variant: str | None, reading: s
     return Reread(result.steps, result.unit, broken)
 
 
-def _trace(path: str) -> Trace | None:
+def cached_trace(path: str) -> Trace | None:
     """The file's trace (read once while the file is unchanged), or None if it is none."""
     st = os.stat(path)
-    return _read(path, st.st_size, st.st_mtime_ns)
+    return read_cached(path, st.st_size, st.st_mtime_ns)
 
 
 @functools.lru_cache(maxsize=4096)
-def _read(path: str, size: int, mtime_ns: int) -> Trace | None:
+def read_cached(path: str, size: int, mtime_ns: int) -> Trace | None:
     try:
         return read_trace(path)
     except ToolkitError:
@@ -136,7 +146,7 @@ def strongest(claim: Claim, variant: str | None, reading: str, folder: Path) -> 
     ranked = []
     for p in trace_files(folder):
         path = str(p)
-        trace = _trace(path)
+        trace = cached_trace(path)
         if trace is None or trace.algorithm != claim.algorithm:
             continue
         here = reread(path, _variant(claim, variant), reading)
@@ -167,7 +177,7 @@ def replay_command(claim: Claim, found: Strongest) -> str:
     relative_path = relative(found.path)
     if found.own:
         return f"verify replay {relative_path}"
-    trace = _trace(found.path)
+    trace = cached_trace(found.path)
     flags = ""
     if trace is not None:
         variant, reading = found.cell
