@@ -157,7 +157,8 @@ def _fresh_answers(spec: str, sample: list[tuple[Point, tuple[Point, ...]]]) -> 
     return list(reversed(answers))
 
 
-_CHECKED: dict[tuple[str, int, tuple[int, ...]], str] = {}
+#: (id, the function itself: held, so that no other function takes its id, sizes) -> words.
+_CHECKED: dict[tuple[str, object, tuple[int, ...]], str] = {}
 
 
 def check_contract(spec: str, fn: Robogram, sizes: Sequence[int], importable_as: str | None = None) -> str:
@@ -165,7 +166,7 @@ def check_contract(spec: str, fn: Robogram, sizes: Sequence[int], importable_as:
     points it sees or on earlier calls, on observations of the ``sizes`` its model can
     show; return what was checked, in words. ``importable_as``: the module:function a fresh
     interpreter imports it by (None: it cannot be, and is asked again here instead)."""
-    key = (spec, id(fn), tuple(sorted(set(sizes))))
+    key = (spec, fn, tuple(sorted(set(sizes))))
     if key in _CHECKED:
         return _CHECKED[key]
     rng = random.Random(f"contract/{spec}")
