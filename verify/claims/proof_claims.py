@@ -30,7 +30,7 @@ from verify.claims import paper
 from verify.claims.api import checker
 from verify.claims.records import Checker, MoveRecord, Violation
 from verify.model.execution import Run
-from verify.model.generators import inside_isosceles
+from verify.model.generators import inside_isosceles, longest_lines
 from verify.model.loops import LoopCheck
 from verify.model.trace import Trace
 
@@ -107,17 +107,6 @@ def _symmetry_kept(trace: Trace, run: Run, records: list[MoveRecord], loop: Loop
     if all(has_symmetry(config) for config in run.positions[loop.to :]):
         return [Violation("symmetry-broken", loop.to, "every configuration from here on is symmetric, for ever")]
     return []
-
-
-def longest_lines(config: Sequence[Point]) -> set[frozenset[Point]]:
-    """The longest sides (all of them, when tied) of the four triangles of four points."""
-    out: set[frozenset[Point]] = set()
-    for skip in range(4):
-        tri = [p for k, p in enumerate(config) if k != skip]
-        sides = [(tri[0], tri[1]), (tri[1], tri[2]), (tri[0], tri[2])]
-        top = max(dist2(*s) for s in sides)
-        out.update(frozenset(s) for s in sides if dist2(*s) == top)
-    return out
 
 
 def _within_delta_gathers(claim: str, lines: int) -> Checker:

@@ -14,7 +14,7 @@ from collections.abc import Sequence
 from fractions import Fraction
 
 from algorithms.field import SQRT3, QSqrt3, exact
-from algorithms.geometry import Point, Similarity, cross, is_equilateral, isosceles_vertex
+from algorithms.geometry import Point, Similarity, cross, dist2, is_equilateral, isosceles_vertex
 from verify.model.semantics import Configuration
 
 __all__ = [
@@ -23,6 +23,7 @@ __all__ = [
     "configuration",
     "inside_isosceles",
     "lattice_point",
+    "longest_lines",
     "longest_sides",
     "shrink_within",
 ]
@@ -33,16 +34,20 @@ def lattice_point(i: int, j: int) -> Point:
     return Point(exact(i) + exact(j) / 2, SQRT3 * j / 2)
 
 
-def longest_sides(config: Sequence[Point]) -> int:
-    """How many distinct segments are a longest side (ties all counted) of one of the
-    triangles of three of the points: the case split of Lemma 6's proof."""
+def longest_lines(config: Sequence[Point]) -> set[frozenset[Point]]:
+    """The longest sides (all of them, when tied) of the triangles of three of the points:
+    the case split of Lemma 6's proof."""
     found: set[frozenset[Point]] = set()
     for tri in itertools.combinations(config, 3):
         sides = [(tri[0], tri[1]), (tri[1], tri[2]), (tri[0], tri[2])]
-        lengths = [(a.x - b.x) ** 2 + (a.y - b.y) ** 2 for a, b in sides]
-        top = max(lengths)
-        found.update(frozenset(side) for side, d in zip(sides, lengths, strict=True) if d == top)
-    return len(found)
+        top = max(dist2(*side) for side in sides)
+        found.update(frozenset(side) for side in sides if dist2(*side) == top)
+    return found
+
+
+def longest_sides(config: Sequence[Point]) -> int:
+    """How many distinct segments are a longest side of one of the triangles."""
+    return len(longest_lines(config))
 
 
 def inside_isosceles(config: Sequence[Point]) -> bool:
