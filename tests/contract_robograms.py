@@ -32,3 +32,18 @@ def remembers(own: Point, others: Sequence[Point], variant: str | None = None) -
 def to_the_centroid(own: Point, others: Sequence[Point], variant: str | None = None) -> tuple[Point, ...]:
     """Keeps the contract: the centroid of what it sees, itself included."""
     return (centroid(own, *others),)
+
+
+#: Set in a test's own process only: a fresh interpreter imports the module with it False.
+TIRED = False
+
+
+def tired(own: Point, others: Sequence[Point], variant: str | None = None) -> tuple[Point, ...]:
+    """Wrong on purpose, and only in a process that sets ``TIRED``: there it stays put,
+    anywhere else it goes to the centroid (so two robots gather in one FSYNC round)."""
+    return (own,) if TIRED else (centroid(own, *others),)
+
+
+def stays(own: Point, others: Sequence[Point], variant: str | None = None) -> tuple[Point, ...]:
+    """Never moves, in every process alike."""
+    return (own,)

@@ -32,7 +32,7 @@ def regenerate() -> None:
     with tempfile.TemporaryDirectory() as tmp:
         folder = Path(tmp) / "counterexamples"
         shutil.copytree(ROOT / "counterexamples", folder)
-        out = _run("all", "--dir", str(folder), "--budget", "0.1")
+        out = _run("all", "--dir", str(folder), "--budget", "0.1", "--allow-clock")
         summary = out[: out.index("Checking ")].replace(str(folder), "counterexamples")
     (GOLDEN / "verify_all.txt").write_text(summary)
 

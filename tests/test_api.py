@@ -82,7 +82,7 @@ def test_register_robogram_accepts_functions_and_rejects_junk():
         return (own,)
 
     assert verify.register_robogram(stay, "tests:stay") == "tests:stay"
-    [r] = verify.check("generic/hull", algorithm=stay, budget=1)
+    [r] = verify.check("generic/hull", algorithm=stay)
     assert r.verdict is verify.Verdict.PROVED
     with pytest.raises(verify.UsageError, match="a function or"):
         verify.register_robogram(42)  # type: ignore[arg-type]

@@ -170,7 +170,9 @@ def test_span_and_width_checkers_report_growth():
 def test_verify_all_on_a_copy(tmp_path):
     folder = tmp_path / "cx"
     shutil.copytree(ROOT / "counterexamples", folder)
-    code, out, _ = run("all", "--dir", str(folder), "--budget", "0.2")
-    assert code == 0
+    # a nanosecond a claim: every cell not decided by a committed file is cut short, says so,
+    # and the run exits 4 (--allow-clock would accept it)
+    code, out, _ = run("all", "--dir", str(folder), "--budget", "1e-9")
+    assert code == 4 and "Cut short:" in out and "cut short by the clock (--budget 1e-09 s)" in out
     assert "Summary:" in out and f"Checking {len(CLAIMS)} claims" in out and "Verdicts: proved" in out
     assert exact(1) == 1  # the exact kernel is what the checks ran on

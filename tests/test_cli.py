@@ -153,7 +153,7 @@ def test_unmet_expectation_exits_1(tmp_path):
 def test_all_replay_summary_matches_golden_output(tmp_path):
     folder = tmp_path / "counterexamples"
     shutil.copytree(ROOT / "counterexamples", folder)
-    code, out, _ = run("all", "--dir", str(folder), "--budget", "0.1")
+    code, out, _ = run("all", "--dir", str(folder), "--budget", "0.1", "--allow-clock")
     assert code == 0
     summary = out[: out.index("Checking ")].replace(str(folder), "counterexamples")
     golden = (ROOT / "tests" / "golden" / "verify_all.txt").read_text()

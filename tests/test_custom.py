@@ -36,8 +36,6 @@ def test_the_centroid_robogram_converges_but_never_gathers(tmp_path):
         "examples.centroid:robogram",
         "--dir",
         str(tmp_path),
-        "--budget",
-        "2",
         "--json",
     )
     assert code == 0
@@ -109,7 +107,8 @@ def test_search_takes_your_robogram_and_its_model(tmp_path, monkeypatch):
     code, out, _ = run(*args, "--method", "exhaustive", "--rigid", "--dir", str(tmp_path), "--json")
     [line] = out.splitlines()
     r = json.loads(line)
-    assert code == 0 and r["verdict"] == "refuted" and r["method"] == "exhaustive search, counterexample replayed"
+    assert code == 0 and r["verdict"] == "refuted"
+    assert r["method"] == "exhaustive search, counterexample replayed and in a fresh process"
     assert "--algorithm tests.robograms:stay" in r["command"]
     [found] = list(tmp_path.iterdir())
     trace = json.loads(found.read_text())
@@ -127,7 +126,7 @@ def test_search_takes_your_robogram_and_its_model(tmp_path, monkeypatch):
     hyp = tmp_path / "hyp"
     code, out, _ = run(*args, "--method", "hypothesis", "--rigid", "--dir", str(hyp), "--json")
     r = json.loads(out)
-    assert r["verdict"] == "refuted" and r["method"] == "Hypothesis search, shrunk, replayed"
+    assert r["verdict"] == "refuted" and r["method"] == "Hypothesis search, shrunk, replayed and in a fresh process"
     [found] = list(hyp.iterdir())
     assert json.loads(found.read_text())["loop"] is not None
     code, out, _ = run("replay", "--algorithm", "tests.robograms:stay", str(found))
@@ -173,7 +172,7 @@ def test_textbook_robograms_that_do_not_gather_are_refuted_with_a_loop(robogram,
     # and the midpoint rule does gather two FSYNC robots: nothing to refute there
     if robogram == "to_the_midpoint":
         code, out, _ = run("check", "generic/gathers", "--algorithm", spec, "--n", "2", "--rigid", "--json",
-                           "--dir", str(tmp_path / "fsync"), "--budget", "0.5")  # fmt: skip
+                           "--dir", str(tmp_path / "fsync"))  # fmt: skip
         assert json.loads(out)["verdict"] == "not-refuted"
 
 
@@ -241,7 +240,8 @@ def test_z3_synthesizes_a_round_that_breaks_the_span_of_a_robogram_of_yours(tmp_
         args = ["search", "generic/span", "--method", "smt", "--algorithm", "tests.robograms:away_when_isosceles"]
         code, out, _ = run(*args, "--n", "3", "--k", "1", "2", "--scheduler", scheduler, "--dir", str(folder), "--json")
         r = json.loads(out)
-        assert code == 0 and r["verdict"] == "refuted" and r["method"] == "z3 synthesis, replayed", r
+        assert code == 0 and r["verdict"] == "refuted", r
+        assert r["method"] == "z3 synthesis, replayed and in a fresh process", r
         [found] = list(folder.iterdir())
         code, out, _ = run("replay", "--algorithm", "tests.robograms:away_when_isosceles", str(found))
         assert code == 0 and "breaks generic/span at step 1" in out

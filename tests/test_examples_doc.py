@@ -79,6 +79,8 @@ def test_the_walkthroughs_start_from_a_file_of_the_reader_and_end_at_verdicts():
         assert all(c.startswith("verify ") for c in commands)
 
 
+# a page's commands share one folder and run in page order: one worker runs them all
+@pytest.mark.xdist_group("doc-pages")
 @pytest.mark.parametrize(("page", "index"), [(page, i) for page in PAGES for i in range(len(_sessions(page)))])
 def test_each_command_prints_what_the_page_shows(project: Path, page: str, index: int):
     command, shown = _sessions(page)[index]

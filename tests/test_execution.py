@@ -236,7 +236,7 @@ def test_findings_are_never_written_unreadable(tmp_path):
         model,
         (point(0, 0), point(1, 0)),
         (Step((Move(0, (1,)), Move(1, (0,)))),),
-        claim="x\ud800y",
+        claim="mine:x\ud800y",  # a claim of yours (module:function) replays unloaded
         meta={"note": "\u00e9\ud800"},
     )
     path = save_finding(odd, tmp_path)

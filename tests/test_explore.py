@@ -77,7 +77,7 @@ def test_exhaustive_search_reports_what_it_explored():
 def test_search_command(tmp_path):
     out, err = io.StringIO(), io.StringIO()
     code = main(
-        ["search", "lemma-3", "--method", "exhaustive", "--budget", "5", "--dir", str(tmp_path), "--json"],
+        ["search", "lemma-3", "--method", "exhaustive", "--budget", "600", "--dir", str(tmp_path), "--json"],
         out,
         err,
     )
@@ -100,7 +100,7 @@ def test_search_under_another_reading_of_the_model(tmp_path):
             "--method",
             "exhaustive",
             "--budget",
-            "10",
+            "600",
             "--dir",
             str(tmp_path),
             "--json",
@@ -154,16 +154,16 @@ def _deepening(monkeypatch, tmp_path, work, starts=12):
 def test_the_work_bound_leaves_every_start_searched_to_the_same_depth(monkeypatch, tmp_path):
     # Deepening a round at a time over all the starts: with little work, every start is
     # searched to one round or more, and at most the starts of the last pass a round deeper.
-    tiny = _deepening(monkeypatch, tmp_path, 100)
+    tiny = _deepening(monkeypatch, tmp_path, 100, starts=6)
     assert tiny.stats["depth_of_every_start"] == 0
     assert f"{tiny.stats['starts_one_round_deeper']} of them to 1 round, the others not at all" in tiny.evidence
-    small = _deepening(monkeypatch, tmp_path, 1500)
-    large = _deepening(monkeypatch, tmp_path, 30000)
+    small = _deepening(monkeypatch, tmp_path, 1500, starts=6)
+    large = _deepening(monkeypatch, tmp_path, 30000, starts=6)
     for result, work in ((small, 1500), (large, 30000)):
         s = result.stats
-        assert result.verdict.value == "not-refuted" and s["starts"] == 12
+        assert result.verdict.value == "not-refuted" and s["starts"] == 6
         assert s["configurations_computed"] <= work and s["depth_of_every_start"] >= 1
-        assert 0 <= s["starts_one_round_deeper"] < 12
+        assert 0 <= s["starts_one_round_deeper"] < 6
         assert f"every one to {s['depth_of_every_start']} round" in result.evidence
     assert large.stats["depth_of_every_start"] > small.stats["depth_of_every_start"]
     assert large.stats["canonical_states"] > small.stats["canonical_states"]

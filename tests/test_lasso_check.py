@@ -61,6 +61,25 @@ def test_verify_search_lasso_finds_theorem_2s_prose_lasso_saves_it_and_replay_ac
     assert _files(tmp_path / "found") == [path]
 
 
+def test_verify_search_lasso_with_no_files_re_finds_figure_10_for_theorem_1(tmp_path, monkeypatch):
+    # Algorithm 1 under the paper's model: the synthesis finds the paper's Figure 10 (an
+    # equilateral triangle and its centre, the centre robot waiting), saves it, and
+    # verify replay accepts the file
+    from tests.test_lasso_synthesis import figure_10_centre
+    from verify.claims.replay import replay_file
+
+    monkeypatch.chdir(tmp_path)
+    code, out, err = run("search", "theorem-1", "--method", "lasso", "--dir", "found", "-q")
+    assert code == 0, err
+    [line] = [ln for ln in out.splitlines() if ln.startswith("theorem-1")]
+    assert "refuted" in line and "[found now by lasso synthesis" in line and "in a fresh process" in line
+    [path] = _files(tmp_path / "found")
+    result = replay_file(path)
+    assert result.valid and result.loop is not None and result.loop.never_gathers
+    assert figure_10_centre(result.trace.initial, result.states[0]) is not None
+    assert run("replay", str(path))[0] == 0
+
+
 def test_verify_search_lasso_refuses_a_claim_it_does_not_apply_to_and_an_unknown_variant(tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
     code, out, _ = run("search", "lemma-8", "--method", "lasso", "--dir", "found", "-q")

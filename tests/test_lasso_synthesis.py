@@ -21,6 +21,7 @@ from verify.proofs.lasso_patterns import (
     all_partitions,
     canonical_partitions,
     closing_classes,
+    cycles,
     order_invariant,
     stabilizer,
 )
@@ -287,38 +288,132 @@ def test_three_fsync_robots_going_halfway_round_a_triangle_converge_without_meet
 
 
 def test_with_views_of_two_positions_the_closing_comes_first_and_prunes_the_choices():
-    # three robots each shown both others may go halfway to either: with the closing
-    # chosen first, three queries find the medial triangle (turned by 180 degrees, halved)
+    # three robots each shown both others may go halfway to either, the closing chosen
+    # first: robots 1 and 2 swap roles (the class of the transpositions, the largest,
+    # first). Its equivariant patterns come first, robots 1 and 2 going halfway to the
+    # images of each other's choice: both unsat (2 prefixes, 2 patterns; two robots would
+    # meet). Then every pattern: the third query finds three robots on a line, 0, 1 and 2,
+    # going to 1/2, 3/2 and 1: the line halved and shifted by 1/2
     model = Model("fsync", 3, (2, 2), True, None, "none")
     r = synthesize_lasso(MIDPOINT, None, model, 1)
     assert r.status == "found"
     result = _replays_as_a_never_gathering_loop(r.trace)
     assert result.loop.scale2 == Fraction(1, 4) and len(set(r.trace.initial)) == 3
-    assert r.trace.loop.robot_map == (0, 2, 1)  # the class of the transpositions, the largest, first
-    assert (r.counts.patterns, r.counts.prefixes, r.counts.unsat) == (1, 2, 1)
+    assert r.trace.loop.robot_map == (0, 2, 1)
+    assert (r.counts.patterns, r.counts.prefixes, r.counts.unsat) == (3, 4, 4)
+
+
+def test_a_robot_map_s_cycles_each_from_its_least_robot():
+    assert cycles((0, 2, 3, 1)) == [(0,), (1, 2, 3)]
+    assert cycles((1, 0, 3, 2)) == [(0, 1), (2, 3)]
+    assert cycles((1, 2, 3, 0)) == [(0, 1, 2, 3)] and cycles((0, 1)) == [(0,), (1,)]
+
+
+def test_the_equivariant_pass_orders_the_search_and_leaves_out_no_pattern(monkeypatch):
+    # three robots each shown both others, going halfway to either, and a claim no lasso
+    # of theirs breaks (the span never grows): every pattern is asked. The closings that
+    # move a robot list their equivariant patterns first, then every pattern, each asked
+    # once (those met in the first pass are not asked again): every pattern of the search
+    # without the first pass is asked, and a few more its prefixes had cut off
+    from verify.proofs import lasso_synthesis
+    from verify.proofs.lasso_patterns import pattern_key
+
+    asked: list[tuple[str, tuple]] = []
+    complete = lasso_synthesis._Search.complete
+
+    def recording(self, cons, prefix, start, closing, rounds):
+        before = self.counts["patterns"]
+        complete(self, cons, prefix, start, closing, rounds)
+        if self.counts["patterns"] > before:
+            asked.append((start.label, pattern_key(prefix, self.n)))
+
+    monkeypatch.setattr(lasso_synthesis._Search, "complete", recording)
+    model = Model("fsync", 3, (2, 2), True, None, "y-axis")
+    r = synthesize_lasso(MIDPOINT, None, model, 1, claim="generic/span")
+    assert r.status == "none" and r.counts.unknown == 0 and r.counts.passed_over == 14
+    assert (r.counts.patterns, r.counts.prefixes, r.counts.z3_work) == (152, 152, 357_804)
+    ordered = list(asked)
+    assert len(set(ordered)) == len(ordered) == r.counts.patterns  # none asked twice
+    asked.clear()  # the same search with every robot map's cycles hidden: one pass, every pattern
+    monkeypatch.setattr(lasso_synthesis, "cycles", lambda robot_map: [(i,) for i in range(len(robot_map))])
+    plain = synthesize_lasso(MIDPOINT, None, model, 1, claim="generic/span")
+    assert plain.status == "none" and (plain.counts.patterns, plain.counts.prefixes) == (148, 128)
+    assert set(asked) <= set(ordered)
 
 
 # -- the paper's Algorithm 1 ---------------------------------------------------------
-@pytest.mark.slow
-def test_theorem_1_fails_by_a_synthesized_one_round_lasso_within_the_check_plan():
-    # Algorithm 1, 4 robots, (4,2) views, FSYNC, rigid, no agreement, with verify check's
-    # budget: a lasso of the Figure-10 type (one round, three robots turning round a
-    # fourth, the configuration turned by 180 degrees and halved)
+def figure_10_centre(initial, after):
+    """The robot on the centre if ``initial`` is an equilateral triangle with a robot on
+    its centre (three robots pairwise at one distance, the fourth at one distance from
+    them; decided exactly) and ``after`` keeps that robot where it was while each vertex
+    robot goes to the midpoint of an edge of its own; None otherwise."""
+
+    def d2(p, q):
+        return (p.x - q.x) ** 2 + (p.y - q.y) ** 2
+
+    for centre in range(4):
+        vertices = [i for i in range(4) if i != centre]
+        if len({d2(initial[i], initial[j]) for i, j in itertools.combinations(vertices, 2)}) != 1:
+            continue
+        if len({d2(initial[centre], initial[i]) for i in vertices}) != 1:
+            continue
+        edges = {(i, j): midpoint(initial[i], initial[j]) for i, j in itertools.permutations(vertices, 2)}
+        if after[centre] == initial[centre] and all(
+            any(after[i] == m for (a, _), m in edges.items() if a == i) for i in vertices
+        ):
+            return centre
+    return None
+
+
+@pytest.mark.parametrize(
+    "reading, counts",
+    [
+        pytest.param(("fsync", "others", False), (5, 17, 1, 1_328_435), id="stated"),  # moves reaching their end
+        pytest.param(("fsync", "others", True), (5, 17, 1, 1_328_435), id="rigid"),
+        pytest.param(("ssync", "others", False), (5, 17, 1, 1_328_435), id="ssync"),  # everyone active first
+        pytest.param(("fsync", "own-point", False), (5, 17, 1, 1_328_435), id="own-point"),
+        pytest.param(("fsync", "at-most", False), (5, 17, 1, 1_328_435), id="at-most"),
+        # the views' "nearest" conditions make z3's work harder (about 20 s)
+        pytest.param(("fsync", "distance", False), (5, 17, 2, 2_284_657), id="distance", marks=pytest.mark.slow),
+    ],
+)
+def test_theorem_1_fails_by_figure_10s_own_lasso_within_the_check_plan(reading, counts):
+    # Algorithm 1, 4 robots, (4,2) views, no agreement, verify check's budget, no file:
+    # the first closing (robot 0 fixed, 1 -> 2 -> 3 -> 1) lists its equivariant patterns
+    # first, and the fifth pattern is the paper's Figure 10: an equilateral triangle and
+    # its centre, the centre robot waiting, each vertex robot shown the next vertex and the
+    # centre going to the midpoint of its edge; turned by 180 degrees and halved
     from verify.verdicts.lasso import CHECK_PLAN, lasso_model
 
-    model = lasso_model("gather42", ("fsync", "others", True))
+    model = lasso_model("gather42", reading)
     r = synthesize_lasso("gather42", None, model, CHECK_PLAN.rounds, CHECK_PLAN.budget, claim="theorem-1")
     assert r.status == "found" and r.trace.claim == "theorem-1"
     result = _replays_as_a_never_gathering_loop(r.trace)
     assert "theorem-1" in {v.claim for v in result.violations}
+    assert figure_10_centre(r.trace.initial, result.states[0]) == 0
     s = result.loop.similarity
     assert not s.mirror and (s.ma, s.mb) == (Fraction(-1, 2), 0)
-    robot_map = r.trace.loop.robot_map
-    assert sorted(len({i, robot_map[i], robot_map[robot_map[i]]}) for i in range(4)) == [1, 3, 3, 3]
-    assert len(r.trace.steps) == 1 and len(set(r.trace.initial)) == 4
+    assert r.trace.loop.robot_map == (0, 2, 3, 1) and len(r.trace.steps) == 1
     c = r.counts
-    assert (c.patterns, c.prefixes, c.unknown, c.z3_work) == (14, 177, 0, 2_345_542)
+    # the one unknown is a prefix (each vertex robot going halfway to the centre), kept as
+    # possible and then closed by unsat patterns
+    assert (c.patterns, c.prefixes, c.unknown, c.z3_work) == counts
     assert c.queries <= CHECK_PLAN.budget.max_queries and c.z3_work <= CHECK_PLAN.budget.max_work
+
+
+def test_the_committed_figure_10_files_are_what_the_test_calls_figure_10():
+    from pathlib import Path
+
+    from verify.claims.replay import replay_file
+
+    folder = Path(__file__).resolve().parent.parent / "counterexamples"
+    for name in ("theorem-1-8e985c382cef.json", "theorem-1-25b6cc81546f.json"):
+        result = replay_file(folder / name)
+        assert figure_10_centre(result.trace.initial, result.states[0]) is not None
+    # and a lasso of the same kind that is not Figure 10 is told apart (robot 0 goes to a centroid)
+    initial = (Point(exact(0), exact(0)), Point(exact(1), exact(0)), Point(exact(1) / 2, -SQRT3 / 2))
+    initial += (Point(-exact(1) / 2, SQRT3 / 6),)
+    assert figure_10_centre(initial, initial) is None
 
 
 @pytest.mark.parametrize(

@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import copy
 import json
+import os
 from pathlib import Path
 from typing import Any
 
@@ -19,7 +20,7 @@ from verify.model import limits
 from verify.model.asynchrony import End, Look, MoveTo
 from verify.model.semantics import ONE, Move
 from verify.model.trace import FLOAT_RUN_FORMAT
-from verify.model.trace_reader import decode_trace, load_json, load_trace, read_trace
+from verify.model.trace_reader import decode_trace, load_json, load_trace, read_at_most, read_trace
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -407,28 +408,22 @@ def test_file_level_failures(tmp_path, monkeypatch):
         load_json(p)
 
 
-def test_an_endless_file_is_read_only_up_to_the_limit(tmp_path, monkeypatch):
-    """A file larger than the limit costs the limit plus one byte to refuse, however long it is."""
-    requested: list[int | None] = []
-
-    class Endless:
-        def __enter__(self):
-            return self
-
-        def __exit__(self, *exc):
-            return False
-
-        def read(self, size=None):
-            requested.append(size)
-            if size is None or size < 0:
-                raise AssertionError("an unbounded read of an endless file")
-            return b"0" * size
-
-    monkeypatch.setattr(limits, "MAX_FILE_BYTES", 100)
-    monkeypatch.setattr(Path, "open", lambda self, *a, **k: Endless())
-    with pytest.raises(TraceFormatError, match="file is larger than the limit of 100 bytes"):
-        load_json(tmp_path / "endless.json")
-    assert requested == [101]
+def test_an_endless_file_is_read_only_up_to_the_limit():
+    """A file larger than the limit costs the limit plus one byte to refuse, however long it
+    is: a pipe whose writer never stops (and never closes) gives exactly what was asked."""
+    r, w = os.pipe()
+    try:
+        os.write(w, b"0" * 300)
+        assert read_at_most(r, 101) == b"0" * 101
+        assert os.read(r, 1000) == b"0" * 199  # the rest was never read
+        os.write(w, b"12")
+        os.close(w)
+        w = -1
+        assert read_at_most(r, 101) == b"12"  # up to the end, when it comes first
+    finally:
+        os.close(r)
+        if w >= 0:
+            os.close(w)
 
 
 def test_read_and_load_trace_agree(tmp_path):

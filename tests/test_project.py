@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import io
 import json
+import os
 import shutil
 from pathlib import Path
 
@@ -93,3 +94,13 @@ def test_another_distribution_with_our_import_names_is_named(monkeypatch, tmp_pa
     out, err = io.StringIO(), io.StringIO()
     assert main(["all", "--dir", str(LEMMA3.parent), "--report", str(tmp_path)], out, err) == 2
     assert err.getvalue().splitlines()[0] == f"verify: warning: {line}"
+
+
+def test_the_seeded_folder_follows_the_umask(tmp_path, monkeypatch):
+    work = _bundle(tmp_path, monkeypatch)
+    old = os.umask(0o027)
+    try:
+        assert project.seed_counterexamples() == 1
+    finally:
+        os.umask(old)
+    assert (work / "counterexamples").stat().st_mode & 0o777 == 0o750  # not mkdtemp's 0700

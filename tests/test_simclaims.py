@@ -12,7 +12,7 @@ from verify.verdicts.check import check_claim
 
 def _check(claim_id):
     [claim] = resolve(claim_id)
-    return check_claim(claim, budget=1.0)
+    return check_claim(claim)
 
 
 @pytest.mark.parametrize("claim_id", ["sim-42-collinear", "sim-42-area"])

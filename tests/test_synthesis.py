@@ -9,7 +9,7 @@ from verify.claims.registry import resolve
 from verify.claims.verdict import Verdict
 from verify.proofs.paths_z3 import exact_value
 from verify.proofs.synthesis import set_partitions
-from verify.verdicts.check import search_claim
+from verify.verdicts.search import search_claim
 
 z3 = pytest.importorskip("z3")
 
@@ -47,10 +47,12 @@ def test_values_outside_q_sqrt3_are_refused_not_rounded(constraints):
     assert exact_value(_value(*constraints)) is None
 
 
-def test_a_timeout_is_not_refuted_and_says_so(tmp_path):
+def test_a_timeout_gives_no_verdict_and_says_so(tmp_path):
+    # a nanosecond: the synthesis, which answers only when it is done, cannot finish
     [claim] = resolve("lemma-5/strict")
-    [r] = search_claim(claim, "smt", 0.5, seed=0, folder=tmp_path, save=False)
-    assert r.verdict is Verdict.NOT_REFUTED and "did not finish within 0.5 s" in r.evidence
+    [r] = search_claim(claim, "smt", 1e-9, seed=0, folder=tmp_path, save=False)
+    assert r.verdict is Verdict.UNKNOWN and r.cut_short_by == "--budget 1e-09 s"
+    assert "the clock (--budget 1e-09 s) stopped z3 synthesis before it did any work" in r.evidence
 
 
 @pytest.mark.slow

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import difflib
+import re
 from collections.abc import Iterable
 
 from algorithms.errors import ToolkitError
@@ -16,6 +17,7 @@ __all__ = [
     "TraceFormatError",
     "UsageError",
     "did_you_mean",
+    "excerpt",
 ]
 
 
@@ -54,3 +56,22 @@ def did_you_mean(word: str, names: Iterable[str], n: int = 1) -> str:
     """``"; did you mean 'x'?"`` for the names nearest to ``word`` (any case), or ``""``."""
     near = difflib.get_close_matches(word.lower(), list(names), n=n, cutoff=0.6)
     return f"; did you mean {' or '.join(repr(x) for x in near)}?" if near else ""
+
+
+#: A run of digits longer than a message shows (the numbers of a file may have 10,000).
+_LONG_DIGITS = re.compile(r"[0-9]{41,}")
+
+
+def excerpt(message: str, limit: int = 500) -> str:
+    """``message`` short enough for one line: each run of more than 40 digits as its first
+    and last 12 and its length, then anything past ``limit`` characters cut out of the
+    middle, with how much was cut.
+
+    >>> excerpt("x = " + "9" * 9991 + "/7")
+    'x = 999999999999...999999999999 (9,991 digits)/7'
+    """
+    text = _LONG_DIGITS.sub(lambda m: f"{m[0][:12]}...{m[0][-12:]} ({len(m[0]):,} digits)", message)
+    if len(text) <= limit:
+        return text
+    keep = limit // 2
+    return f"{text[:keep]} ... ({len(text) - 2 * keep:,} characters) ... {text[-keep:]}"

@@ -62,6 +62,13 @@ def findings_to_read(folder: Path) -> Path:
     return folder
 
 
+def _umask() -> int:
+    """The process's umask (read by setting it, and set back at once)."""
+    mask = os.umask(0o022)
+    os.umask(mask)
+    return mask
+
+
 def seed_counterexamples() -> int:
     """Start the project's ``counterexamples/`` from the findings that come with the toolkit,
     when it has none; returns the number of files copied (0 when there was nothing to do)."""
@@ -72,6 +79,7 @@ def seed_counterexamples() -> int:
     # copied into a temporary folder beside it, then renamed into place: an interrupted copy
     # leaves no half-filled folder, and of two runs starting at once one seeds it
     staging = Path(tempfile.mkdtemp(prefix=".counterexamples.", dir=target.parent))
+    os.chmod(staging, 0o777 & ~_umask())  # mkdtemp makes it 0700: the folder is the user's, as mkdir would make it
     files = sorted(p for p in source.glob("*.json") if not p.name.startswith("."))
     try:
         for f in files:

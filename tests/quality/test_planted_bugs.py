@@ -15,7 +15,7 @@ from verify.claims.registry import resolve
 from verify.claims.verdict import Verdict
 from verify.errors import IllegalChoice
 from verify.model import views
-from verify.verdicts.check import search_claim
+from verify.verdicts.search import search_claim
 
 BUDGET = 60.0  # seconds per method (a guard: each bug below is found far sooner)
 
@@ -83,6 +83,13 @@ def scalene_shortest_side(own, others, variant=None):
 
 def _plant(monkeypatch, algorithm, robogram):
     monkeypatch.setitem(ALGORITHMS, algorithm, dataclasses.replace(ALGORITHMS[algorithm], robogram=robogram))
+    # a fresh process loads the real algorithm, not the one planted here: like a robogram
+    # registered in this process only, the planted one cannot be replayed there
+    def here_only(*args: object, **kwargs: object) -> tuple[None, str]:
+        return None, "the planted robogram lives in this process only"
+
+    for where in ("verify.verdicts.evidence", "verify.verdicts.lasso", "verify.scale.split_search"):
+        monkeypatch.setattr(f"{where}.fresh_replay", here_only)
 
 
 CASES = [

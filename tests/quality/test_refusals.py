@@ -83,9 +83,7 @@ def run(*argv: str) -> tuple[int, str, str]:
 
 @pytest.mark.parametrize("name", sorted(REFUSED))
 def test_a_robogram_that_decides_on_what_a_polynomial_cannot_follow_is_refuted_not_proved(name, tmp_path):
-    code, out, _ = run(
-        "check", "generic/hull", "--algorithm", f"{MODULE}:{name}", "--dir", str(tmp_path), "--budget", "5", "--json"
-    )
+    code, out, _ = run("check", "generic/hull", "--algorithm", f"{MODULE}:{name}", "--dir", str(tmp_path), "--json")
     assert code == 0, out
     result = json.loads(out)
     assert result["verdict"] == "refuted", result
@@ -99,9 +97,7 @@ def test_truthiness_is_a_comparison_and_both_of_its_branches_are_followed(tmp_pa
     load_user_algorithm(f"{MODULE}:by_truth")
     holds, detail, _ = convex_certificate(get_algorithm(f"{MODULE}:by_truth"), None, 1)
     assert not holds and "destination (-x0 + 2*x1, -y0 + 2*y1)" in detail and "x1 != 0" in detail, detail
-    code, out, _ = run(
-        "check", "generic/hull", "--algorithm", f"{MODULE}:by_truth", "--dir", str(tmp_path), "--budget", "5", "--json"
-    )
+    code, out, _ = run("check", "generic/hull", "--algorithm", f"{MODULE}:by_truth", "--dir", str(tmp_path), "--json")
     result = json.loads(out)
     assert code == 0 and result["verdict"] == "refuted" and "refused" not in result["evidence"], result
 

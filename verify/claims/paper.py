@@ -32,10 +32,12 @@ from verify.claims.records import extremal_apex, extremal_lines, horizontal_widt
 from verify.model.semantics import is_gathered
 
 __all__ = [
+    "all_collinear",
     "along_go_lines",
     "bounded_progress",
     "collinear_gathers",
     "collinear_same_destination",
+    "convex_position_no_isosceles",
     "diagonal_midpoint",
     "extremal_apex_vertex",
     "formula_height",
@@ -48,6 +50,8 @@ __all__ = [
     "scalene_same_destination",
     "span_never_grows",
     "span_shrinks",
+    "triangles_of",
+    "two_equal_sides",
     "within_delta_gathers",
     "width_never_grows",
 ]
@@ -58,7 +62,7 @@ def _never_gathers(execution: ExecutionInfo) -> bool:
     return loop is not None and loop.valid and loop.never_gathers
 
 
-def _collinear(config: Sequence[Point]) -> bool:
+def all_collinear(config: Sequence[Point]) -> bool:
     pts = sorted(set(config))
     return all(is_collinear(pts[0], pts[1], p) for p in pts[2:])
 
@@ -69,7 +73,7 @@ def _all_differ(step: StepInfo) -> bool:
     return len(dests) >= 2 and len(set(dests)) == len(dests)
 
 
-def _triangles(config: Sequence[Point]) -> list[tuple[Point, Point, Point]]:
+def triangles_of(config: Sequence[Point]) -> list[tuple[Point, Point, Point]]:
     a, b, c, d = config
     return [(a, b, c), (a, b, d), (a, c, d), (b, c, d)]
 
@@ -109,21 +113,21 @@ def inside_observed_hull(step: StepInfo) -> list[str]:
 @claim("execution")
 def collinear_gathers(execution: ExecutionInfo) -> tuple[int, str] | None:
     """Lemma 1: robots that start on one line gather."""
-    return gathers(execution) if _collinear(execution.positions[0]) else None
+    return gathers(execution) if all_collinear(execution.positions[0]) else None
 
 
 @claim("step")
 def collinear_same_destination(step: StepInfo) -> str | None:
     """Lemma 1: robots on one line compute a common destination (two of them at least)."""
-    if len(set(step.before)) < 2 or not _collinear(step.before):
+    if len(set(step.before)) < 2 or not all_collinear(step.before):
         return None
     return "collinear robots compute pairwise different destinations" if _all_differ(step) else None
 
 
-def _convex_position_no_isosceles(config: Sequence[Point]) -> bool:
+def convex_position_no_isosceles(config: Sequence[Point]) -> bool:
     if len(config) != 4 or len(set(config)) != 4 or len(convex_hull(config)) != 4:
         return False
-    return not any(isosceles_vertex(*t) or is_equilateral(*t) for t in _triangles(config))
+    return not any(isosceles_vertex(*t) or is_equilateral(*t) for t in triangles_of(config))
 
 
 @claim("step")
@@ -131,7 +135,7 @@ def diagonal_midpoint(step: StepInfo) -> str | None:
     """Lemma 3: in convex position with no isosceles triangle, at least two robots go to the
     midpoint of the longest diagonal."""
     config = step.before
-    if not _convex_position_no_isosceles(config):
+    if not convex_position_no_isosceles(config):
         return None
     hull = convex_hull(config)
     diagonals = [(hull[0], hull[2]), (hull[1], hull[3])]
@@ -156,7 +160,7 @@ def hull_same_destination(step: StepInfo) -> str | None:
     return "robots on the hull compute pairwise different destinations" if _all_differ(step) else None
 
 
-def _two_equal_sides(a: Point, b: Point, c: Point) -> bool:
+def two_equal_sides(a: Point, b: Point, c: Point) -> bool:
     ab, bc, ca = dist2(a, b), dist2(b, c), dist2(c, a)
     return ab == bc or bc == ca or ca == ab
 
@@ -167,7 +171,7 @@ def scalene_same_destination(step: StepInfo) -> str | None:
     config = step.before
     if len(config) != 4 or len(set(config)) != 4:
         return None
-    if any(_two_equal_sides(*t) for t in _triangles(config)):
+    if any(two_equal_sides(*t) for t in triangles_of(config)):
         return None  # an isosceles triangle, degenerate ones (a midpoint) included
     return "no two robots compute the same destination" if _all_differ(step) else None
 

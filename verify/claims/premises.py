@@ -19,7 +19,7 @@ from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 from algorithms.geometry import Point, convex_hull, cross, diameter2
-from verify.claims.paper import _collinear, _convex_position_no_isosceles, _triangles, _two_equal_sides
+from verify.claims.paper import all_collinear, convex_position_no_isosceles, triangles_of, two_equal_sides
 from verify.model.generators import inside_isosceles, longest_sides
 
 __all__ = ["PREMISES", "Premise", "premise_note"]
@@ -40,7 +40,7 @@ def _singles(config: Sequence[Point]) -> bool:
 
 
 def _collinear_apart(config: Sequence[Point], delta: object) -> bool:
-    return len(set(config)) >= 2 and _collinear(config)
+    return len(set(config)) >= 2 and all_collinear(config)
 
 
 def _on_hull(config: Sequence[Point], delta: object) -> bool:
@@ -52,7 +52,7 @@ def _on_hull(config: Sequence[Point], delta: object) -> bool:
 
 
 def _scalene(config: Sequence[Point], delta: object) -> bool:
-    return _singles(config) and not any(_two_equal_sides(*t) for t in _triangles(config))
+    return _singles(config) and not any(two_equal_sides(*t) for t in triangles_of(config))
 
 
 def _within_delta(config: Sequence[Point], delta: object) -> bool:
@@ -71,7 +71,7 @@ PREMISES: dict[str, Premise] = {
     "lemma-1/gathers": Premise("the robots start collinear, not all on one point", _collinear_apart, True),
     "lemma-3": Premise(
         "4 single robots in convex position, no triangle isosceles or equilateral",
-        lambda c, d: _convex_position_no_isosceles(c),
+        lambda c, d: convex_position_no_isosceles(c),
     ),
     "lemma-4/as-stated": Premise("4 single robots, all on the boundary of their convex hull", _on_hull),
     "lemma-4/scalene": Premise("4 single robots, no triangle with two equal sides", _scalene),

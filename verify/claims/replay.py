@@ -11,7 +11,8 @@ from algorithms.errors import FieldError
 from algorithms.field import format_number
 from verify.claims.infinite import DELTA_CLAIMS, Coverage, lasso_violations
 from verify.claims.properties import Violation, violations
-from verify.errors import ToolkitError
+from verify.claims.registry import claims_named
+from verify.errors import ToolkitError, TraceFormatError, UsageError
 from verify.model.execution import Run, first_mismatch, loop_check, run_steps
 from verify.model.loops import LoopCheck
 from verify.model.semantics import Configuration
@@ -19,7 +20,7 @@ from verify.model.trace import Trace, encode_config, encode_field_of, one_field
 from verify.model.trace_reader import read_trace
 from verify.model.user_robograms import register_robogram
 
-__all__ = ["ReplayResult", "Run", "replay", "replay_file", "replay_trace", "run_steps"]
+__all__ = ["ReplayResult", "Run", "read_for_replay", "replay", "replay_file", "replay_trace", "run_steps"]
 
 
 @dataclass(frozen=True, slots=True)
@@ -170,11 +171,27 @@ def breaks_claim(trace: Trace, claim: str) -> tuple[LoopCheck | None, bool]:
     return loop, any(v.claim == claim for v in found)
 
 
+def read_for_replay(path: str | os.PathLike[str]) -> Trace:
+    """Read a trace file to replay it: :func:`~verify.model.trace_reader.read_trace`, and
+    the claim it names known (a TraceFormatError naming the nearest claims otherwise). A
+    claim of yours, ``module:function``, passes unloaded: a file never makes the tool import
+    code, and ``--claim`` (:func:`~verify.claims.user_claims.register_claim`) checks it."""
+    trace = read_trace(path)
+    if trace.claim is not None and ":" not in trace.claim:
+        if len(trace.claim) > 100:
+            raise TraceFormatError(f"unknown claim {trace.claim[:40]!r}... ({len(trace.claim):,} characters)", "claim")
+        try:
+            claims_named(trace.claim)
+        except UsageError as e:
+            raise TraceFormatError(str(e), "claim") from None
+    return trace
+
+
 def replay_file(path: str | os.PathLike[str]) -> ReplayResult:
     """Read, validate and replay one file; never raises for a bad file."""
     name = os.fspath(path)
     try:
-        trace = read_trace(path)
+        trace = read_for_replay(path)
     except ToolkitError as e:
         return ReplayResult(name, False, str(e))
     return replay_trace(trace, name)

@@ -14,7 +14,7 @@ from verify.claims.registry import CLAIMS, Claim
 from verify.claims.registry import claims_named as claims_for
 from verify.claims.user_claims import load_user_claim, user_claims
 from verify.claims.verdict import CheckResult, Verdict
-from verify.cli.exit_codes import EXIT_ERROR, EXIT_FOUND, EXIT_OK
+from verify.cli.exit_codes import EXIT_CLOCK, EXIT_ERROR, EXIT_FOUND, EXIT_OK
 from verify.cli.progress import colour_on, progress, wanted
 from verify.cli.proofs import recheck_proofs, write_proofs
 from verify.cli.replay import replay_summary
@@ -26,6 +26,7 @@ from verify.model.user_robograms import load_user_algorithm
 from verify.project import counterexamples_dir, project_root, seed_counterexamples
 from verify.verdicts.bounds import DEFAULT_BOUNDS, EXPLORE_STOPS, Bounds
 from verify.verdicts.check import check_claim, cite_strongest
+from verify.verdicts.clock import Clock
 from verify.verdicts.every_reading import check_under, only_generic, user_model
 from verify.verdicts.evidence import no_contradiction
 from verify.verdicts.plans import stop_fractions
@@ -118,13 +119,12 @@ def run_checks(
             else:
                 if stop is not None:
                     stop.check()
+                clock = Clock.start(args.budget)  # one cap for the claim: every variant and reading
                 if reading:  # only that reading: the stated check is not run
                     found = []
                 else:
                     report(f"checking {c.id}", done, units)
-                    found = check_claim(
-                        c, args.budget, args.seed, folder, algorithm=algorithm, model=model, bounds=bounds
-                    )
+                    found = check_claim(c, clock, args.seed, folder, algorithm=algorithm, model=model, bounds=bounds)
                     done += 1
                 variants = [r.variant for r in found] if found else list(c.variants or (None,))
                 extra = []
@@ -132,7 +132,7 @@ def run_checks(
                     if stop is not None:
                         stop.check()
                     report(f"checking {c.id} under {n}", done, units)
-                    extra += [check_under(c, v, n, args.budget, args.seed, folder) for v in variants]
+                    extra += [check_under(c, v, n, clock, args.seed, folder) for v in variants]
                     done += 1
                 found = ([] if reading else found) + extra
                 if not algorithm:  # a file saved for one cell may be the strongest of another
@@ -149,33 +149,24 @@ def run_checks(
     return results
 
 
-def verdict_code(results: Sequence[CheckResult], strict: bool) -> int:
+def verdict_code(results: Sequence[CheckResult], strict: bool, allow_clock: bool = True) -> int:
+    """The exit code of checked verdicts: EXIT_CLOCK when a clock cut one short (unless
+    ``allow_clock``), EXIT_FOUND when one is refuted and ``strict``, else EXIT_OK."""
+    if not allow_clock and any(r.cut_short_by is not None for r in results):
+        return EXIT_CLOCK
     if strict and any(r.verdict is Verdict.REFUTED for r in results):
         return EXIT_FOUND
     return EXIT_OK
 
 
-def cmd_list(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
-    for c in CLAIMS:
-        if args.json:
-            print(
-                json.dumps(
-                    {
-                        "claim": c.id,
-                        "where": c.where,
-                        "quote": c.quote,
-                        "reading": c.reading,
-                        "algorithm": c.algorithm,
-                        "variants": list(c.variants),
-                        "model": c.model,
-                        "method": c.method,
-                    }
-                ),
-                file=stdout,
-            )
-        else:
-            print(f"{c.id:<24} {c.where:<48} {c.method}", file=stdout)
-    return EXIT_OK
+def clock_note(results: Sequence[CheckResult], allow_clock: bool) -> str | None:
+    """The line that says how many verdicts a clock cut short, or None."""
+    cut = sum(r.cut_short_by is not None for r in results)
+    if not cut:
+        return None
+    what = "verdict was" if cut == 1 else "verdicts were"
+    tail = "" if allow_clock else " (exit code 4; --allow-clock accepts that)"
+    return f"{cut} {what} cut short by the clock before the work bounds{tail}"
 
 
 def named_and_yours(args: argparse.Namespace) -> list[Claim]:
@@ -213,7 +204,10 @@ def cmd_check(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
     results = run_checks(claims, args, stdout, stderr)
     if args.proof_dir:
         write_proofs(claims, results, Path(args.proof_dir), stdout)
-    return verdict_code(results, args.strict)
+    note = clock_note(results, args.allow_clock)
+    if note is not None:
+        print(f"verify: {note}", file=stderr)
+    return verdict_code(results, args.strict, args.allow_clock)
 
 
 def cmd_all(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
@@ -239,7 +233,8 @@ def cmd_all(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
         else:
             partial.save()  # from the start, so that even a run stopped at once can be resumed
         replays = replay_summary(folder, stdout)
-        print(f"Checking {len(CLAIMS)} claims (budget {args.budget:g} s per search, seed {args.seed})", file=stdout)
+        cap = "every search to its work bound" if args.budget is None else f"at most {args.budget:g} s per claim"
+        print(f"Checking {len(CLAIMS)} claims ({cap}, seed {args.seed})", file=stdout)
         args.every_reading = True
         try:
             results = run_checks(CLAIMS, args, stdout, stderr, partial, stop)
@@ -254,9 +249,12 @@ def cmd_all(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
         partial.remove()
     counts = {v: sum(r.verdict is v for r in results) for v in Verdict}
     print("Verdicts: " + ", ".join(f"{v.value} {n}" for v, n in counts.items()), file=stdout)
+    note = clock_note(results, args.allow_clock)
+    if note is not None:
+        print(f"Cut short: {note}", file=stdout)
     if any(not r.valid for r in replays):
         return EXIT_ERROR
-    return verdict_code(results, args.strict)
+    return verdict_code(results, args.strict, args.allow_clock)
 
 
 def cmd_report(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:

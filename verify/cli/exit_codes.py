@@ -12,6 +12,18 @@ EXIT_ERROR = 2
 
 
 EXIT_INTERNAL = 3
+
+
+#: A clock cut a check short: a verdict of verify check or verify all that --budget (or a
+#: guard against a hung process) cut short, or a verify search the clock stopped before it
+#: searched anything.
+EXIT_CLOCK = 4
+
+
+#: Stopped by SIGINT or SIGTERM (128 + SIGINT): what was finished is kept.
+EXIT_INTERRUPTED = 130
+
+
 #: The reader of the output went away (a pipe closed early): 128 + SIGPIPE, as the shell reports it.
 EXIT_PIPE = 141
 
@@ -22,6 +34,9 @@ exit codes:
   1  a valid file whose stated expectation ("expect") is not met; with --strict, a refuted claim
   2  usage or input error: bad arguments, or an invalid or unreadable file
   3  internal error of the tool (a bug; please report it)
+  4  a clock cut a check short: verify check and verify all, a verdict that --budget (or a
+     guard against a hung process) cut short before its work bound (--allow-clock: exit 0
+     for it); verify search, a search its --budget stopped before its first execution
   130  interrupted (SIGINT or SIGTERM): findings so far are saved; verify search leaves a
        checkpoint that --resume continues
   141  the output was closed early (e.g. piped into head): the program stopped quietly

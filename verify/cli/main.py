@@ -10,15 +10,20 @@ import sys
 from collections.abc import Sequence
 from typing import TextIO
 
-from verify.cli.exit_codes import EXIT_ERROR, EXIT_INTERNAL, EXIT_OK, EXIT_PIPE
+from verify.cli.exit_codes import EXIT_ERROR, EXIT_INTERNAL, EXIT_INTERRUPTED, EXIT_OK, EXIT_PIPE
 from verify.cli.parser import build_parser
-from verify.cli.split_options import EXIT_INTERRUPTED
-from verify.errors import Interrupted, ToolkitError, did_you_mean
+from verify.errors import Interrupted, ToolkitError, did_you_mean, excerpt
+
+
+def _command_word(argv: Sequence[str]) -> str | None:
+    """The command asked for: the first word that is not an option (the options before it,
+    -q, -v, -h and --version, take no value)."""
+    return next((a for a in argv if not a.startswith("-")), None)
 
 
 def _unknown_command(argv: Sequence[str], commands: Sequence[str]) -> str | None:
     """The one-line error for a first word that is not a command, with the nearest ones."""
-    first = next((a for a in argv if not a.startswith("-")), None)
+    first = _command_word(argv)
     if first is None or first in commands:
         return None
     hint = did_you_mean(first, commands, 2)
@@ -30,7 +35,8 @@ def main(argv: Sequence[str] | None = None, stdout: TextIO | None = None, stderr
     out = stdout or sys.stdout
     err = stderr or sys.stderr
     args_in = list(sys.argv[1:] if argv is None else argv)
-    parser = build_parser()
+    word = _command_word(args_in)
+    parser = build_parser([word] if word is not None else [])  # only this command's options and imports
     subcommands = parser.get_default("subcommands")
     try:
         with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
@@ -55,13 +61,13 @@ def main(argv: Sequence[str] | None = None, stdout: TextIO | None = None, stderr
         print(f"verify: {e}", file=err)
         return EXIT_INTERRUPTED
     except ToolkitError as e:
-        print(f"verify: error: {e}", file=err)
+        print(f"verify: error: {excerpt(str(e))}", file=err)
         return EXIT_ERROR
     except KeyboardInterrupt:
         print("verify: interrupted", file=err)
         return EXIT_INTERRUPTED
     except Exception as e:  # a bug: still one line, and a distinct exit code
-        print(f"verify: internal error: {type(e).__name__}: {e}", file=err)
+        print(f"verify: internal error: {type(e).__name__}: {excerpt(str(e))}", file=err)
         return EXIT_INTERNAL
 
 

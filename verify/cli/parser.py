@@ -1,32 +1,26 @@
-"""The one argument parser of the ``verify`` command: every subcommand, its options and its help."""
+"""The one argument parser of the ``verify`` command: every subcommand, its options and its help.
+
+Each subcommand's options are added by a function of its own, which imports what they
+and the command need: building the parser for one command loads that command only. The
+module is over 400 lines so that every command and option of the tool is read in one place."""
 
 from __future__ import annotations
 
 import argparse
+from collections.abc import Callable, Collection
 from typing import Any
 
 from algorithms.field import KERNEL
-from verify.claims.readings import MODEL_VARIANTS
-from verify.cli.checking import cmd_all, cmd_check, cmd_list, cmd_report
 from verify.cli.exit_codes import EXIT_CODES
-from verify.cli.export import cmd_export
-from verify.cli.lasso_options import add_lasso_options
-from verify.cli.replay import cmd_replay
-from verify.cli.search import cmd_search
-from verify.cli.show import cmd_show
-from verify.cli.simulate import cmd_reproduce, cmd_simulate
-from verify.cli.split_options import add_split_arguments, positive
-from verify.model.model import VIEW_RULES
-from verify.searches.random_search import EVENTS, ROUNDS, RUNS
-from verify.verdicts.bounded import DEFAULT_BUDGET
-from verify.verdicts.bounds import EXPLORE_DEPTH, EXPLORE_STOPS_DEPTH
-from verify.verdicts.check import METHODS
 from verify.version import __version__
 
 
 def add_robogram_options(p: argparse.ArgumentParser, runs: bool) -> None:
     """--algorithm, the model of a robogram of yours and the random search's bounds (check and
     search); ``runs``: with --runs (check)."""
+    from verify.cli.split_options import positive
+    from verify.searches.random_search import EVENTS, ROUNDS, RUNS
+
     user = p.add_argument_group(
         "your own robogram",
         "the generic claims (generic/gathers, generic/span, generic/hull) for a function of yours, under "
@@ -85,6 +79,9 @@ def record_robogram_defaults(p: argparse.ArgumentParser, *dests: str) -> None:
 
 def add_depth_options(p: argparse.ArgumentParser, check: bool) -> None:
     """--max-depth and --stops: how deep the exhaustive search goes, and where moves may stop."""
+    from verify.cli.split_options import positive
+    from verify.verdicts.bounds import EXPLORE_DEPTH, EXPLORE_STOPS_DEPTH
+
     p.add_argument(
         "--max-depth",
         type=positive,
@@ -129,37 +126,41 @@ def add_common_options(p: argparse.ArgumentParser, default: Any) -> None:
 
 def readings_help() -> str:
     """Every reading of the model, per algorithm (docs/model.md)."""
+    from verify.claims.readings import MODEL_VARIANTS
+
     return "; ".join(f"{alg}: {', '.join(names)}" for alg, names in MODEL_VARIANTS.items())
 
 
-def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(
-        prog="verify",
-        description="Exact checks of the claims of 'Gathering Autonomous Mobile Robots Under "
-        "the Adversarial Defected View Model', and replay of execution traces.",
-        epilog=EXIT_CODES,
-        formatter_class=argparse.RawDescriptionHelpFormatter,
+def checking_options(p: argparse.ArgumentParser) -> None:
+    """--budget, --allow-clock, --seed, --json, --strict and --dir (check and all)."""
+    p.add_argument(
+        "--budget",
+        type=seconds,
+        metavar="SECONDS",
+        help="a wall-clock cap on checking each claim: all its variants (and with verify all all its "
+        "readings) together, every search, proof, z3 child process, lasso synthesis and contract check in "
+        "it (not the replays of the files a verdict cites, which take a second or two). When it runs out "
+        "the running step stops, the later ones are not run, and the verdict says 'cut short by the clock' "
+        "(exit code 4 unless --allow-clock). Default: no cap; every search runs to its work bound, so any "
+        "machine, busy or idle, gives the same verdicts (docs/search.md)",
     )
-    kernel = "compiled" if KERNEL == "c" else "pure Python"
-    parser.add_argument("--version", action="version", version=f"verify {__version__} (Q(sqrt3) kernel: {kernel})")
-    add_common_options(parser, False)
-    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
-    subcommands: dict[str, argparse.ArgumentParser] = {}
-
-    def command(name: str, **kwargs: Any) -> argparse.ArgumentParser:
-        kwargs.setdefault("description", kwargs.get("help", "").capitalize() + ".")
-        p = sub.add_parser(name, epilog=EXIT_CODES, formatter_class=argparse.RawDescriptionHelpFormatter, **kwargs)
-        add_common_options(p, argparse.SUPPRESS)  # also after the command, without undoing one given before
-        subcommands[name] = p
-        return p
-
-    p = command(
-        "replay",
-        help="validate and re-execute trace files exactly",
-        description="Validate each trace file and re-execute it exactly: every view, stop and "
-        "frame is checked against the model, recorded states are compared, and a loop is "
-        "validated up to similarity. A folder stands for every .json file in it (with a summary line).",
+    p.add_argument(
+        "--allow-clock",
+        action="store_true",
+        help="exit 0 even when a verdict was cut short by the clock (--budget, or a guard against a hung "
+        "process); the verdict still says so",
     )
+    p.add_argument("--seed", type=int, default=0, help="seed of the random searches (default 0)")
+    p.add_argument("--json", action="store_true", help="one JSON object per claim and variant")
+    p.add_argument("--strict", action="store_true", help="exit 1 when a claim is refuted")
+    p.add_argument("--dir", help="folder of counterexample files (default: counterexamples/ of the project folder)")
+
+
+def _replay(p: argparse.ArgumentParser) -> Callable[..., int]:
+    """The options of ``verify replay``; returns the function that runs it."""
+    from verify.claims.readings import MODEL_VARIANTS
+    from verify.cli.replay import cmd_replay
+
     p.add_argument("files", nargs="+", metavar="FILE")
     p.add_argument("--json", action="store_true", help="one JSON object per file on stdout")
     p.add_argument(
@@ -187,35 +188,21 @@ def build_parser() -> argparse.ArgumentParser:
         + ", ".join(MODEL_VARIANTS["golines"])
         + "), the adversary's choices unchanged; a round-based trace replays as ASYNC events",
     )
-    p.set_defaults(func=cmd_replay)
-    p = command(
-        "list",
-        help="list the claims of the paper that are checked",
-    )
+    return cmd_replay
+
+
+def _list(p: argparse.ArgumentParser) -> Callable[..., int]:
+    """The options of ``verify list``; returns the function that runs it."""
+    from verify.cli.listing import cmd_list
+
     p.add_argument("--json", action="store_true", help="one JSON object per claim")
-    p.set_defaults(func=cmd_list)
+    return cmd_list
 
-    def checking(p: argparse.ArgumentParser) -> None:
-        p.add_argument(
-            "--budget",
-            type=seconds,
-            default=DEFAULT_BUDGET,
-            metavar="SECONDS",
-            help=f"time for each bounded search (default {DEFAULT_BUDGET:g}); searches are bounded by their "
-            "work, the time only guards (at least 30 s), so a busy machine writes the same report; at most "
-            "0.5 s is a quick look, cut short by the clock",
-        )
-        p.add_argument("--seed", type=int, default=0, help="seed of the random searches (default 0)")
-        p.add_argument("--json", action="store_true", help="one JSON object per claim and variant")
-        p.add_argument("--strict", action="store_true", help="exit 1 when a claim is refuted")
-        p.add_argument("--dir", help="folder of counterexample files (default: counterexamples/ of the project folder)")
 
-    p = command(
-        "check",
-        help="check claims: verdict, method and evidence for each",
-        description="Check each named claim (an id such as lemma-2 or lemma-5/strict, a lemma with "
-        "several readings such as lemma-5, or an alias such as lemma-2.1).",
-    )
+def _check(p: argparse.ArgumentParser) -> Callable[..., int]:
+    """The options of ``verify check``; returns the function that runs it."""
+    from verify.cli.checking import cmd_check
+
     p.add_argument("claims", nargs="*", metavar="CLAIM")
     p.add_argument(
         "--proof-dir",
@@ -228,7 +215,7 @@ def build_parser() -> argparse.ArgumentParser:
         metavar="DIR",
         help="re-run the proof files under DIR (written by --proof-dir) with z3 and cvc5; exit 1 if any differs",
     )
-    checking(p)
+    checking_options(p)
     p.add_argument(
         "--model",
         metavar="READING",
@@ -237,31 +224,35 @@ def build_parser() -> argparse.ArgumentParser:
     add_robogram_options(p, runs=True)
     add_depth_options(p, check=True)
     record_robogram_defaults(p, *_MODEL, "runs", "max_depth", "stops")
-    p.set_defaults(func=cmd_check)
-    p = command(
-        "all",
-        help="the main job: replay the counterexamples, check every claim, write paper_checks.md",
-        description="Replay every finding in counterexamples/, check every claim of the paper under every "
-        "reading of the model, and write paper_checks.md and paper_checks.json. Each finished claim is kept "
-        "as the run goes (.verify-all.partial): after Ctrl-C or SIGTERM, --resume checks the rest.",
-    )
-    checking(p)
+    return cmd_check
+
+
+def _all(p: argparse.ArgumentParser) -> Callable[..., int]:
+    """The options of ``verify all``; returns the function that runs it."""
+    from verify.cli.checking import cmd_all
+
+    checking_options(p)
     p.add_argument("--report", metavar="DIR", help="write paper_checks.md and .json here (default: the project folder)")
     p.add_argument("--resume", action="store_true", help="finish an interrupted run, keeping the claims it finished")
-    p.set_defaults(func=cmd_all)
-    p = command(
-        "search",
-        help="search for counterexamples to claims with a chosen method",
-        description="A fresh search (committed findings are not consulted): random executions, "
-        "Hypothesis (choices drawn from data, failures shrunk), exhaustive exploration modulo "
-        "similarity (rigid moves, or also stops at --stops fractions), or z3 (the case split of the proofs, or "
-        "synthesis of a one-round violation). Findings are "
-        "replayed, then saved under counterexamples/ (a finding already saved is not saved again).",
-    )
+    return cmd_all
+
+
+def _search(p: argparse.ArgumentParser) -> Callable[..., int]:
+    """The options of ``verify search``; returns the function that runs it."""
+    from verify.cli.lasso_options import add_lasso_options
+    from verify.cli.search import cmd_search
+    from verify.cli.split_options import add_split_arguments
+    from verify.verdicts.search import METHODS
+
     p.add_argument("claims", nargs="*", metavar="CLAIM")
     p.add_argument("--method", default="all", choices=[*METHODS, "all"])
     p.add_argument(
-        "--budget", type=seconds, default=60.0, metavar="SECONDS", help="seconds per claim and method (default 60)"
+        "--budget",
+        type=seconds,
+        default=60.0,
+        metavar="SECONDS",
+        help="a wall-clock limit in seconds per claim and method (default 60); a search it stops says so in "
+        "its verdict, and one it stops before its first execution gives none (unknown, exit code 4)",
     )
     p.add_argument("--time-budget", type=seconds, dest="budget", help=argparse.SUPPRESS)  # its former name
     p.add_argument("--seed", type=int, default=0)
@@ -284,52 +275,48 @@ def build_parser() -> argparse.ArgumentParser:
     add_lasso_options(p)
     add_split_arguments(p)
     record_robogram_defaults(p, *_MODEL)
-    p.set_defaults(func=cmd_search)
-    p = command(
-        "show",
-        help="draw an execution: PNG, SVG, GIF or a self-contained HTML page with a step slider",
-        description="Validate and re-execute a trace file exactly (as replay does), then draw it: "
-        "trajectories, positions, whom each robot saw, computed destinations, the repeated part of a "
-        "loop, and for Algorithm 2 the horizontal levels, Go-lines, extremal lines and T. The format "
-        "comes from the suffix of --out: .png and .svg show one state (--step, default 0), .gif one "
-        "frame per state, .html a page with a slider and exact coordinates on hover. docs/pictures.md",
-    )
+    return cmd_search
+
+
+def _show(p: argparse.ArgumentParser) -> Callable[..., int]:
+    """The options of ``verify show``; returns the function that runs it."""
+    from verify.cli.show import cmd_show
+
     p.add_argument("file", metavar="FILE")
     p.add_argument("--out", required=True, metavar="PATH", help="the picture to write (.png, .svg, .gif or .html)")
     p.add_argument("--step", type=int, metavar="I", help="the state drawn (0 = initial; PNG and SVG) or shown first")
     p.add_argument(
         "--algorithm", metavar="MODULE:FUNCTION", help="load this robogram of yours, for traces that name it"
     )
-    p.set_defaults(func=cmd_show)
-    p = command(
-        "export",
-        help="write the trajectories of a trace as CSV (exact and float coordinates)",
-        description="Validate and re-execute trace files exactly, then write one row per robot per "
-        "state (0 = initial, then one per round, or per event of an ASYNC trace): the file, step, robot, the "
-        "exact x and y in the trace format's number syntax, and their float values, for plotting elsewhere.",
-    )
+    return cmd_show
+
+
+def _export(p: argparse.ArgumentParser) -> Callable[..., int]:
+    """The options of ``verify export``; returns the function that runs it."""
+    from verify.cli.export import cmd_export
+
     p.add_argument("files", nargs="+", metavar="FILE")
     p.add_argument("--csv", required=True, metavar="OUT", help="the CSV file to write")
     p.add_argument("--force", action="store_true", help="replace OUT if it exists")
     p.add_argument(
         "--algorithm", metavar="MODULE:FUNCTION", help="load this robogram of yours, for traces that name it"
     )
-    p.set_defaults(func=cmd_export)
-    p = command(
-        "report",
-        help="rewrite paper_checks.md from the stored results (paper_checks.json), without checking",
-    )
+    return cmd_export
+
+
+def _report(p: argparse.ArgumentParser) -> Callable[..., int]:
+    """The options of ``verify report``; returns the function that runs it."""
+    from verify.cli.checking import cmd_report
+
     p.add_argument("--report", metavar="DIR", help="the folder of paper_checks.json (default: the project folder)")
-    p.set_defaults(func=cmd_report)
-    p = command(
-        "simulate",
-        help="one random execution of the paper's simulator, exact (a replayable trace) or float",
-        description="Rounds of the paper's simulator (Section 7): a random nonempty set of robots "
-        "(all under FSYNC) looks, each with K drawn from --k, and moves delta towards its destination "
-        "(rounded up to 1/1024 of its way), from random grid positions in [0, SIDE]^2. --scheduler async "
-        "runs ASYNC events of the random adversary instead (exact only). Exact runs are written as trace "
-        "files that `verify replay` re-executes; float runs are screening only and are not traces.",
-    )
+    return cmd_report
+
+
+def _simulate(p: argparse.ArgumentParser) -> Callable[..., int]:
+    """The options of ``verify simulate``; returns the function that runs it."""
+    from verify.cli.simulate import cmd_simulate
+    from verify.model.model import VIEW_RULES
+
     p.add_argument(
         "--algorithm",
         required=True,
@@ -359,14 +346,13 @@ def build_parser() -> argparse.ArgumentParser:
     )
     p.add_argument("--side", type=int, default=10, help="initial positions in [0, SIDE]^2 (default 10)")
     p.add_argument("--out", metavar="FILE", help="write the trace (exact) or the float run here")
-    p.set_defaults(func=cmd_simulate)
-    p = command(
-        "reproduce",
-        help="reproduce the paper's simulation section: figures, CSV and summary.md",
-        description="Run the experiments of Section 7 of the paper ((4,2) FSYNC exactly; the (N,K) sweep "
-        "for N = 5, 7, ..., 49 over 17 seeds in float mode, with exact spot checks) and write PNG figures, "
-        "CSV files and summary.md, which sets the numbers beside the paper's statements.",
-    )
+    return cmd_simulate
+
+
+def _reproduce(p: argparse.ArgumentParser) -> Callable[..., int]:
+    """The options of ``verify reproduce``; returns the function that runs it."""
+    from verify.cli.simulate import cmd_reproduce
+
     p.add_argument(
         "--out",
         metavar="DIR",
@@ -378,6 +364,115 @@ def build_parser() -> argparse.ArgumentParser:
         help="a small configuration (a few seconds), for tests; never written over reproduction/",
     )
     p.add_argument("--processes", type=int, help="worker processes for the sweep (default 2; quick 1)")
-    p.set_defaults(func=cmd_reproduce)
+    return cmd_reproduce
+
+
+def build_parser(commands: Collection[str] | None = None) -> argparse.ArgumentParser:
+    """The parser of the ``verify`` command. Every command is listed (``verify --help``), but
+    only those of ``commands`` (all when None) get their options, and the function that runs
+    them, as ``func``: each imports what it needs, so that ``verify replay`` or ``verify
+    --version`` starts without loading the searches and solvers the other commands use."""
+    parser = argparse.ArgumentParser(
+        prog="verify",
+        description="Exact checks of the claims of 'Gathering Autonomous Mobile Robots Under "
+        "the Adversarial Defected View Model', and replay of execution traces.",
+        epilog=EXIT_CODES,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    kernel = "compiled" if KERNEL == "c" else "pure Python"
+    parser.add_argument("--version", action="version", version=f"verify {__version__} (Q(sqrt3) kernel: {kernel})")
+    add_common_options(parser, False)
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    subcommands: dict[str, argparse.ArgumentParser] = {}
+
+    def command(name: str, options: Callable[[argparse.ArgumentParser], Callable[..., int]], **kwargs: Any) -> None:
+        """A command, listed with its help; ``options`` adds its options and returns the
+        function that runs it (called only for the commands asked for)."""
+        kwargs.setdefault("description", kwargs.get("help", "").capitalize() + ".")
+        p = sub.add_parser(name, epilog=EXIT_CODES, formatter_class=argparse.RawDescriptionHelpFormatter, **kwargs)
+        add_common_options(p, argparse.SUPPRESS)  # also after the command, without undoing one given before
+        subcommands[name] = p
+        if commands is None or name in commands:
+            p.set_defaults(func=options(p))
+
+    command(
+        "replay",
+        _replay,
+        help="validate and re-execute trace files exactly",
+        description="Validate each trace file and re-execute it exactly: every view, stop and "
+        "frame is checked against the model, recorded states are compared, and a loop is "
+        "validated up to similarity. A folder stands for every .json file in it (with a summary line).",
+    )
+    command(
+        "list",
+        _list,
+        help="list the claims of the paper that are checked",
+    )
+    command(
+        "check",
+        _check,
+        help="check claims: verdict, method and evidence for each",
+        description="Check each named claim (an id such as lemma-2 or lemma-5/strict, a lemma with "
+        "several readings such as lemma-5, or an alias such as lemma-2.1).",
+    )
+    command(
+        "all",
+        _all,
+        help="the main job: replay the counterexamples, check every claim, write paper_checks.md",
+        description="Replay every finding in counterexamples/, check every claim of the paper under every "
+        "reading of the model, and write paper_checks.md and paper_checks.json. Each finished claim is kept "
+        "as the run goes (.verify-all.partial): after Ctrl-C or SIGTERM, --resume checks the rest.",
+    )
+    command(
+        "search",
+        _search,
+        help="search for counterexamples to claims with a chosen method",
+        description="A fresh search (committed findings are not consulted): random executions, "
+        "Hypothesis (choices drawn from data, failures shrunk), exhaustive exploration modulo "
+        "similarity (rigid moves, or also stops at --stops fractions), or z3 (the case split of the proofs, or "
+        "synthesis of a one-round violation). Findings are "
+        "replayed, then saved under counterexamples/ (a finding already saved is not saved again).",
+    )
+    command(
+        "show",
+        _show,
+        help="draw an execution: PNG, SVG, GIF or a self-contained HTML page with a step slider",
+        description="Validate and re-execute a trace file exactly (as replay does), then draw it: "
+        "trajectories, positions, whom each robot saw, computed destinations, the repeated part of a "
+        "loop, and for Algorithm 2 the horizontal levels, Go-lines, extremal lines and T. The format "
+        "comes from the suffix of --out: .png and .svg show one state (--step, default 0), .gif one "
+        "frame per state, .html a page with a slider and exact coordinates on hover. docs/pictures.md",
+    )
+    command(
+        "export",
+        _export,
+        help="write the trajectories of a trace as CSV (exact and float coordinates)",
+        description="Validate and re-execute trace files exactly, then write one row per robot per "
+        "state (0 = initial, then one per round, or per event of an ASYNC trace): the file, step, robot, the "
+        "exact x and y in the trace format's number syntax, and their float values, for plotting elsewhere.",
+    )
+    command(
+        "report",
+        _report,
+        help="rewrite paper_checks.md from the stored results (paper_checks.json), without checking",
+    )
+    command(
+        "simulate",
+        _simulate,
+        help="one random execution of the paper's simulator, exact (a replayable trace) or float",
+        description="Rounds of the paper's simulator (Section 7): a random nonempty set of robots "
+        "(all under FSYNC) looks, each with K drawn from --k, and moves delta towards its destination "
+        "(rounded up to 1/1024 of its way), from random grid positions in [0, SIDE]^2. --scheduler async "
+        "runs ASYNC events of the random adversary instead (exact only). Exact runs are written as trace "
+        "files that `verify replay` re-executes; float runs are screening only and are not traces.",
+    )
+    command(
+        "reproduce",
+        _reproduce,
+        help="reproduce the paper's simulation section: figures, CSV and summary.md",
+        description="Run the experiments of Section 7 of the paper ((4,2) FSYNC exactly; the (N,K) sweep "
+        "for N = 5, 7, ..., 49 over 17 seeds in float mode, with exact spot checks) and write PNG figures, "
+        "CSV files and summary.md, which sets the numbers beside the paper's statements.",
+    )
     parser.set_defaults(subcommands=subcommands)
     return parser

@@ -10,19 +10,16 @@ from typing import TextIO
 
 from algorithms.algebraic import Algebraic
 from algorithms.field import format_number
-from verify.claims.reinterpret import as_reading
-from verify.claims.replay import ReplayResult, replay_file, replay_trace
-from verify.claims.user_claims import load_user_claim
+from verify.claims.replay import ReplayResult, read_for_replay, replay_file, replay_trace
 from verify.cli.exit_codes import EXIT_ERROR, EXIT_FOUND, EXIT_OK
-from verify.errors import ToolkitError
+from verify.errors import ToolkitError, UsageError, excerpt
 from verify.files import trace_files
-from verify.model.trace_reader import read_trace
 from verify.model.user_robograms import load_user_algorithm
 
 
 def describe(r: ReplayResult) -> str:
     if not r.valid:
-        return f"{r.file}: INVALID: {r.error}"
+        return f"{r.file}: INVALID: {excerpt(str(r.error))}"
     parts = [f"{r.steps} {r.unit}{'s' if r.steps != 1 else ''}"]
     if r.gathered_at is not None:
         parts.append(f"gathered after {r.unit} {r.gathered_at}")
@@ -39,7 +36,7 @@ def describe(r: ReplayResult) -> str:
                 s += ": an infinite execution that never gathers"
             parts.append(s)
         else:
-            parts.append(f"loop INVALID: {r.loop.reason}")
+            parts.append(f"loop INVALID: {excerpt(str(r.loop.reason))}")
     if r.violations:
         parts.append("breaks " + ", ".join(_first_breaks(r)))
     if r.expect_met is not None:
@@ -50,7 +47,7 @@ def describe(r: ReplayResult) -> str:
 def _scale_text(scale2: object) -> str:
     """|S|^2 exactly, with its value to 6 digits when it lies outside Q(sqrt3) (its text
     is then a polynomial in the trace's generators; the float is for the reader only)."""
-    text = format_number(scale2)  # type: ignore[arg-type]
+    text = excerpt(format_number(scale2))  # type: ignore[arg-type]
     return text if type(scale2) is not Algebraic else f"{text} ~ {float(scale2):.6g}"
 
 
@@ -77,16 +74,16 @@ def exit_code(results: Sequence[ReplayResult]) -> int:
 def cmd_replay(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
     if args.algorithm:
         load_user_algorithm(args.algorithm)
-    for spec in args.claim:
-        load_user_claim(spec)
-    files: list[Path] = []
-    for name in args.files:  # a folder stands for every trace file in it
-        path = Path(name)
-        files.extend(trace_files(path) if path.is_dir() else [path])
+    if args.claim:  # imported only when asked for, as the readings below: replay starts light
+        from verify.claims.user_claims import load_user_claim
+
+        for spec in args.claim:
+            load_user_claim(spec)
+    files = named_files(args.files)
     results = [_replay(f, args.variant, args.model) for f in files]
     for r in results:
         if args.json:
-            print(json.dumps(r.to_json()), file=stdout)
+            print(json.dumps(_json(r)), file=stdout)
         else:
             print(describe(r), file=stdout if r.valid else stderr)
     if not args.json and any(Path(name).is_dir() for name in args.files):
@@ -94,14 +91,46 @@ def cmd_replay(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
     return exit_code(results)
 
 
+def named_files(names: Sequence[str]) -> list[Path]:
+    """The files to replay: each name, a folder standing for its trace files. A folder
+    without one is a UsageError (exit code 2) before any file is replayed. Only regular
+    files are read (verify/model/trace_reader.py), so a FIFO or a device named here, or
+    named *.json in a folder, is an invalid file, never a wait."""
+    files: list[Path] = []
+    for name in names:
+        path = Path(name)
+        if not path.is_dir():
+            files.append(path)
+            continue
+        found = trace_files(path)
+        if not found:
+            raise UsageError(f"{excerpt(name, 200)}: no trace file in this folder (a trace file is named *.json)")
+        files.extend(found)
+    return files
+
+
+def _json(r: ReplayResult) -> dict[str, object]:
+    """``verify replay --json``'s object for one file, its messages (why the file or its loop
+    is invalid) kept short; the numbers themselves are in ``states``."""
+    out = r.to_json()
+    if out["error"] is not None:
+        out["error"] = excerpt(str(out["error"]))
+    loop = out["loop"]
+    if isinstance(loop, dict) and loop.get("reason") is not None:
+        loop["reason"] = excerpt(str(loop["reason"]))
+    return out
+
+
 def _replay(path: Path, variant: str | None, reading: str | None) -> ReplayResult:
     """Replay one file, under another variant or reading of the model when asked."""
     if variant is None and reading is None:
         return replay_file(path)
     try:
-        trace = read_trace(path)
+        trace = read_for_replay(path)
     except ToolkitError as e:
         return ReplayResult(str(path), False, str(e))
+    from verify.claims.reinterpret import as_reading
+
     moved = as_reading(trace, variant, reading)  # a UsageError (unknown name) ends the command
     if moved is None:
         return ReplayResult(str(path), False, f"an ASYNC execution has no rounds: it cannot be replayed as {reading}")

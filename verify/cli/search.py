@@ -12,20 +12,16 @@ from verify.claims.readings import require_reading
 from verify.claims.registry import Claim
 from verify.claims.verdict import CheckResult, Verdict
 from verify.cli.checking import named_and_yours, refuse_model_options, result_line, verdict_code
+from verify.cli.exit_codes import EXIT_CLOCK
 from verify.cli.lasso_options import lasso_plan
 from verify.cli.split_options import split_results
 from verify.errors import UsageError
 from verify.model.user_robograms import load_user_algorithm, require_contract
 from verify.project import counterexamples_dir
-from verify.verdicts.check import (
-    METHODS,
-    applicable,
-    applicable_to_yours,
-    search_claim,
-    search_yours,
-)
+from verify.verdicts.clock import mark
 from verify.verdicts.every_reading import only_generic, user_model
 from verify.verdicts.plans import stop_fractions
+from verify.verdicts.search import METHODS, applicable, applicable_to_yours, search_claim, search_yours
 
 #: Work counters of the search methods, summed in ``verify search``'s statistics line.
 WORK = {
@@ -95,7 +91,15 @@ def _search_yours(claims: list[Claim], methods: Sequence[str], args: argparse.Na
             )
             results.append(r)
             print(json.dumps(r.to_json()) if args.json else result_line(r), file=stdout)
-    return verdict_code(results, args.strict)
+    return search_code(results, args.strict)
+
+
+def search_code(results: Sequence[CheckResult], strict: bool) -> int:
+    """The exit code of ``verify search``: EXIT_CLOCK when its clock stopped a search before
+    it searched anything (no verdict), else as verify check's."""
+    if any(r.verdict is Verdict.UNKNOWN and r.cut_short_by is not None for r in results):
+        return EXIT_CLOCK
+    return verdict_code(results, strict)
 
 
 def cmd_search(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
@@ -130,8 +134,8 @@ def cmd_search(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
                 )
         for done, (c, m) in enumerate(plan):
             report(f"searching ({len(plan)} claim and method pairs)", done, len(plan))
-            if m in split:
-                found = split[m][c.id]
+            if m in split:  # what the clock stopped says so, as the others do (search_claim)
+                found = [mark(r, f"--budget {args.budget:g} s") for r in split[m][c.id]]
             else:
                 found = search_claim(
                     c,
@@ -158,4 +162,7 @@ def cmd_search(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
         if work:
             spent = ", ".join(f"{n} {label}" for label, n in work.items())
             print(f"Work: {spent}", file=stdout)  # no times: the same search prints the same lines
-    return verdict_code(results, args.strict)
+    code = search_code(results, args.strict)
+    if code == EXIT_CLOCK:
+        print("verify: the clock (--budget) stopped a search before its first execution: no verdict", file=stderr)
+    return code

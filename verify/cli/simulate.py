@@ -81,7 +81,7 @@ def cmd_simulate(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> in
         text = (dumps(encode_trace(trace) if trace is not None else data) + "\n").encode("utf-8")
         if trace is not None:
             moves = len(trace.events) if trace.events is not None else sum(len(s.moves) for s in trace.steps)
-            problem = replay_limit_problem(model.n, moves, len(text))
+            problem = replay_limit_problem(model.n, moves, len(text), text.count(b"[") + text.count(b"{"))
             if problem:
                 raise UsageError(f"not written: verify replay could not read it ({problem}); ask for fewer --steps")
         try:

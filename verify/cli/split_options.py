@@ -10,15 +10,14 @@ from typing import TextIO
 from algorithms.field import format_number
 from verify.claims.registry import Claim
 from verify.claims.verdict import CheckResult
+from verify.cli.exit_codes import EXIT_INTERRUPTED
 from verify.errors import UsageError
 from verify.scale.parallel import DaskExecutor, Executor, LocalExecutor, default_workers
 from verify.scale.split_search import Interrupted, split_search
 from verify.scale.tasks import SPLIT_METHODS, Budget, groups_for
-from verify.verdicts.check import applicable
+from verify.verdicts.search import applicable
 
 __all__ = ["EXIT_INTERRUPTED", "Interrupted", "add_split_arguments", "split_results"]
-
-EXIT_INTERRUPTED = 130
 
 
 def positive(text: str) -> int:

@@ -7,6 +7,7 @@ is saved and replayed like any other trace.
 from __future__ import annotations
 
 import random
+from collections.abc import Sequence
 from fractions import Fraction
 
 from algorithms.field import QSqrt3, exact
@@ -30,9 +31,10 @@ from verify.model.gathering import stays_gathered
 from verify.model.model import Model
 from verify.model.semantics import ONE, ORIGIN, Configuration, Move, Step, look, to_global
 from verify.model.trace import Trace
-from verify.model.views import random_view
+from verify.model.views import aligned_view, random_view
 
 __all__ = [
+    "coincidence_stops",
     "random_event",
     "random_frame",
     "random_round",
@@ -70,6 +72,57 @@ def _random_stop(rng: random.Random, travel2: QSqrt3, model: Model) -> QSqrt3:
     return ONE
 
 
+#: How often a random Look is shown positions on one line through the robot
+#: (:func:`~verify.model.views.aligned_view`), and how often a move stops at a coincidence.
+ALIGNED = 0.2
+COINCIDENT = 0.25
+
+
+def coincidence_stops(
+    others: Sequence[Point], start: Point, dest: Point, model: Model, after: QSqrt3 = ZERO
+) -> list[QSqrt3]:
+    """The fractions lam in (after, 1) of the way from ``start`` to ``dest`` where the mover
+    meets a coincidence with the positions ``others``: on the line through two of them, and
+    under the y-axis agreement at the height or on the vertical axis of one. The adversary
+    may stop a move there (the delta rule permitting); the paper's case analysis turns on
+    such coincidences (a robot on another's horizontal line, or on its Go-line)."""
+    vx, vy = dest.x - start.x, dest.y - start.y
+    found: set[QSqrt3] = set()
+    pts = sorted(set(others) - {start})
+    for k, a in enumerate(pts):
+        if model.agreement == "y-axis":
+            if vy:
+                found.add((a.y - start.y) / vy)
+            if vx:
+                found.add((a.x - start.x) / vx)
+        for b in pts[k + 1 :]:
+            ux, uy = b.x - a.x, b.y - a.y
+            den = vx * uy - vy * ux
+            if den:
+                found.add(((a.x - start.x) * uy - (a.y - start.y) * ux) / den)
+    return sorted(lam for lam in found if after < lam < ONE)
+
+
+def _coincident_stop(
+    rng: random.Random, others: Sequence[Point], start: Point, dest: Point, model: Model
+) -> QSqrt3 | None:
+    """A stop at a coincidence (:func:`coincidence_stops`) that keeps the delta rule, or None."""
+    if model.rigid or rng.random() >= COINCIDENT:
+        return None
+    delta = model.delta
+    assert delta is not None
+    dx, dy = dest.x - start.x, dest.y - start.y
+    travel2 = dx * dx + dy * dy
+    fits = [lam for lam in coincidence_stops(others, start, dest, model) if lam * lam * travel2 >= delta * delta]
+    return rng.choice(fits) if fits else None
+
+
+def _view(config: Configuration, i: int, model: Model, rng: random.Random) -> tuple[int, ...]:
+    """A random legal view; now and then one of positions on a line through the robot."""
+    aligned = aligned_view(config, i, model, rng) if rng.random() < ALIGNED else None
+    return aligned if aligned is not None else random_view(config, i, model, rng)
+
+
 def random_round(
     config: Configuration, model: Model, alg: AlgorithmSpec, variant: str | None, rng: random.Random
 ) -> tuple[Step, Configuration]:
@@ -84,8 +137,9 @@ def random_round(
         active = [i for i in range(n) if rng.random() < 0.5] or [rng.randrange(n)]
     moves = []
     new = list(config)
+    still = [config[j] for j in range(n) if j not in active]
     for i in active:
-        view = random_view(config, i, model, rng)
+        view = _view(config, i, model, rng)
         frame = None
         if rng.random() < 0.5:
             frame = random_y_frame(rng) if model.agreement == "y-axis" else random_frame(rng)
@@ -94,7 +148,7 @@ def random_round(
         own = config[i]
         dest = to_global(own, options[choice or 0], frame)
         dx, dy = dest.x - own.x, dest.y - own.y
-        stop = _random_stop(rng, dx * dx + dy * dy, model)
+        stop = _coincident_stop(rng, still, own, dest, model) or _random_stop(rng, dx * dx + dy * dy, model)
         moves.append(Move(i, view, stop, frame, choice))
         new[i] = dest if stop == 1 else Point(own.x + stop * dx, own.y + stop * dy)
     return Step(tuple(moves)), tuple(new)
@@ -165,7 +219,7 @@ def _random_event(
     i = rng.randrange(len(state.positions))
     cycle = state.cycles[i]
     if cycle is None:
-        view = random_view(state.positions, i, model, rng)
+        view = _view(state.positions, i, model, rng)
         frame = None
         if rng.random() < 0.3:
             frame = random_y_frame(rng) if model.agreement == "y-axis" else random_frame(rng)
@@ -174,6 +228,11 @@ def _random_event(
         return Look(i, view, frame, choice), to_global(state.positions[i], options[choice or 0], frame)
     if cycle.lam == 1 or (may_end(cycle, model) and rng.random() < 0.5):
         return End(i), None
+    if rng.random() < COINCIDENT:
+        others = [p for j, p in enumerate(state.positions) if j != i]
+        met = coincidence_stops(others, cycle.start, cycle.dest, model, cycle.lam)
+        if met:
+            return MoveTo(i, rng.choice(met)), None
     ahead = [s for s in ASYNC_STOPS if s > cycle.lam]
     return MoveTo(i, rng.choice(ahead)), None
 

@@ -1,6 +1,7 @@
 """Seeded generators of exact initial configurations, biased to the degenerate cases
-that break geometric algorithms (lattice points of Q(sqrt3), equilateral, isosceles and
-120-degree triangles, centroids, collinear and co-located robots).
+that break geometric algorithms (lattice points of Q(sqrt3), equilateral, isosceles,
+120-degree, 30-60-90 and Pythagorean right triangles, rectangles, centroids, collinear
+and co-located robots).
 
 Coordinates lie in Q(sqrt3) unless ``constants`` are given (exact numbers such as
 ``sqrt(2)``): then free points also take coordinates a + b*c for rationals a, b and a
@@ -19,6 +20,7 @@ from verify.model.semantics import Configuration
 
 __all__ = [
     "LONGEST_SHAPES",
+    "PYTHAGOREAN",
     "SHAPES",
     "configuration",
     "inside_isosceles",
@@ -108,6 +110,25 @@ def _in_field(rng: random.Random, constants: Sequence[object]) -> QSqrt3:
     return _rat(rng) + b * rng.choice(constants)  # type: ignore[no-any-return]
 
 
+#: Pythagorean triples the "pythagorean" shape draws its right triangle from (3-4-5 half the time).
+PYTHAGOREAN = ((3, 4, 5), (3, 4, 5), (5, 12, 13), (8, 15, 17))
+
+
+def _right_triangle(rng: random.Random, a: QSqrt3, b: QSqrt3) -> list[Point]:
+    """A right triangle with legs a and b (right angle at the origin), scaled by a random
+    rational, and a fourth point that makes it a rectangle (every three of whose corners
+    are such a triangle) half the time, or, for legs 1 and sqrt3, the mirror image of the
+    apex (the triangle's double, an equilateral triangle) a quarter of the time."""
+    k = exact(Fraction(rng.randint(1, 12), rng.randint(1, 4)))
+    base = [Point(exact(0), exact(0)), Point(a * k, exact(0)), Point(exact(0), b * k)]
+    r = rng.random()
+    if r < 0.5:
+        base.append(Point(a * k, b * k))
+    elif r < 0.75 and a == SQRT3 and b == 1:
+        base.append(Point(exact(0), -k))
+    return base
+
+
 def _shape(name: str, n: int, rng: random.Random, constants: Sequence[object] = ()) -> list[Point]:
     def free() -> Point:
         if constants:
@@ -126,6 +147,11 @@ def _shape(name: str, n: int, rng: random.Random, constants: Sequence[object] = 
         base = [Point(exact(0), abs(_rat(rng)) + 1), Point(exact(-1), exact(0)), Point(exact(1), exact(0))]
     elif name == "120-degree":
         base = [Point(exact(0), exact(1)), Point(-SQRT3, exact(0)), Point(SQRT3, exact(0))]
+    elif name == "pythagorean":  # a 3-4-5 (or 5-12-13, 8-15-17) right triangle, maybe a rectangle
+        a, b, _ = rng.choice(PYTHAGOREAN)
+        base = _right_triangle(rng, exact(a), exact(b))
+    elif name == "30-60-90":  # legs 1 and sqrt3, hypotenuse 2; maybe a rectangle, or doubled
+        base = _right_triangle(rng, SQRT3, exact(1))
     elif name == "co-located":
         p = free()
         base = [p, p] + [free() for _ in range(max(0, n - 2))]
@@ -150,6 +176,8 @@ SHAPES = (
     "120-degree",
     "co-located",
     "levels",
+    "pythagorean",
+    "30-60-90",
 )
 
 

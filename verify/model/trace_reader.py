@@ -19,9 +19,9 @@ import json
 import math
 import os
 import re
+import stat
 from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass
-from pathlib import Path
 from typing import Any, cast
 
 from algorithms.algebraic import Algebraic, element, sqrt
@@ -93,20 +93,142 @@ def _parse_int(text: str) -> int:
     return int(text)
 
 
-def load_json(path: str | os.PathLike[str]) -> Any:
-    """Read a JSON file strictly: size limit, UTF-8, no duplicate keys, no NaN or floats."""
-    p = Path(path)
+#: From where it starts, the text up to the first bracket of the next string that holds one
+#: (escapes taken out first): every string before it, and every bracket outside strings, is
+#: gone over by the regular expression engine in one step (possessive: never gone over twice).
+_UP_TO_A_BRACKET_IN_A_STRING = re.compile(rb'(?:[^"]*+"[^"\[\]{}]*+")*+[^"]*+"[^"\[\]{}]*+')
+#: Every byte but the four brackets (a UTF-8 sequence never holds an ASCII byte).
+_NOT_BRACKETS = bytes(sorted(set(range(256)) - set(b"[]{}")))
+#: Braces as brackets: for the nesting, one kind of bracket.
+_ONE_KIND = bytes.maketrans(b"{}", b"[]")
+#: Bytes read at a time (a file is read up to the size limit plus one byte, never more).
+_CHUNK = 1 << 20
+
+
+def _kind_of_file(mode: int) -> str:
+    for test, name in (
+        (stat.S_ISDIR, "a folder"),
+        (stat.S_ISFIFO, "a FIFO"),
+        (stat.S_ISCHR, "a character device"),
+        (stat.S_ISBLK, "a block device"),
+        (stat.S_ISSOCK, "a socket"),
+    ):
+        if test(mode):
+            return name
+    return "of another kind"
+
+
+def _regular(mode: int) -> None:
+    if not stat.S_ISREG(mode):
+        raise TraceFormatError(f"not a regular file ({_kind_of_file(mode)}): a trace is read from a regular file")
+
+
+def read_bytes(path: str | os.PathLike[str]) -> bytes:
+    """The bytes of a regular file of at most ``limits.MAX_FILE_BYTES``.
+
+    Anything else (a FIFO, a device, a socket, a folder) is refused before it is opened,
+    so that reading never waits for a writer or reads without end; it is opened without
+    blocking and looked at again (the path may have changed in between), and read in chunks
+    up to the limit plus one byte, so a file that grows past the limit is refused too."""
+    limit = limits.MAX_FILE_BYTES
     try:
-        with p.open("rb") as fh:
-            data = fh.read(limits.MAX_FILE_BYTES + 1)
+        before = os.stat(path)
+        _regular(before.st_mode)
+        if before.st_size > limit:
+            raise TraceFormatError(f"file is larger than the limit of {limit} bytes")
+        fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0) | getattr(os, "O_CLOEXEC", 0))
     except OSError as e:
         raise TraceFormatError(f"cannot read file: {e.strerror or e}") from None
-    if len(data) > limits.MAX_FILE_BYTES:
-        raise TraceFormatError(f"file is larger than the limit of {limits.MAX_FILE_BYTES} bytes")
+    try:
+        opened = os.fstat(fd)
+        _regular(opened.st_mode)
+        data = read_at_most(fd, limit + 1, opened.st_size + 1)
+    except OSError as e:
+        raise TraceFormatError(f"cannot read file: {e.strerror or e}") from None
+    finally:
+        os.close(fd)
+    if len(data) > limit:
+        raise TraceFormatError(f"file is larger than the limit of {limit} bytes")
+    return data
+
+
+def read_at_most(fd: int, n: int, first: int = _CHUNK) -> bytes:
+    """What ``fd`` holds, up to its end or ``n`` bytes, whichever comes first: ``first``
+    bytes at most (the size the file says it has, and one more), then twice as many each
+    time up to a chunk, so that a small file costs no buffer of the size of the limit and
+    one that grows meanwhile is read on."""
+    chunks: list[bytes] = []
+    size = 0
+    step = max(1, min(first, _CHUNK))
+    while size < n:
+        chunk = os.read(fd, min(step, n - size))
+        if not chunk:
+            break
+        chunks.append(chunk)
+        size += len(chunk)
+        step = min(2 * step, _CHUNK)
+    return b"".join(chunks)
+
+
+def _structure_problem(data: bytes) -> str | None:
+    """Why the JSON text is refused before it is parsed, or None: more than
+    ``limits.MAX_CONTAINERS`` lists and objects, or nested deeper than ``limits.MAX_DEPTH``.
+
+    Both are read off the brackets outside strings (a few passes in C, as the parser
+    itself runs), so a file built to cost hundreds of megabytes once parsed, or to recurse
+    for ever, costs little more than its bytes to refuse. A text that is not JSON is left
+    to the parser, which says where."""
+    return _brackets_problem(_brackets_outside_strings(data))
+
+
+def _brackets_outside_strings(data: bytes) -> bytes:
+    """The brackets of a JSON text that are not in a string, in order. A string cannot hold
+    a raw quote: once the escaped backslashes and quotes are taken out, quotes pair up."""
+    text = data.replace(b"\\\\", b"").replace(b'\\"', b"")
+    marks: list[bytes] = []
+    pos = 0
+    while (m := _UP_TO_A_BRACKET_IN_A_STRING.match(text, pos)) is not None:
+        start = text.rindex(b'"', pos, m.end())  # where the string with a bracket opens
+        marks.append(text[pos:start].translate(None, _NOT_BRACKETS))
+        end = text.find(b'"', m.end())
+        if end < 0:  # it never closes: the parser says so
+            return b"".join(marks)
+        pos = end + 1
+    marks.append(text[pos:].translate(None, _NOT_BRACKETS))
+    return b"".join(marks)
+
+
+def _brackets_problem(marks: bytes) -> str | None:
+    containers = marks.count(b"[") + marks.count(b"{")
+    if containers > limits.MAX_CONTAINERS:
+        return f"{containers:,} lists and objects are more than the {limits.MAX_CONTAINERS:,} a trace file may hold"
+    # Nesting does not depend on the kind of bracket (the parser checks that they match). Each
+    # pass removes the innermost pairs, one level: within the limit, nothing is left after
+    # MAX_DEPTH passes. Unbalanced brackets stop it early (the parser says where).
+    marks = marks.translate(_ONE_KIND)
+    for _ in range(limits.MAX_DEPTH):
+        inner = marks.replace(b"[]", b"")
+        if len(inner) == len(marks):
+            break
+        marks = inner
+    deeper = b"[]" in marks or b"[" * (limits.MAX_DEPTH + 1) in marks
+    return f"JSON nested too deeply (more than {limits.MAX_DEPTH} levels)" if deeper else None
+
+
+def load_json(path: str | os.PathLike[str]) -> Any:
+    """Read a JSON file strictly: a regular file within the size limit, UTF-8, nested at
+    most ``limits.MAX_DEPTH`` levels, at most ``limits.MAX_CONTAINERS`` lists and objects,
+    no duplicate keys, no NaN, no floats, no integer of more than 18 digits. The size and
+    the brackets are checked before the text is parsed."""
+    data = read_bytes(path)
+    problem = _structure_problem(data)
+    if problem is not None:
+        raise TraceFormatError(problem)
     try:
         text = data.decode("utf-8")
     except UnicodeDecodeError as e:
         raise TraceFormatError(f"file is not UTF-8 text (byte {e.start})") from None
+    del data
     try:
         return json.loads(
             text,
@@ -117,7 +239,7 @@ def load_json(path: str | os.PathLike[str]) -> Any:
         )
     except json.JSONDecodeError as e:
         raise TraceFormatError(f"not valid JSON: {e.msg} at line {e.lineno} column {e.colno}") from None
-    except RecursionError:
+    except RecursionError:  # only past the depth check when the parser's own stack is smaller
         raise TraceFormatError("JSON nested too deeply") from None
 
 

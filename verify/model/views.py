@@ -12,6 +12,7 @@ from verify.errors import IllegalChoice
 from verify.model.model import Model
 
 __all__ = [
+    "aligned_view",
     "check_view",
     "legal_view_sizes",
     "legal_views",
@@ -116,3 +117,27 @@ def legal_views(config: Sequence[Point], i: int, model: Model) -> Iterator[tuple
         for combo in combinations(sorted(reps), size):
             if model.view_rule != "distance" or _nearest(config, i, {reps[j] for j in combo}, where):
                 yield combo
+
+
+def aligned_view(config: Sequence[Point], i: int, model: Model, rng: random.Random) -> tuple[int, ...] | None:
+    """A legal view of positions on one line through the observer (the line to a random
+    other position; under the y-axis agreement, half the time its horizontal line if
+    others stand on it), or None if no legal size fits on it: the degenerate views where a
+    robogram's collinear branches ("everything on its line") run. Never under the distance
+    rule, whose views are the nearest positions."""
+    if model.view_rule == "distance":
+        return None
+    own = config[i]
+    where = shown_candidates(config, i, model)
+    others = sorted(p for p in where if p != own)
+    if not others:
+        return None
+    level = [p for p in others if p.y == own.y]
+    horizontal = model.agreement == "y-axis" and level and rng.random() < 0.5  # the robot's own horizontal line
+    q = level[0] if horizontal else rng.choice(others)
+    line = sorted(p for p in others if (q.x - own.x) * (p.y - own.y) == (q.y - own.y) * (p.x - own.x))
+    sizes = sorted(k for k in legal_view_sizes(len(where), model) if 1 <= k <= len(line))
+    if not sizes:
+        return None
+    chosen = rng.sample(line, rng.choice(sizes))
+    return tuple(sorted(rng.choice(where[p]) for p in chosen))

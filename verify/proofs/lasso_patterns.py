@@ -43,9 +43,11 @@ __all__ = [
     "all_partitions",
     "canonical_partitions",
     "closing_classes",
+    "cycles",
     "has_smaller_image",
     "order_invariant",
     "paths_at_origin",
+    "pattern_key",
     "stabilizer",
     "views",
 ]
@@ -213,6 +215,12 @@ def _key(prefix: Sequence[PrefixItem], n: int, sigma: Sequence[int] | None = Non
     return out
 
 
+def pattern_key(prefix: Sequence[PrefixItem], n: int) -> tuple[Any, ...]:
+    """A pattern prefix as hashable data (what :func:`has_smaller_image` compares): two
+    prefixes with one key are one pattern."""
+    return tuple(_key(prefix, n) or ())
+
+
 def has_smaller_image(prefix: Sequence[PrefixItem], n: int, group: Sequence[tuple[int, ...]]) -> bool:
     """Whether a relabelling of ``group`` (the permutations keeping C0's coincidences, the
     identity first) maps the pattern prefix to a lexicographically smaller one that the
@@ -249,6 +257,27 @@ def closing_classes(n: int, group: Sequence[tuple[int, ...]]) -> list[tuple[int,
             size[robot_map] = len(images)
     identity = tuple(range(n))
     return sorted(size, key=lambda p: (p == identity, -size[p], p))
+
+
+def cycles(robot_map: Sequence[int]) -> list[tuple[int, ...]]:
+    """The cycles of a robot map, each listed from its least robot as (i, robot_map[i],
+    robot_map[robot_map[i]], ...), in the order of their least robots; a fixed robot is a
+    cycle of one.
+
+    >>> cycles((0, 2, 3, 1))
+    [(0,), (1, 2, 3)]
+    """
+    out: list[tuple[int, ...]] = []
+    placed: set[int] = set()
+    for i in range(len(robot_map)):
+        if i in placed:
+            continue
+        cycle = [i]
+        while robot_map[cycle[-1]] != i:
+            cycle.append(robot_map[cycle[-1]])
+        placed.update(cycle)
+        out.append(tuple(cycle))
+    return out
 
 
 # -- the robogram's paths ---------------------------------------------------------------

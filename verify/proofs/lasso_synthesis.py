@@ -13,7 +13,9 @@ case (robot 0 at the origin, the first robot elsewhere at a normalised point), t
 round who is active, each active robot's view, frame (the common axes or their mirror
 image), the path its robogram takes (its own code run on polynomial coordinates), the
 destination and whether it stops short, the next configuration's coincidences, and at
-last the closing similarity's robot map and mirror. The continuous part (the coordinates,
+last the closing similarity's robot map and mirror (for views of two positions or more
+the closing comes first, and each closing lists the patterns equivariant under its robot
+map before every pattern: an order, not a reduction). The continuous part (the coordinates,
 the stops, S's scale, rotation and translation) is left to the solver: each pattern is one
 small conjunction (:mod:`verify.proofs.lasso_encoding`), asked of a child process
 (:mod:`verify.proofs.lasso_solver_child`: z3's nlsat within a resource limit, cvc5 on z3's
@@ -37,8 +39,9 @@ lasso of at most k rounds with these frames and stops exists, never a proof of g
 ('found', True, '1/4')
 
 The module is over 400 lines: the enumeration is one depth-first search whose orders
-(closing first for views of two or more positions, closing last for one) and prunings share
-its state; the patterns, encoding, solver, values and traces live in the lasso_* modules.
+(closing first for views of two or more positions, its equivariant patterns first; closing
+last for one) and prunings share its state; the patterns, encoding, solver, values and
+traces live in the lasso_* modules.
 """
 
 from __future__ import annotations
@@ -65,9 +68,11 @@ from verify.proofs.lasso_patterns import (
     all_partitions,
     canonical_partitions,
     closing_classes,
+    cycles,
     has_smaller_image,
     order_invariant,
     paths_at_origin,
+    pattern_key,
     stabilizer,
 )
 from verify.proofs.lasso_results import FRAMES, STOPS, LassoBudget, LassoCounts, LassoResult
@@ -115,15 +120,27 @@ class _Node:
     rounds: tuple[dict[int, Move], ...]
 
 
-def _end_text(m: Move) -> str:
-    """Where a move ends, as text: moves of one robot with the same end share a closing
-    equation."""
-    return f"{m.end[0].sexpr()} {m.end[1].sexpr()}"
-
-
 #: One active robot's option: its move and the constraints it adds to the query (the
 #: move's own and, in the last round, its closing equation).
 _Option = tuple[Move, tuple[Constraint, ...]]
+#: The robots chosen together (one robot, or in an equivariant pass a cycle of the robot
+#: map), and one option of theirs: each robot's move and the constraints it adds.
+_Unit = tuple[int, ...]
+_Bundle = tuple[tuple[int, Move, tuple[Constraint, ...]], ...]
+
+
+def _end_text(bundle: _Bundle) -> str:
+    """Where a bundle's moves end, as text: bundles of one unit with the same ends share
+    their closing equations."""
+    return " ".join(f"{m.end[0].sexpr()} {m.end[1].sexpr()}" for _, m, _ in bundle)
+
+
+def _power(robot_map: Sequence[int], j: int) -> tuple[int, ...]:
+    """The robot map applied j times."""
+    out = tuple(range(len(robot_map)))
+    for _ in range(j):
+        out = tuple(robot_map[r] for r in out)
+    return out
 
 
 class _Search:
@@ -164,6 +181,11 @@ class _Search:
         # each robot's closing equation joins the query of its choice
         self.closing_first = self.orders_matter
         self._moves: dict[tuple[Any, ...], list[Move]] = {}
+        # the closing first: the robot map whose equivariant patterns this pass lists
+        # (None: every pattern), and the complete patterns met in that pass, which the
+        # closing's full pass does not ask again
+        self.equivariant: tuple[int, ...] | None = None
+        self._asked: set[tuple[Any, ...]] = set()
 
     @property
     def done(self) -> bool:
@@ -228,9 +250,16 @@ class _Search:
                             targets[robot_map[i]] = apply(pos0[p0[i]])
                         closing = _Closing(robot_map, mirror, tuple(targets), tuple(similarity), tuple(snames))
                         prefix: tuple[PrefixItem, ...] = (("close", (robot_map, mirror)),)
-                        self.round(_Node(0, p0, pos0, base, prefix, ()), start, closing)
-                        if self.done:
-                            return
+                        # the robot map's equivariant patterns first, then every pattern
+                        # (those already met skipped): an order, not a reduction
+                        self._asked = set()
+                        moved = any(len(c) > 1 for c in cycles(robot_map))  # the identity: one pass
+                        for equivariant in (robot_map, None) if moved else (None,):
+                            self.equivariant = equivariant
+                            self.round(_Node(0, p0, pos0, base, prefix, ()), start, closing)
+                            if self.done:
+                                return
+                        self.equivariant = None
 
     def round(self, node: _Node, start: _Start, closing: _Closing | None) -> None:
         n = self.n
@@ -240,12 +269,16 @@ class _Search:
         else:  # every nonempty set of robots, the largest first
             actives = [a for size in range(n, 0, -1) for a in itertools.combinations(range(n), size)]
         acting = {r for chosen in node.rounds for r in chosen}
+        sigma = self.equivariant
         for active in actives:
+            if sigma is not None and any(sigma[r] not in active for r in active):
+                continue  # an equivariant pass: the active robots are a union of sigma's cycles
             cons = node.cons
             if last:
                 assert closing is not None
                 if never_acting(acting | set(active), closing.robot_map):
-                    self.counts["unfair"] += 1  # some robot would never act: not a fair execution
+                    # some robot would never act: not a fair execution (counted once, in the full pass)
+                    self.counts["unfair"] += int(sigma is None)
                     continue
                 # the robots that wait land on their targets; the others' equations join their moves
                 waiting = [c for r in range(n) if r not in active for c in self._lands(node, closing, r, None)]
@@ -256,12 +289,48 @@ class _Search:
                 if self.done:
                     return
                 options[r] = [(m, (*m.constraints, *(self._lands(node, closing, r, m) if last else ()))) for m in moves]
-            order = list(active)
-            if closing is not None:
-                order.sort(key=lambda r: (len(options[r]), r))  # the robot with the fewest options first
-            self.assign(node, cons, start, closing, order, options, {}, [])
+            units = self._units(active, options, closing is not None)
+            self.assign(node, cons, start, closing, [u for u, _ in units], dict(units), {}, [])
             if self.done:
                 return
+
+    def _units(
+        self, active: Sequence[int], options: dict[int, list[_Option]], ordered: bool
+    ) -> list[tuple[_Unit, list[_Bundle]]]:
+        """The active robots in the order they are chosen, each unit with its options.
+        Every pattern: one robot at a time, with the closing first the robot with the
+        fewest options first. An equivariant pass (``self.equivariant``, the robot map
+        sigma): each cycle (i, sigma(i), ...) of sigma is one unit, whose robots take one
+        choice mapped by sigma (robot sigma^j(i) shown the images under sigma^j of the
+        robots robot i is shown, listed in the same order, the same frame, path,
+        destination and stop), the longest cycles first, then the fewest options; a robot
+        fixed by sigma is a unit of its own and takes every option. The active robots are
+        a union of sigma's cycles (:meth:`round`)."""
+        sigma = self.equivariant
+        if sigma is None:
+            order = list(active)
+            if ordered:
+                order.sort(key=lambda r: (len(options[r]), r))  # the robot with the fewest options first
+            return [((r,), [((r, m, mc),) for m, mc in options[r]]) for r in order]
+        units: list[tuple[_Unit, list[_Bundle]]] = []
+        for cycle in cycles(sigma):
+            if cycle[0] not in active:
+                continue
+            powers = [_power(sigma, j) for j in range(len(cycle))]
+            index = [{m.choice.key(): (m, mc) for m, mc in options[r]} for r in cycle]
+            bundles: list[_Bundle] = []
+            for m, _ in options[cycle[0]]:
+                bundle = []
+                for j, r in enumerate(cycle):
+                    image = index[j].get(m.choice.key(powers[j]))
+                    if image is None:
+                        break  # no such move: its view is listed in another order, or is not a view here
+                    bundle.append((r, *image))
+                else:
+                    bundles.append(tuple(bundle))
+            units.append((cycle, bundles))
+        units.sort(key=lambda u: (-len(u[0]), len(u[1]), u[0]))
+        return units
 
     def _possible_moves(self, node: _Node, start: _Start, r: int, ordered: bool) -> list[Move]:
         """Robot r's moves whose own constraints are not unsat with the prefix; with the
@@ -302,32 +371,35 @@ class _Search:
         cons: tuple[Constraint, ...],
         start: _Start,
         closing: _Closing | None,
-        todo: list[int],
-        options: dict[int, list[_Option]],
+        todo: list[_Unit],
+        options: dict[_Unit, list[_Bundle]],
         chosen: dict[int, Move],
         extra: list[Constraint],
     ) -> None:
-        """Choose the moves of the active robots one at a time (each prefix asked)."""
+        """Choose the moves of the active robots one unit at a time (each prefix of two
+        robots or more asked)."""
         if not todo:
             self.close_round(node, cons, start, closing, chosen, extra)
             return
-        r, rest = todo[0], todo[1:]
-        relaxed: dict[str, bool] = {}  # the closing first: a destination's closing equation alone, asked once
+        unit, rest = todo[0], todo[1:]
+        relaxed: dict[str, bool] = {}  # the closing first: a destination's closing equations alone, asked once
         last = closing is not None and node.t + 1 == self.k
-        ends = Counter(_end_text(m) for m, _ in options[r]) if last and chosen else Counter()
-        for m, mc in options[r]:
-            more = [*extra, *mc]
-            end = _end_text(m)
+        asks = len(chosen) + len(unit) > 1
+        ends = Counter(_end_text(b) for b in options[unit]) if last and asks else Counter()
+        for bundle in options[unit]:
+            more = [*extra, *(c for _, _, mc in bundle for c in mc)]
+            end = _end_text(bundle)
             if ends[end] > 1:
                 if end not in relaxed:
-                    relaxed[end] = self.possible([*cons, *extra, *self._lands(node, closing, r, m)])
+                    lands = [c for r, m, _ in bundle for c in self._lands(node, closing, r, m)]
+                    relaxed[end] = self.possible([*cons, *extra, *lands])
                     if self.done:
                         return
                 if not relaxed[end]:
                     continue
-            if chosen and rest and not self.possible([*cons, *more]):
+            if asks and rest and not self.possible([*cons, *more]):
                 continue
-            self.assign(node, cons, start, closing, rest, options, {**chosen, r: m}, more)
+            self.assign(node, cons, start, closing, rest, options, {**chosen, **{r: m for r, m, _ in bundle}}, more)
             if self.done:
                 return
 
@@ -341,6 +413,7 @@ class _Search:
         extra: list[Constraint],
     ) -> None:
         n = self.n
+        chosen = {r: chosen[r] for r in sorted(chosen)}
         prefix = (*node.prefix, ("round", {r: m.choice for r, m in chosen.items()}))
         rounds = (*node.rounds, chosen)
         cons = (*base, *extra)
@@ -375,7 +448,12 @@ class _Search:
         rounds: tuple[dict[int, Move], ...],
     ) -> None:
         """A complete pattern of the closing-first order: one query, its closing equations
-        already in it."""
+        already in it; one met in the closing's equivariant pass is not asked again."""
+        key = pattern_key(prefix, self.n)
+        if key in self._asked:
+            return
+        if self.equivariant is not None:
+            self._asked.add(key)
         if self.symmetric(prefix, start, complete=True):
             return
         short = any(m.choice.short for chosen in rounds for m in chosen.values())

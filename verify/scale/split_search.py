@@ -30,8 +30,11 @@ from verify.model.trace_reader import decode_trace
 from verify.scale.checkpoint import checkpoint_path, read_checkpoint, validate_result, write_checkpoint
 from verify.scale.parallel import Executor
 from verify.scale.tasks import Budget, Group, Task, TaskResult, search_tasks
-from verify.searches.findings import save_finding
+from verify.searches.choices import frame_words
+from verify.searches.findings import finding_name, save_finding
 from verify.verdicts.evidence import confirm
+from verify.verdicts.exhaustive import explore_model
+from verify.verdicts.fresh import fresh_replay
 
 __all__ = ["Interrupted", "SearchRun", "split_search"]
 
@@ -189,11 +192,17 @@ def _record(run: SearchRun, res: TaskResult, folder: Path) -> None:
         if not hits:
             run.unconfirmed[task.group.name] = run.unconfirmed.get(task.group.name, 0) + 1
             continue
+        new = not (folder / finding_name(trace)).exists()
         try:
-            name = save_finding(trace, folder).name
+            path = save_finding(trace, folder)
         except TraceFormatError:  # replay refuses it: reported, never saved
             run.unconfirmed[task.group.name] = run.unconfirmed.get(task.group.name, 0) + 1
             continue
+        if new and fresh_replay(path, task.group.claim)[0] is False:  # this process alone believes it
+            path.unlink()
+            run.unconfirmed[task.group.name] = run.unconfirmed.get(task.group.name, 0) + 1
+            continue
+        name = path.name
         if all(name != n for n, _ in saved):
             saved.append((name, data))
     if res["stats"]["complete"]:
@@ -253,7 +262,8 @@ def _verdict(run: SearchRun, g: Group, folder: Path) -> CheckResult:
             f"(every view assignment and destination, "
             + (f"moves that reach their destination or stop at {', '.join(b.stops)} of the way" * bool(b.stops))
             + ("rigid moves" * (not b.stops))
-            + f", global axes, modulo the frame group and relabelling, at most {b.rounds} rounds "
+            + f", {frame_words(explore_model(g.algorithm, ('fsync', 'others', True), ()))}, modulo the frame "
+            f"group and relabelling, at most {b.rounds} rounds "
             f"from each: {total.get('rounds_applied', 0)} rounds applied, {total.get('exhausted', 0)} starts "
             f"whose whole reachable space was explored{cut})"
         )

@@ -4,13 +4,21 @@ From an initial configuration, every legal adversary choice of a round is explor
 first up to a depth bound: each robot's view, which allowed destination it takes when
 there are several, under SSYNC the set of active robots, and where each move stops (at
 the destination, or, under a non-rigid model, at each fraction of a given finite set
-that travels at least delta). Frames are the global axes. Configurations are identified
-by an exact canonical form modulo the frame group (agreement ``none``: rotations,
-reflections, scalings and translations; ``y-axis``: those keeping the y direction) and
-robot relabelling. Robots are oblivious and anonymous, so when a round leads back to a
-configuration on the current path, the steps since then repeat for ever: the search
-emits the execution as a trace with a ``loop``, and replay validates it (the similarity,
-fairness, and the delta rule under repetition).
+that travels at least delta, and, if asked, at exactly delta travelled). Each robot's
+frame is the global axes or one of a few probe frames of the model's frame group
+(:data:`verify.searches.choices.PROBE_FRAMES`: a mirror, a 90-degree rotation, the 3-4-5
+rotation scaled by 5; under ``y-axis`` agreement the mirror in x and a scale), each kept
+only where it gives a destination the others do not. Configurations are identified by an exact canonical form
+modulo the frame group (agreement ``none``: rotations, reflections, scalings and
+translations; ``y-axis``: those keeping the y direction) and robot relabelling. Robots
+are oblivious and anonymous, so when a round leads back to a configuration on the current
+path, the steps since then repeat for ever: the search emits the execution as a trace with
+a ``loop``, and replay validates it (the similarity, fairness, and the delta rule under
+repetition).
+
+The module is over 400 lines: a robot's choices in a round, the rounds they make and the
+depth-first search over them, with its lasso check on the path, are one search and read
+together (the frames and the stop at delta it offers are in verify/searches/choices.py).
 """
 
 from __future__ import annotations
@@ -26,13 +34,23 @@ from algorithms.field import QSqrt3, exact
 from algorithms.geometry import Point, Similarity, dist2
 from algorithms.geometry.canonical import SimilarityKey, similarity_key, sized_key
 from algorithms.registry import AlgorithmSpec, get_algorithm
+from verify.errors import ModelError
 from verify.model.execution import Run, loop_check
 from verify.model.gathering import stays_gathered
 from verify.model.loops import never_acting
 from verify.model.model import Model
-from verify.model.semantics import ORIGIN, Configuration, Move, Step
+from verify.model.semantics import Configuration, Move, Step, look
 from verify.model.trace import Loop, Trace
 from verify.model.views import check_view, legal_views
+from verify.searches.choices import (
+    FrameChoice,
+    adjoins,
+    delta_stop,
+    frame_choices,
+    in_q_sqrt3,
+    memoised,
+    probe_frames,
+)
 
 __all__ = ["ExploreOutcome", "canonical_key", "explore", "robot_maps"]
 
@@ -110,32 +128,48 @@ def _move_options(
     variant: str | None,
     stops: Sequence[QSqrt3],
     check: bool = False,
+    frames: Sequence[Similarity | None] = (None,),
+    at_delta: bool = False,
+    choices: Callable[[tuple[Point, ...]], tuple[FrameChoice, ...]] | None = None,
 ) -> list[tuple[Point, Move]]:
     """Every choice of the adversary for robot i in a round, with the point where the
-    robot ends: its view, which allowed destination (when several), and where the move
-    stops: at the destination, or at a fraction of the way from ``stops`` when the model
-    is non-rigid and that fraction travels at least delta. Frames are the global axes, so
-    the robot's frame is the translation to its position, and the local destination plus
-    the position is the global one. The views are the model's own; ``check`` has the
-    model's independent check (:func:`~verify.model.views.check_view`) confirm each."""
+    robot ends: its view, its frame, which allowed destination (when several), and where
+    the move stops: at the destination, or, when the model is non-rigid, at a fraction of
+    the way from ``stops`` that travels at least delta, and with ``at_delta`` at exactly
+    delta travelled (from a configuration in Q(sqrt3) only: the stop's coordinates may lie
+    in an extension by a square root, which :func:`explore` adjoins once to a path at most,
+    and a round to one robot at most: fields of several would be too large to compute in).
+
+    ``frames``: the robot's frames tried, in order (None: the global axes); one gives a
+    choice only where its destination (global) differs from those of the frames before
+    it for the same view (:func:`~verify.searches.choices.frame_choices`), so a robogram
+    that the frame group leaves invariant costs a robogram call per frame and no more
+    branching. ``choices``: those choices of an observation (offsets from the robot, global
+    axes), remembered (default: computed afresh). The views are the model's own; ``check``
+    has the model's independent check (:func:`~verify.model.views.check_view`) confirm each."""
     out = []
     own = config[i]
     ox, oy = own.x, own.y
     delta2 = model.delta * model.delta if model.delta is not None else ZERO
+    fractions = [f for f in stops if ZERO < f < ONE] if not model.rigid else []
+    exactly = at_delta and not model.rigid and in_q_sqrt3(config)
+    of = choices or (lambda seen: frame_choices(seen, frames, alg, variant))
     for view in legal_views(config, i, model):
         if check:
             check_view(config, i, view, model)
-        seen = tuple(Point(q.x - ox, q.y - oy) for q in (config[j] for j in view) if q != own)
-        options = alg.destinations(ORIGIN, seen, variant)
-        for c, d in enumerate(options):
-            choice = None if len(options) == 1 else c
-            out.append((Point(d.x + ox, d.y + oy), Move(i, view, ONE, None, choice)))
-            travel2 = d.x * d.x + d.y * d.y
-            if model.rigid or not travel2:
+        for frame, choice, d in of(look(config, i, view, None)):
+            dx, dy = d.x, d.y
+            end = Point(ox + dx, oy + dy)
+            out.append((end, Move(i, view, ONE, frame, choice)))
+            travel2 = dx * dx + dy * dy
+            if not travel2 or not (fractions or exactly):
                 continue
-            for f in stops:
-                if ZERO < f < ONE and f * f * travel2 >= delta2:  # type: ignore[operator]
-                    out.append((Point(ox + f * d.x, oy + f * d.y), Move(i, view, f, None, choice)))
+            lams = [f for f in fractions if f * f * travel2 >= delta2]  # type: ignore[operator]
+            lam = delta_stop(own, end, model) if exactly else None
+            if lam is not None and lam not in lams:
+                lams.append(lam)
+            for f in lams:
+                out.append((Point(ox + f * dx, oy + f * dy), Move(i, view, f, frame, choice)))
     return out
 
 
@@ -152,8 +186,14 @@ def _options(
     variant: str | None,
     stops: Sequence[QSqrt3],
     check: bool = False,
+    frames: Sequence[Similarity | None] = (None,),
+    at_delta: bool = False,
+    choices: Callable[[tuple[Point, ...]], tuple[FrameChoice, ...]] | None = None,
 ) -> list[list[tuple[Point, Move]]]:
-    return [_move_options(config, i, model, alg, variant, stops, check) for i in range(len(config))]
+    return [
+        _move_options(config, i, model, alg, variant, stops, check, frames, at_delta, choices)
+        for i in range(len(config))
+    ]
 
 
 def _steps(
@@ -162,30 +202,39 @@ def _steps(
     """The rounds from ``config`` in the adversary's order, as (next configuration, the
     rounds that lead there, how many they are). Rounds of one set of active robots that end
     every robot at the same point lead to the same configuration: they come once, with
-    their alternatives (in the adversary's order) and their number."""
-    grouped: list[list[tuple[Point, list[Move]]]] = []
+    their alternatives (in the adversary's order) and their number. At most one robot of a
+    round stops outside Q(sqrt3) (at exactly delta: one square root adjoined per round,
+    where several would make fields too large to compute in)."""
+    grouped: list[list[tuple[Point, list[Move], bool]]] = []
     for opts in options:
         ends: dict[Point, list[Move]] = {}
         for end, move in opts:
             ends.setdefault(end, []).append(move)
-        grouped.append(list(ends.items()))
+        grouped.append([(end, moves, any(adjoins(m.stop) for m in moves)) for end, moves in ends.items()])
+    extending = any(x for ends in grouped for _, _, x in ends)
     for active in _actives(len(config), model):
         for choice in itertools.product(*(grouped[i] for i in active)):
+            if extending and sum(x for _, _, x in choice) > 1:
+                continue
             new = list(config)
             count = 1
-            for i, (end, moves) in zip(active, choice, strict=True):
+            for i, (end, moves, _) in zip(active, choice, strict=True):
                 new[i] = end
                 count *= len(moves)
-            alternatives = (Step(ms) for ms in itertools.product(*(moves for _, moves in choice)))
+            alternatives = (Step(ms) for ms in itertools.product(*(moves for _, moves, _ in choice)))
             yield tuple(new), alternatives, count
 
 
 def _every_step(
     config: Configuration, options: list[list[tuple[Point, Move]]], model: Model
 ) -> Iterator[tuple[Configuration, Step]]:
-    """Every round from ``config`` in the adversary's order, with the configuration it leads to."""
+    """Every round from ``config`` in the adversary's order, with the configuration it leads
+    to (at most one robot stopping outside Q(sqrt3), as in :func:`_steps`)."""
+    extending = any(adjoins(m.stop) for opts in options for _, m in opts)
     for active in _actives(len(config), model):
         for choice in itertools.product(*(options[i] for i in active)):
+            if extending and sum(adjoins(m.stop) for _, m in choice) > 1:
+                continue
             new = list(config)
             for i, (end, _) in zip(active, choice, strict=True):
                 new[i] = end
@@ -248,6 +297,8 @@ def explore(
     visit: Callable[[Configuration], None] | None = None,
     max_work: int | None = None,
     classes: set[Any] | None = None,
+    frames: Sequence[Similarity | None] | None = None,
+    at_delta: bool = False,
 ) -> ExploreOutcome:
     """Depth-first search for a reachable cycle of configurations that avoids gathering.
 
@@ -263,6 +314,11 @@ def explore(
     configuration again only with more rounds left. ``visit``, if given, is called with the first
     configuration of each class it reaches (the initial one first); ``classes``, if given,
     gets the key of every class reached (to count classes over several searches).
+    ``frames``: the frames a robot may be given (None: the global axes), by default the
+    global axes and the model's probe frames (:func:`verify.searches.choices.probe_frames`);
+    a frame that gives no new destination adds no choice. ``at_delta``: a non-rigid move may also stop at exactly
+    delta travelled (from a configuration in Q(sqrt3), one robot of one round of a path at
+    most when that adjoins a square root: see :func:`_move_options`).
 
     The search builds each round itself, from the model's own views, frames and stops:
     the views of the initial configuration are confirmed by the model's independent check,
@@ -279,7 +335,12 @@ def explore(
     whole frame group, and replay decides whether it is a real execution.
     """
     alg = get_algorithm(algorithm)
-    sized = not model.rigid and any(ZERO < f < ONE for f in stops)
+    sized = not model.rigid and (at_delta or any(ZERO < f < ONE for f in stops))
+    frames = probe_frames(model) if frames is None else tuple(frames)
+    for f in frames:
+        if f is not None and not model.admits_frame(f):
+            raise ModelError(f"the frame {f} breaks the model's {model.agreement!r} agreement")
+    choices = memoised(frames, alg, variant)
 
     def keys(config: Configuration) -> tuple[SimilarityKey, object]:
         """The configuration's class, and the key of its explored subtree (with its size,
@@ -306,7 +367,9 @@ def explore(
         classes.add(first)
 
     def rounds(config: Configuration) -> Iterator[tuple[Configuration, Iterator[Step], int]]:
-        options = _options(config, model, alg, variant, stops, check=config is initial)
+        # a stop at exactly delta adjoins one square root to a path at most
+        fresh = at_delta and not any(adjoins(m.stop) for s in path_steps for m in s.moves)
+        options = _options(config, model, alg, variant, stops, config is initial, frames, fresh, choices)
         if breaks is None:  # rounds to the same configuration are alike for a lasso search
             yield from _steps(config, options, model)
         else:  # a claim about each round is asked about every one
@@ -347,7 +410,9 @@ def explore(
                 if lasso is not None:
                     return lasso
             left = depth - len(path_steps) - 1
-            mark = full if prune else nxt
+            mark: object = full if prune else nxt
+            if at_delta:  # the subtree differs with a square root adjoined (no more stops at delta)
+                mark = (mark, any(adjoins(m.stop) for s in (*path_steps, step) for m in s.moves))
             if done.get(mark, -1) >= left or key in path_keys:
                 continue
             path_keys.append(key)

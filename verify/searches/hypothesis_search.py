@@ -9,6 +9,11 @@ The same search does the same work everywhere: a fixed number of examples from a
 generator, no deadline, and none of the constants Hypothesis would otherwise collect from
 the source of every local module loaded (which would make what it generates depend on what
 else is imported and on how the toolkit is installed).
+
+A conditional claim's search counts, as the random search does, the states of its
+executions that met the claim's premise (``premise_states`` of ``states``,
+:data:`verify.claims.premises.PREMISES`), so that a search in which none did says it was
+vacuous.
 """
 
 from __future__ import annotations
@@ -26,6 +31,7 @@ from hypothesis.errors import NoSuchExample, Unsatisfiable
 
 from algorithms.field import exact, format_number
 from verify.claims.breaks import EVENTUAL
+from verify.claims.premises import PREMISES
 from verify.claims.properties import violations
 from verify.model.execution import run_steps
 from verify.model.model import Model
@@ -64,6 +70,11 @@ def _without_local_constants() -> Iterator[None]:
         setattr(providers, "_get_local_constants", original)  # noqa: B010
         if cache is not None:
             cache.cache.clear()
+
+
+class _OutOfTime(BaseException):
+    """Raised from the test function past the deadline: not an Exception, so Hypothesis
+    does not take it for a failure to shrink but lets it end the search at once."""
 
 
 def hypothesis_model(algorithm: str, n: int = 4) -> Model:
@@ -108,18 +119,31 @@ def hypothesis_search(
     # an eventual claim is broken only by a loop: an execution that comes back to a
     # configuration similar to an earlier one of its own is made a lasso and replayed
     loops = claim in EVENTUAL or claim in LASSO_CLAIMS
+    premise = PREMISES.get(claim)
+    judged = {"met": 0, "seen": 0}  # the states the claim judged, and those that met its premise
 
     def broken(trace: Trace) -> bool:
         run = run_steps(trace)
+        if premise is not None:  # each step's first state (or the start), as the random search counts
+            states = run.positions[:1] if premise.start_only else run.positions[:-1] or run.positions
+            judged["seen"] += len(states)
+            judged["met"] += sum(1 for c in states if premise.holds(c, trace.model.delta))
         return bool(violations(trace, run, None, [claim])) or (loops and run_lasso(trace, run, claim) is not None)
 
+    failing: list[Trace] = []  # the failing inputs so far, the last the most shrunk
+
     def breaks(trace: Trace) -> bool:
-        # Past the budget new inputs count as passing, and Hypothesis stops soon after;
-        # remembered answers keep each input's verdict stable (shrinking replays inputs).
+        # Past the budget Hypothesis is stopped at the next new input (only inputs judged
+        # are counted); remembered answers keep each input's verdict stable (shrinking
+        # replays inputs).
         key = (trace.initial, trace.steps, trace.events)
         if key not in memo:
+            if time.monotonic() > deadline:
+                raise _OutOfTime
             tried["examples"] += 1
-            memo[key] = time.monotonic() <= deadline and broken(trace)
+            memo[key] = broken(trace)
+            if memo[key]:
+                failing.append(trace)
         return memo[key]
 
     config = settings(
@@ -132,18 +156,22 @@ def hypothesis_search(
         phases=[Phase.generate, Phase.shrink],
     )
     t0 = time.perf_counter()
+    out_of_time = False
     try:
         with _without_local_constants():
             found = find(strategy, breaks, settings=config, random=random.Random(seed))
     except (NoSuchExample, Unsatisfiable):
         found = None
+    except _OutOfTime:  # the clock stopped it: the most shrunk failing input so far, if any
+        found, out_of_time = (failing[-1] if failing else None), True
     if found is not None and loops:
         found = run_lasso(found, run_steps(found), claim) or found
     stats: dict[str, object] = {
         "examples": tried["examples"],
         "seed": seed,
-        "budget_exhausted": time.monotonic() > deadline,
+        "budget_exhausted": out_of_time,
         "seconds": round(time.perf_counter() - t0, 2),
         **({"constants": [format_number(c) for c in constants]} if constants else {}),
+        **({"premise_states": judged["met"], "states": judged["seen"]} if premise is not None else {}),
     }
     return HypothesisOutcome(found, stats)

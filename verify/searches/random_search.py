@@ -21,6 +21,7 @@ from verify.claims.breaks import EVENTUAL
 from verify.claims.premises import PREMISES
 from verify.claims.properties import violations
 from verify.claims.readings import reading_model
+from verify.claims.records import top_line
 from verify.claims.replay import breaks_claim
 from verify.model.adversary import simulate, simulate_async
 from verify.model.execution import Run, run_steps
@@ -78,7 +79,30 @@ def _initial(claim: str, alg: str, rng: random.Random) -> tuple[Model, tuple[Poi
         return model, config
     n = rng.randint(3, 6)
     model = Model("async", n, (1, n - 2), False, DELTA, "y-axis")
-    return model, configuration(rng, n, frame=False)
+    config = configuration(rng, n, frame=False)
+    if claim in WIDE_TOP and rng.random() < 0.5:
+        config = _wide_top(config, rng)
+    return model, config
+
+
+#: Claims whose statement measures the initial top line L1(t0) (the formula's d): half of
+#: their searches start with two positions or more on it (d > 0), so that a refutation
+#: need not lean on d = 0.
+WIDE_TOP = {"lemma-9/formula"}
+
+
+def _wide_top(config: tuple[Point, ...], rng: random.Random) -> tuple[Point, ...]:
+    """``config`` with a second position on its top line when it has one only: a robot
+    below it moved up to that height, beside the top robot."""
+    y, lo, hi = top_line(config)
+    if lo != hi:
+        return config
+    below = [k for k, p in enumerate(config) if p.y != y]
+    if not below:
+        return config
+    k = rng.choice(below)
+    side = exact(rng.choice((-1, 1)) * Fraction(rng.randint(1, 16), rng.randint(1, 4)))
+    return config[:k] + (Point(lo + side, y),) + config[k + 1 :]
 
 
 def _shortest(trace: Trace, claim: str) -> Trace:

@@ -1,4 +1,9 @@
-"""Verdicts from the bounded searches: random executions, Hypothesis, z3 synthesis."""
+"""Verdicts from the bounded searches: random executions, Hypothesis, z3 synthesis.
+
+Each search ends on its work bound; ``budget`` (seconds) is the wall clock it may take at
+most, infinite in ``verify check`` without ``--budget``. A search the clock stopped says so
+in its statistics (``budget_exhausted``), and verify/verdicts/clock.py marks its verdict.
+"""
 
 from __future__ import annotations
 
@@ -17,25 +22,6 @@ from verify.searches.hypothesis_search import hypothesis_model, hypothesis_searc
 from verify.searches.random_search import EVENTS, ROUNDS, RUNS, random_search
 from verify.verdicts.evidence import confirm
 from verify.verdicts.proved import default_model
-
-DEFAULT_BUDGET = 5.0  # seconds at most per bounded search (200 seeded runs)
-
-
-GUARD = 30.0  # seconds at most for a work-bounded search in verify check / verify all
-
-
-SYNTHESIS_GUARD = 120.0
-
-
-#: A budget at most this is a quick look: one search, cut short by the clock.
-QUICK = 0.5
-
-
-def work_bound(budget: float) -> float:
-    """The time limit of a search that ``verify check`` bounds by its work: the budget for a
-    quick look, else at least GUARD, so that on a slow or busy machine the same search does
-    the same work and the report stays the same (the clock only guards)."""
-    return budget if budget <= QUICK else max(budget, GUARD)
 
 
 def random_verdict(
@@ -73,7 +59,7 @@ def random_verdict(
         Verdict.NOT_REFUTED,
         "random search (bounded)",
         f"no violation in {s['runs']} random executions ({s[unit]} {unit}, {s['per_run']} each, seed {seed}"
-        + ("; the time budget ran out first" if s["budget_exhausted"] else "")
+        + ("; the clock stopped it first" if s["budget_exhausted"] else "")
         + f"); {s['gathered_runs']} of them gathered"
         + (
             f"; {premise_note(claim.id, int(str(s['premise_states'])), int(str(s['states'])))}"
@@ -134,8 +120,13 @@ def hypothesis_verdict(
         Verdict.NOT_REFUTED,
         "Hypothesis search (bounded)",
         f"no violation in {s['examples']} generated executions (seed {seed}"
-        + ("; the time budget ran out first" if s["budget_exhausted"] else "")
-        + ")",
+        + ("; the clock stopped it first" if s["budget_exhausted"] else "")
+        + ")"
+        + (
+            f"; {premise_note(claim.id, int(str(s['premise_states'])), int(str(s['states'])))}"
+            if "premise_states" in s
+            else ""
+        ),
         cmd,
         None,
         {k: v for k, v in s.items() if k != "seconds"},
@@ -169,17 +160,18 @@ def synthesis_verdict(
         return confirm(claim, variant, out.found, folder, save, "z3 synthesis, replayed", s, cmd, yours)
     if out.status == "error":
         return CheckResult(claim.id, variant, Verdict.UNKNOWN, "z3 synthesis", str(s.get("error")), cmd, None, s)
-    if out.status == "timeout":
-        detail = f"the synthesis did not finish within {budget:g} s"
-    else:
-        detail = (
-            f"{s['queries']} queries over {s['families']} patterns of shared points, every view of the two robots "
-            f"and every path of the robogram for each: {s['unsat']} unsat"
-            + (f" ({s['cvc5_unsat']} of them decided by cvc5 where z3 gave up)" if s.get("cvc5_unsat") else "")
-            + f", {s['unknown']} unknown"
-            + (" to both z3 and cvc5" if "cvc5_unsat" in s and s["unknown"] else "")
-            + (f", {s['skipped_irrational']} models outside Q(sqrt3) skipped" if s["skipped_irrational"] else "")
-        )
+    if out.status == "timeout":  # nothing to report: it answers all at once, at the end
+        why = f"the synthesis did not finish within {budget:g} s"
+        stats = {**s, "budget_exhausted": True}
+        return CheckResult(claim.id, variant, Verdict.UNKNOWN, "z3 synthesis", why, cmd, None, stats)
+    detail = (
+        f"{s['queries']} queries over {s['families']} patterns of shared points, every view of the two robots "
+        f"and every path of the robogram for each: {s['unsat']} unsat"
+        + (f" ({s['cvc5_unsat']} of them decided by cvc5 where z3 gave up)" if s.get("cvc5_unsat") else "")
+        + f", {s['unknown']} unknown"
+        + (" to both z3 and cvc5" if "cvc5_unsat" in s and s["unknown"] else "")
+        + (f", {s['skipped_irrational']} models outside Q(sqrt3) skipped" if s["skipped_irrational"] else "")
+    )
     return CheckResult(
         claim.id,
         variant,

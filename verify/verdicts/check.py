@@ -1,23 +1,21 @@
 """Checking a claim: the method it names, an honest verdict, and the evidence for it.
 
 ``check_claim`` is what ``verify check`` and ``verify all`` run (committed findings first,
-then the proofs and bounded searches the claim admits); ``search_claim`` is one fresh search
-by one method (``verify search``).
+then the proofs and bounded searches the claim admits, each to its work bound, within the
+claim's wall-clock cap when ``--budget`` sets one: verify/verdicts/clock.py); one fresh search
+by one method (``verify search``) is verify/verdicts/search.py.
 """
 
 from __future__ import annotations
 
 import dataclasses
-from collections.abc import Sequence
-from fractions import Fraction
+from collections.abc import Callable, Sequence
 from pathlib import Path
 
-from algorithms.field import QSqrt3, format_number
+from algorithms.field import format_number
 from algorithms.registry import get_algorithm
 from verify.claims.breaks import EVENTUAL
-from verify.claims.properties import PROPERTIES
-from verify.claims.readings import MODEL_VARIANTS, require_reading
-from verify.claims.registry import Claim, claims_named
+from verify.claims.registry import Claim
 from verify.claims.verdict import CheckResult, Verdict, combined
 from verify.errors import UsageError
 from verify.model.model import Model
@@ -26,22 +24,22 @@ from verify.project import counterexamples_dir
 from verify.proofs.convexity import convex_certificate
 from verify.proofs.symbolic import NotSymbolic
 from verify.proofs.synthesis import SYNTHESIZERS
-from verify.searches.random_search import EVENTS, ROUNDS, RUNS, within_delta
-from verify.verdicts.bounded import (
-    DEFAULT_BUDGET,
-    GUARD,
-    QUICK,
-    SYNTHESIS_GUARD,
-    hypothesis_verdict,
-    random_verdict,
-    synthesis_verdict,
-    work_bound,
-)
+from verify.searches.random_search import within_delta
+from verify.verdicts.bounded import hypothesis_verdict, random_verdict, synthesis_verdict
 from verify.verdicts.bounds import DEFAULT_BOUNDS, Bounds
+from verify.verdicts.clock import (
+    HANG_GUARD,
+    Clock,
+    as_clock,
+    cut_result,
+    mark,
+    not_started,
+    run_within,
+    work_done,
+)
 from verify.verdicts.evidence import Scope, committed, no_contradiction, unrefuted
-from verify.verdicts.exhaustive import EXPLORE_DEPTH, explore_both, explore_verdict
-from verify.verdicts.lasso import LassoPlan, lasso_verdict
-from verify.verdicts.plans import search_plan, stop_fractions
+from verify.verdicts.exhaustive import explore_both
+from verify.verdicts.lasso import CHECK_PLAN, LassoPlan, lasso_verdict
 from verify.verdicts.proved import (
     CONVEXITY_PROOFS,
     collinear_check,
@@ -57,7 +55,7 @@ from verify.verdicts.simulation_claims import check_simulation_claim
 
 def check_claim(
     claim: Claim,
-    budget: float = DEFAULT_BUDGET,
+    budget: Clock | float | None = None,
     seed: int = 0,
     folder: Path | None = None,
     save: bool = True,
@@ -67,6 +65,11 @@ def check_claim(
 ) -> list[CheckResult]:
     """Check ``claim`` under each variant it names (once if it names none).
 
+    ``budget``: None (the default) runs every search to its work bound, the same on any
+    machine; seconds cap the whole check of the claim on the wall clock (a :class:`Clock`:
+    the cap of a check that goes on, as ``verify all`` shares it with the claim's readings),
+    and a verdict the cap cut short says so (``cut_short_by``; verify/verdicts/clock.py).
+
     ``folder``: where findings are read and saved (default: the project's counterexamples/).
 
     ``algorithm`` and ``model``: a user's robogram, checked against a generic claim (or a
@@ -74,25 +77,82 @@ def check_claim(
     search, then (under rounds, or ASYNC played as SSYNC rounds) the exhaustive search
     modulo similarity, then Hypothesis, each within ``bounds``.
     """
+    clock = as_clock(budget)
     folder = folder if folder is not None else counterexamples_dir()
     if claim.algorithm == "*":
         if algorithm is None or model is None:
             raise UsageError(f"{claim.id} is checked for your own robogram: pass --algorithm module:function")
-        require_contract(algorithm, model)  # order and state: refused before any verdict
-        flags = f"{_model_flags(model)} {bounds.flags()}".rstrip()
+        flags = f"{model_flags(model)} {bounds.flags()}".rstrip()
         cmd = f"verify check {claim.id} --algorithm {algorithm} {flags} --seed {seed}"
-        proof = convexity_proof(claim, None, model, cmd, algorithm) if claim.id in CONVEXITY_PROOFS else None
+        # order and state: refused before any verdict
+        if not run_within(clock, require_contract, algorithm, model)[0]:
+            return [cut_result(claim.id, None, "the robogram contract check", cmd, clock.why(), before="it finished")]
+        proof = None
+        if claim.id in CONVEXITY_PROOFS:
+            done, proof = run_within(clock, convexity_proof, claim, None, model, cmd, algorithm)
+            if not done:
+                return [cut_result(claim.id, None, "the convexity proof", cmd, clock.why(), before="it finished")]
         if proof is not None:
             return [unrefuted(claim, proof, folder, algorithm, user_scope(claim, model))]
         note = no_proof_note(claim, algorithm, model)
-        searched = _search_yours(claim, budget, seed, folder, save, algorithm, model, bounds, cmd)
+        searched = _search_yours(claim, clock, seed, folder, save, algorithm, model, bounds, cmd)
         return [with_note(r, note) for r in searched]
     results = [
-        _stated(claim, v, _check_variant(claim, v, budget, seed, folder, save), folder)
+        _stated(claim, v, check_variant(claim, v, clock, seed, folder, save), folder)
         for v in (claim.variants or (None,))
     ]
     no_contradiction(claim, results, folder)  # a file this run saved for one variant may break another
     return cite_strongest(claim, results, folder) if save else results
+
+
+Step = tuple[str, Callable[[], CheckResult]]
+
+
+def in_order(steps: Sequence[Step], clock: Clock, claim: str, variant: str | None, cmd: str) -> CheckResult:
+    """The bounded searches of one cell, each ``(name, run)``, in order until one gives
+    another verdict than not-refuted, then one verdict from them all (the first refutation,
+    else all the evidence). Each runs to its work bound unless ``clock`` runs out: a search
+    it stops says so (:func:`mark`), those it leaves unstarted are not run, and the
+    verdict says that it was cut short and the evidence what was not run."""
+    results: list[CheckResult] = []
+    skipped: list[str] = []
+    why = None
+    for k, (name, run) in enumerate(steps):
+        if results and results[-1].verdict is not Verdict.NOT_REFUTED:
+            break
+        if clock.out():
+            skipped += [n for n, _ in steps[k:]]
+            why = clock.why()
+            break
+        r = mark(run(), clock)
+        if r.cut_short_by is not None and not work_done(r.stats):  # stopped before it searched anything
+            skipped.append(name)
+            why = r.cut_short_by
+            continue
+        results.append(r)
+    if not results:
+        assert why is not None
+        return cut_result(claim, variant, steps[0][0], cmd, why)
+    out = results[0] if len(results) == 1 else combined(results)
+    if skipped and why is not None and out.verdict is Verdict.NOT_REFUTED:
+        out = dataclasses.replace(
+            out,
+            evidence=f"{out.evidence}; the clock ({why}) left these without a result: {', '.join(skipped)}",
+            cut_short_by=out.cut_short_by or why,
+        )
+    return out
+
+
+def check_plan(clock: Clock) -> LassoPlan:
+    """The lasso synthesis of ``verify check``: CHECK_PLAN, within the time left of a cap
+    (the whole search, and each query's guard)."""
+    if not clock.capped:
+        return CHECK_PLAN
+    left = clock.left()
+    b = CHECK_PLAN.budget
+    return dataclasses.replace(
+        CHECK_PLAN, budget=dataclasses.replace(b, seconds=left, guard_seconds=min(b.guard_seconds, left))
+    )
 
 
 def _stated(claim: Claim, variant: str | None, result: CheckResult, folder: Path) -> CheckResult:
@@ -131,7 +191,7 @@ def with_note(result: CheckResult, note: str | None) -> CheckResult:
 
 def _search_yours(
     claim: Claim,
-    budget: float,
+    clock: Clock,
     seed: int,
     folder: Path,
     save: bool,
@@ -142,20 +202,36 @@ def _search_yours(
 ) -> list[CheckResult]:
     """The searches of ``verify check --algorithm`` when no proof applies."""
     runs = (bounds.runs, bounds.rounds, bounds.events)
-    first = random_verdict(claim, algorithm, None, work_bound(budget), seed, folder, save, model, cmd, None, runs)
-    if first.verdict is not Verdict.NOT_REFUTED or budget <= QUICK:
-        return [first]
     user = (algorithm, model)
-    results = [first, explore_both(claim, None, budget, seed, folder, save, cmd, user=user, bounds=bounds)]
-    if results[-1].verdict is Verdict.NOT_REFUTED:
-        guard = max(budget, GUARD)
-        results.append(hypothesis_verdict(claim, None, guard, seed, folder, save, cmd, user=user))
-    if results[-1].verdict is Verdict.NOT_REFUTED and claim.id in SYNTHESIZERS and model.scheduler != "async":
-        guard = max(budget, SYNTHESIS_GUARD)
-        results.append(synthesis_verdict(claim, None, guard, folder, save, cmd, _STATED, user))
-    if results[-1].verdict is Verdict.NOT_REFUTED and claim.id in EVENTUAL:
-        results.append(lasso_verdict(claim, None, folder, save, cmd, user=user))
-    return [combined(results)]
+    steps: list[Step] = [
+        (
+            "random search",
+            lambda: random_verdict(claim, algorithm, None, clock.left(), seed, folder, save, model, cmd, None, runs),
+        ),
+        (
+            "exhaustive search",
+            lambda: explore_both(claim, None, clock.left(), seed, folder, save, cmd, user=user, bounds=bounds),
+        ),
+        (
+            "Hypothesis search",
+            lambda: hypothesis_verdict(claim, None, clock.left(), seed, folder, save, cmd, user=user),
+        ),
+    ]
+    if claim.id in SYNTHESIZERS and model.scheduler != "async":
+        steps.append(
+            (
+                "z3 synthesis",
+                lambda: synthesis_verdict(claim, None, clock.within(HANG_GUARD), folder, save, cmd, STATED, user),
+            )
+        )
+    if claim.id in EVENTUAL:
+        steps.append(
+            (
+                "lasso synthesis",
+                lambda: lasso_verdict(claim, None, folder, save, cmd, user=user, plan=check_plan(clock)),
+            )
+        )
+    return [in_order(steps, clock, claim.id, None, cmd)]
 
 
 def cite_strongest(claim: Claim, results: list[CheckResult], folder: Path) -> list[CheckResult]:
@@ -179,221 +255,107 @@ def cite_strongest(claim: Claim, results: list[CheckResult], folder: Path) -> li
     return out
 
 
-def _model_flags(m: Model) -> str:
+def model_flags(m: Model) -> str:
     motion = "--rigid" if m.rigid or m.delta is None else f"--delta {format_number(m.delta)}"
     return f"--scheduler {m.scheduler} --n {m.n} --k {m.k[0]} {m.k[1]} --agreement {m.agreement} {motion}"
 
 
-def _check_variant(
-    claim: Claim, variant: str | None, budget: float, seed: int, folder: Path, save: bool
-) -> CheckResult:
+def check_variant(claim: Claim, variant: str | None, clock: Clock, seed: int, folder: Path, save: bool) -> CheckResult:
     cmd = f"verify check {claim.id}"
     if claim.method.startswith("smt:"):
-        return smt_check(claim, variant, budget, cmd, folder, save)
+        guard = clock.within(HANG_GUARD)
+        return _decided(clock, "the z3 case split", cmd, claim, variant, smt_check, guard, cmd, folder, save)
     if claim.method == "exhaustive:collinear":
-        return collinear_check(claim, variant, default_model(), folder, save, cmd)
+        model = default_model()
+        return _decided(
+            clock, "the collinear case split", cmd, claim, variant, collinear_check, model, folder, save, cmd
+        )
     if claim.method == "simulation":
-        return check_simulation_claim(claim, variant, cmd)
+        return _decided(clock, "the simulation", cmd, claim, variant, check_simulation_claim, cmd)
     # Both the committed files and the proof: a proof a file refutes is a contradiction (an
     # internal error), never a verdict; with a file, the proof's own finding is not saved.
     known = committed(claim, variant, folder)
-    proof = convexity_proof(claim, variant, default_model(), cmd) if claim.id in CONVEXITY_PROOFS else None
+    if known is None and clock.out():
+        return not_started(claim.id, variant, cmd, clock)
     keep = save and known is None
-    if proof is None:
-        proof = per_cycle_proof(claim, variant, cmd, folder=folder, save=keep)
-    if proof is None:
-        proof = ranking_proof(claim, variant, default_model(), cmd)
-    if proof is None:
-        proof = strict_span_proof(claim, variant, default_model(), cmd, folder=folder, save=keep)
+    done, proof = _proof(claim, variant, clock, cmd, folder, keep)
     if proof is not None:
         proof = unrefuted(claim, proof, folder)
     if known is not None:
         return known  # the file (a proof for N <= B leaves a larger N open)
     if proof is not None:
         return proof
+    if not done:
+        return cut_result(claim.id, variant, "the proof", cmd, clock.why(), before="it finished")
     cmd += f" --seed {seed}"
+    first: Step
     if claim.algorithm == "gather42" and (claim.id in EVENTUAL or within_delta(claim.id)):
-        first = explore_both(claim, variant, budget, seed, folder, save, cmd)
+        first = ("exhaustive search", lambda: explore_both(claim, variant, clock.left(), seed, folder, save, cmd))
     else:
-        first = random_verdict(claim, claim.algorithm or "", variant, work_bound(budget), seed, folder, save, None, cmd)
-    if first.verdict is not Verdict.NOT_REFUTED or budget <= QUICK:  # a tiny budget: a quick look only
-        return first
-    results = [first]
-    # the other bounded methods, each with its own work bound (the time is only a guard)
-    results.append(hypothesis_verdict(claim, variant, max(budget, GUARD), seed, folder, save, cmd))
-    if claim.id in SYNTHESIZERS and results[-1].verdict is Verdict.NOT_REFUTED:
-        stated = ("fsync", "others", False)
-        results.append(synthesis_verdict(claim, variant, max(budget, SYNTHESIS_GUARD), folder, save, cmd, stated))
-    if claim.id in EVENTUAL and results[-1].verdict is Verdict.NOT_REFUTED:
-        results.append(lasso_verdict(claim, variant, folder, save, cmd))
-    return combined(results)
+        alg = claim.algorithm or ""
+        first = (
+            "random search",
+            lambda: random_verdict(claim, alg, variant, clock.left(), seed, folder, save, None, cmd),
+        )
+    # the other bounded methods, each with its own work bound (without a cap no clock is read)
+    steps: list[Step] = [
+        first,
+        ("Hypothesis search", lambda: hypothesis_verdict(claim, variant, clock.left(), seed, folder, save, cmd)),
+    ]
+    if claim.id in SYNTHESIZERS:
+        steps.append(
+            (
+                "z3 synthesis",
+                lambda: synthesis_verdict(claim, variant, clock.within(HANG_GUARD), folder, save, cmd, STATED),
+            )
+        )
+    if claim.id in EVENTUAL:
+        steps.append(
+            ("lasso synthesis", lambda: lasso_verdict(claim, variant, folder, save, cmd, plan=check_plan(clock)))
+        )
+    return in_order(steps, clock, claim.id, variant, cmd)
 
 
-_STATED = ("fsync", "others", False)  # the view rule and rigidity of the stated model
-
-#: The methods of ``verify search`` and the claims each applies to.
-METHODS = ("random", "hypothesis", "exhaustive", "smt", "lasso")
-
-
-def applicable(claim: Claim, method: str) -> bool:
-    if method == "smt":
-        return claim.method.startswith("smt:") or claim.id in SYNTHESIZERS
-    if method == "lasso":
-        return claim.id in EVENTUAL and claim.algorithm not in (None, "*")
-    if method == "exhaustive":
-        return claim.algorithm in ("gather42", "golines") and claim.id in PROPERTIES
-    return claim.method == "search" and claim.algorithm not in (None, "*")  # random, hypothesis
-
-
-def applicable_to_yours(claim: Claim, method: str) -> bool:
-    """Whether ``method`` searches ``claim`` for a robogram of yours (the generic claims)."""
-    if claim.algorithm != "*":
-        return False
-    if method == "smt":
-        return claim.id in CONVEXITY_PROOFS or claim.id in SYNTHESIZERS
-    if method == "lasso":
-        return claim.id in EVENTUAL
-    return method in ("random", "exhaustive", "hypothesis")
-
-
-def search_yours(
+def _decided(
+    clock: Clock,
+    what: str,
+    cmd: str,
     claim: Claim,
-    method: str,
-    algorithm: str,
-    model: Model,
-    budget: float,
-    seed: int,
-    folder: Path,
-    max_depth: int = EXPLORE_DEPTH,
-    stops: tuple[QSqrt3, ...] = (),
-    runs: tuple[int, int, int] = (RUNS, ROUNDS, EVENTS),
-    plan: LassoPlan | None = None,
+    variant: str | None,
+    fn: Callable[..., CheckResult],
+    *args: object,
 ) -> CheckResult:
-    """A fresh search by one method for a robogram of yours (its id) under ``model``;
-    ``runs``: the random search's executions, and their rounds (or ASYNC events) each;
-    ``plan``: the lasso synthesis's rounds, frames, stops and budget."""
-    cmd = f"verify search {claim.id} --method {method} --algorithm {algorithm} {_model_flags(model)} --seed {seed}"
-    if method == "lasso":
-        plan = plan or search_plan(budget)
-        return lasso_verdict(claim, None, folder, True, f"{cmd} {plan.flags()}", user=(algorithm, model), plan=plan)
-    if method == "smt":
-        proof = convexity_proof(claim, None, model, cmd, algorithm) if claim.id in CONVEXITY_PROOFS else None
+    """The verdict of ``fn(claim, variant, *args)``, a decision procedure (``what``), within
+    ``clock``: no verdict when the clock runs out first."""
+    if clock.out():
+        return not_started(claim.id, variant, cmd, clock)
+    done, r = run_within(clock, fn, claim, variant, *args)
+    if not done or r is None:
+        return cut_result(claim.id, variant, what, cmd, clock.why(), before="it finished")
+    return mark(r, clock)
+
+
+def _proof(
+    claim: Claim, variant: str | None, clock: Clock, cmd: str, folder: Path, save: bool
+) -> tuple[bool, CheckResult | None]:
+    """The claim's exact proof, the first that applies (convexity, per cycle, ranking,
+    strict span), each within ``clock``: ``(True, None)`` when none applies, ``(False,
+    None)`` when the clock ran out before one finished."""
+    steps: list[Callable[[], CheckResult | None]] = []
+    if claim.id in CONVEXITY_PROOFS:
+        steps.append(lambda: convexity_proof(claim, variant, default_model(), cmd))
+    steps += [
+        lambda: per_cycle_proof(claim, variant, cmd, folder=folder, save=save),
+        lambda: ranking_proof(claim, variant, default_model(), cmd),
+        lambda: strict_span_proof(claim, variant, default_model(), cmd, folder=folder, save=save),
+    ]
+    for step in steps:
+        done, proof = run_within(clock, step)
+        if not done:
+            return False, None
         if proof is not None:
-            return unrefuted(claim, proof, folder, algorithm, user_scope(claim, model))
-        if claim.id in SYNTHESIZERS:
-            return synthesis_verdict(claim, None, budget, folder, True, cmd, _STATED, (algorithm, model))
-        return CheckResult(
-            claim.id, None, Verdict.UNKNOWN, "symbolic execution, convexity", "no convexity proof applies", cmd
-        )
-    if method == "exhaustive":
-        cmd += f" --max-depth {max_depth}" + (f" --stops {','.join(map(format_number, stops))}" * bool(stops))
-        return explore_verdict(
-            claim, None, budget, seed, folder, True, cmd, max_depth, stops=stops, user=(algorithm, model)
-        )
-    if method == "hypothesis":
-        return hypothesis_verdict(claim, None, budget, seed, folder, True, cmd, user=(algorithm, model))
-    bounds = Bounds(*runs).flags()
-    cmd += f" {bounds}" * bool(bounds)
-    return random_verdict(claim, algorithm, None, budget, seed, folder, True, model, cmd, None, runs)
+            return True, proof
+    return True, None
 
 
-def search_claim(
-    claim: Claim,
-    method: str,
-    budget: float,
-    seed: int,
-    folder: Path | None = None,
-    max_depth: int = EXPLORE_DEPTH,
-    save: bool = True,
-    reading: str = "stated",
-    stops: tuple[QSqrt3, ...] = (),
-    plan: LassoPlan | None = None,
-    variants: Sequence[str] | None = None,
-) -> list[CheckResult]:
-    """A fresh search by one method (committed findings are not consulted), under the
-    paper's model or another ``reading`` of it (docs/model.md); ``plan``: the lasso
-    synthesis's rounds, frames, stops and budget; ``variants``: only these variants of the
-    algorithm's text (default: every one the claim names)."""
-    folder = folder if folder is not None else counterexamples_dir()
-    out = []
-    sched_rule = MODEL_VARIANTS.get(claim.algorithm or "", {}).get(reading) if reading != "stated" else None
-    for v in claim.variants or (None,):
-        if variants is not None and v not in variants:
-            continue
-        cmd = f"verify search {claim.id} --method {method} --seed {seed}" + (
-            f" --model {reading}" if reading != "stated" else ""
-        )
-        if variants is not None and v is not None:
-            cmd += f" --variant {v}"
-        if method == "lasso":
-            lasso_plan = plan or search_plan(budget)
-            r = lasso_verdict(claim, v, folder, save, f"{cmd} {lasso_plan.flags()}", reading, plan=lasso_plan)
-        elif method == "smt" and claim.id in SYNTHESIZERS:
-            r = synthesis_verdict(claim, v, budget, folder, save, cmd, sched_rule or ("fsync", "others", False))
-        elif method == "smt" and reading != "stated":
-            r = CheckResult(
-                claim.id,
-                v,
-                Verdict.UNKNOWN,
-                "z3 and cvc5, complete case split",
-                "the case split is a proof under the paper's stated model only; the verdict under this reading "
-                f"is `verify check {claim.id} --model {reading}`",
-                cmd,
-            )
-        elif method == "smt":
-            r = _check_variant(claim, v, budget, seed, folder, save)
-        elif method == "hypothesis":
-            r = hypothesis_verdict(claim, v, budget, seed, folder, save, cmd, sched_rule)
-        elif method == "exhaustive":
-            r = explore_verdict(
-                claim,
-                v,
-                budget,
-                seed,
-                folder,
-                save,
-                cmd + f" --max-depth {max_depth}" + (f" --stops {','.join(map(format_number, stops))}" * bool(stops)),
-                max_depth,
-                sched_rule or ("fsync", "others", False),
-                stops,
-            )
-        else:
-            r = random_verdict(claim, claim.algorithm or "", v, budget, seed, folder, save, None, cmd, sched_rule)
-        out.append(dataclasses.replace(r, model=reading))
-    return out
-
-
-def search(
-    claim: str | Claim,
-    method: str = "random",
-    budget: float = 10.0,
-    seed: int = 0,
-    reading: str = "stated",
-    max_depth: int = EXPLORE_DEPTH,
-    stops: Sequence[str | int | Fraction | QSqrt3] = (),
-    folder: Path | None = None,
-    save: bool = True,
-) -> list[CheckResult]:
-    """A fresh search for executions that break a claim, as ``verify search`` runs it.
-
-    ``method``: ``random``, ``hypothesis``, ``exhaustive`` (every adversary choice of each
-    round, modulo similarity, to ``max_depth`` rounds; with ``stops``, fractions such as
-    ``"1/2"`` where a non-rigid move may also stop), ``smt`` or ``lasso`` (a never-gathering
-    lasso of at most 2 rounds solved for, eventual claims only). Committed findings are not consulted; a
-    finding is replayed exactly, then saved under ``folder`` (default: the project's
-    ``counterexamples/``) unless ``save`` is false. ``budget``: seconds at most.
-
-    >>> [r] = search("lemma-3", method="exhaustive", max_depth=1, save=False)
-    >>> r.verdict.value, r.method
-    ('refuted', 'exhaustive search, counterexample replayed')
-    """
-    if method not in METHODS:
-        raise UsageError(f"unknown method {method!r}; methods: {', '.join(METHODS)}")
-    fractions = stop_fractions(stops)
-    out = []
-    for c in claims_named(claim):
-        require_reading(c, reading)
-        if not applicable(c, method):
-            raise UsageError(f"no {method} search applies to {c.id} ({c.method})")
-        out.extend(search_claim(c, method, budget, seed, folder, max_depth, save, reading, fractions))
-    return out
+STATED = ("fsync", "others", False)  # the view rule and rigidity of the stated model

@@ -18,13 +18,14 @@ from verify.claims.breaks import EVENTUAL
 from verify.claims.properties import PROPERTIES
 from verify.claims.readings import MODEL_VARIANTS, reading_model, require_reading
 from verify.claims.registry import GENERIC_CLAIMS, Claim, claims_named
-from verify.claims.verdict import CheckResult, Verdict, combined
+from verify.claims.verdict import CheckResult, Verdict
 from verify.errors import ModelError, UsageError
 from verify.model.model import Model
 from verify.model.user_robograms import register_robogram
 from verify.project import counterexamples_dir
-from verify.verdicts.bounded import DEFAULT_BUDGET, QUICK, random_verdict, work_bound
-from verify.verdicts.check import check_claim
+from verify.verdicts.bounded import random_verdict
+from verify.verdicts.check import Step, check_claim, check_plan, in_order
+from verify.verdicts.clock import Clock, as_clock, cut_result, not_started, run_within
 from verify.verdicts.evidence import committed
 from verify.verdicts.exhaustive import explore_both
 from verify.verdicts.lasso import lasso_verdict
@@ -55,62 +56,94 @@ CARRIED_OVER = {
 }
 
 
+class _Cut(Exception):
+    """The clock ran out during a proof step of :func:`check_under`."""
+
+
 def check_under(
     claim: Claim,
     variant: str | None,
     reading: str,
-    budget: float = DEFAULT_BUDGET,
+    budget: Clock | float | None = None,
     seed: int = 0,
     folder: Path | None = None,
 ) -> CheckResult:
-    """The verdict on ``claim`` (under algorithm variant ``variant``) for one reading."""
+    """The verdict on ``claim`` (under algorithm variant ``variant``) for one reading;
+    ``budget``: as :func:`verify.verdicts.check.check_claim` takes it (None: every search to
+    its work bound; a :class:`Clock`: the cap of the claim's whole check)."""
+    clock = as_clock(budget)
     folder = folder if folder is not None else counterexamples_dir()
     if reading == "stated":
-        [r] = [x for x in check_claim(claim, budget, seed, folder) if x.variant == variant]
+        [r] = [x for x in check_claim(claim, clock, seed, folder) if x.variant == variant]
         return r
     cmd = f"verify check {claim.id} --model {reading}"
     if claim.method == "smt:lemma-2" or claim.method == "simulation":
-        r = [x for x in check_claim(claim, budget, seed, folder) if x.variant == variant][0]
+        r = [x for x in check_claim(claim, clock, seed, folder) if x.variant == variant][0]
         note = " (a statement about point sets: the same under every reading)" if claim.id == "lemma-2" else ""
         return dataclasses.replace(r, evidence=r.evidence + note, model=reading)
     why = CARRIED_OVER.get((claim.method, reading))
     if why is not None:
-        [r] = check_claim(claim, budget, seed, folder)
+        [r] = check_claim(claim, clock, seed, folder)
         if r.verdict is Verdict.PROVED:
             return dataclasses.replace(r, model=reading, evidence=r.evidence + "; " + why)
     target = MODEL_VARIANTS[claim.algorithm or ""][reading]
     scheduler, rule, _ = target
-    if claim.id in CONVEXITY_PROOFS:
-        model = reading_model(Model(scheduler, 4, (2, 2), False, exact(1) / 10, "none", rule), target)
-        proof = convexity_proof(claim, variant, model, cmd)
-        if proof is not None:
-            return dataclasses.replace(proof, model=reading)
-    found = committed(claim, variant, folder, reading)
-    if found is not None:
-        return dataclasses.replace(found, model=reading)
-    bounded = per_cycle_proof(claim, variant, cmd, reading)  # it covers every reading of the model
-    if bounded is not None:
-        return bounded
-    if scheduler == "fsync":
-        model = reading_model(Model(scheduler, 4, (2, 2), False, exact(1) / 10, "none", rule), target)
-        ranked = ranking_proof(claim, variant, model, cmd, reading)
-        if ranked is not None:
-            return ranked
-        strict = strict_span_proof(claim, variant, model, cmd, reading)
-        if strict is not None:
-            return strict
-    if claim.method == "exhaustive:collinear":
-        model = reading_model(Model(scheduler, 4, (2, 2), False, exact(1) / 10, "none", rule), target)
-        return dataclasses.replace(collinear_check(claim, variant, model, folder, True, cmd), model=reading)
-    if claim.id in EVENTUAL:
-        out = explore_both(claim, variant, budget, seed, folder, True, cmd, target)
-        if out.verdict is Verdict.NOT_REFUTED and budget > QUICK:  # then a lasso solved for
-            out = combined([out, lasso_verdict(claim, variant, folder, True, cmd, reading)])
-        return dataclasses.replace(out, model=reading)
-    if claim.id in PROPERTIES:
-        limit = work_bound(budget)
-        out = random_verdict(claim, claim.algorithm or "", variant, limit, seed, folder, True, None, cmd, target)
-        return dataclasses.replace(out, model=reading)
+
+    if clock.out():
+        return not_started(claim.id, variant, cmd, clock, reading)
+
+    def within(fn: Callable[..., CheckResult | None], *args: object) -> CheckResult | None:
+        done, r = run_within(clock, fn, claim, variant, *args)
+        if not done:
+            raise _Cut
+        return r
+
+    try:
+        if claim.id in CONVEXITY_PROOFS:
+            model = reading_model(Model(scheduler, 4, (2, 2), False, exact(1) / 10, "none", rule), target)
+            proof = within(convexity_proof, model, cmd)
+            if proof is not None:
+                return dataclasses.replace(proof, model=reading)
+        found = committed(claim, variant, folder, reading)
+        if found is not None:
+            return dataclasses.replace(found, model=reading)
+        bounded = within(per_cycle_proof, cmd, reading)  # it covers every reading of the model
+        if bounded is not None:
+            return bounded
+        if scheduler == "fsync":
+            model = reading_model(Model(scheduler, 4, (2, 2), False, exact(1) / 10, "none", rule), target)
+            ranked = within(ranking_proof, model, cmd, reading)
+            if ranked is not None:
+                return ranked
+            strict = within(strict_span_proof, model, cmd, reading)
+            if strict is not None:
+                return strict
+        if claim.method == "exhaustive:collinear":
+            model = reading_model(Model(scheduler, 4, (2, 2), False, exact(1) / 10, "none", rule), target)
+            checked = within(collinear_check, model, folder, True, cmd)
+            assert checked is not None
+            return dataclasses.replace(checked, model=reading)
+    except _Cut:  # the clock ran out during a proof: no verdict
+        return cut_result(claim.id, variant, "the proof", cmd, clock.why(), reading, before="it finished")
+    steps: list[Step] = []
+    if claim.id in EVENTUAL:  # the exhaustive search, then a lasso solved for
+        steps = [
+            ("exhaustive search", lambda: explore_both(claim, variant, clock.left(), seed, folder, True, cmd, target)),
+            (
+                "lasso synthesis",
+                lambda: lasso_verdict(claim, variant, folder, True, cmd, reading, plan=check_plan(clock)),
+            ),
+        ]
+    elif claim.id in PROPERTIES:
+        alg = claim.algorithm or ""
+        steps = [
+            (
+                "random search",
+                lambda: random_verdict(claim, alg, variant, clock.left(), seed, folder, True, None, cmd, target),
+            )
+        ]
+    if steps:
+        return dataclasses.replace(in_order(steps, clock, claim.id, variant, cmd), model=reading)
     return CheckResult(
         claim.id, variant, Verdict.UNKNOWN, "none", "no checker for this reading yet", cmd, model=reading
     )
@@ -152,7 +185,7 @@ def user_model(
 def check(
     claim: str | Claim,
     reading: str = "stated",
-    budget: float = DEFAULT_BUDGET,
+    budget: float | None = None,
     seed: int = 0,
     folder: Path | None = None,
     algorithm: Callable[..., object] | str | None = None,
@@ -167,6 +200,8 @@ def check(
     paper's (``readings(claim)`` lists them; docs/model.md). ``algorithm`` and ``model``:
     your robogram and its model, for the generic claims (``generic/gathers``,
     ``generic/span``, ``generic/hull``); their findings go to ``findings/`` unless ``folder``.
+    ``budget``: None, every search to its work bound (the same verdicts on any machine); or
+    seconds of wall clock for each claim's check, whose cut-offs the verdicts say.
 
     >>> [r] = check("lemma-2")
     >>> r.verdict, r.method
@@ -192,5 +227,6 @@ def check(
         if reading == "stated":
             out.extend(check_claim(c, budget, seed, folder))
         else:
-            out.extend(check_under(c, v, reading, budget, seed, folder) for v in (c.variants or (None,)))
+            clock = Clock.start(budget)  # one cap for the claim, all its variants together
+            out.extend(check_under(c, v, reading, clock, seed, folder) for v in (c.variants or (None,)))
     return out

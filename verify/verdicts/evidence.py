@@ -17,7 +17,8 @@ from verify.errors import ToolkitError
 from verify.files import trace_files
 from verify.model.trace import Trace
 from verify.project import counterexamples_dir, findings_to_read, relative, seed_counterexamples
-from verify.searches.findings import save_finding
+from verify.searches.findings import finding_name, save_finding
+from verify.verdicts.fresh import fresh_replay
 from verify.verdicts.strongest import cached_trace, read_cached, replay_command, reread, strongest
 
 PROVED = (Verdict.PROVED, Verdict.PROVED_FOR_N)
@@ -157,7 +158,10 @@ def confirm(
     cmd: str,
     user_algorithm: str | None = None,
 ) -> CheckResult:
-    """Replay a finding exactly; save it (unless ``save`` is false) and replay the file."""
+    """Replay a finding exactly; save it (unless ``save`` is false) and replay the file;
+    a new file (or any file of a robogram of yours) once more in a fresh process
+    (:func:`verify.verdicts.fresh.fresh_replay`). A file that fails either replay is not
+    cited, and a new one is removed."""
     hits = [v for v in replay_trace(trace).violations if v.claim == claim.id]
     if not hits:
         return CheckResult(
@@ -177,19 +181,30 @@ def confirm(
     if not folder.exists() and folder.resolve() == counterexamples_dir().resolve():
         seed_counterexamples()  # the findings that come with the toolkit first: saving one must not hide them
     folder.mkdir(parents=True, exist_ok=True)
+    new = not (folder / finding_name(trace)).exists()
     path = save_finding(trace, folder)
     again = [v for v in replay_file(path).violations if v.claim == claim.id]
+    fresh: bool | None = None
+    if again and (new or user_algorithm is not None):  # what this process alone might believe
+        fresh, why = fresh_replay(path, claim.id, user_algorithm)
+        if fresh is False:
+            again = []
     if not again:
+        if new:
+            path.unlink()  # not a finding after all: do not leave it to be cited
+        failed = "does not replay the violation" if fresh is None else f"fails a fresh replay ({why})"
         return CheckResult(
             claim.id,
             variant,
             Verdict.UNKNOWN,
             method,
-            f"the saved file {relative(path)} does not replay the violation",
+            f"the saved file {relative(path)} {failed}",
             cmd,
             None,
             stats,
         )
+    if fresh:
+        method += " and in a fresh process" if method.endswith("replayed") else ", replayed in a fresh process"
     reading = model_variant(trace.algorithm, trace.model) if claim.algorithm in MODEL_VARIANTS else None
     if reading is not None:
         # cited as the committed files are: the strongest of them all, the new one included

@@ -19,9 +19,9 @@ from verify.model.generators import SHAPES, configuration, shrink_within
 from verify.model.model import Model
 from verify.model.semantics import Configuration
 from verify.model.trace import Trace, rounds_as_events
+from verify.searches.choices import frame_words, probe_frames
 from verify.searches.explore import explore
 from verify.searches.random_search import shapes_for, within_delta
-from verify.verdicts.bounded import work_bound
 from verify.verdicts.bounds import (
     DEFAULT_BOUNDS,
     EXPLORE_DEPTH,
@@ -32,6 +32,15 @@ from verify.verdicts.bounds import (
     Bounds,
 )
 from verify.verdicts.evidence import confirm
+
+#: The search of ``verify check`` whose moves may also stop at exactly delta travelled
+#: (:func:`verify.searches.explore.explore`, ``at_delta``): such a stop adjoins a square
+#: root, and a configuration costs about ten times as much in the field it makes, so it
+#: searches the first EXPLORE_DELTA_STARTS starts, to EXPLORE_DELTA_DEPTH rounds, at most
+#: EXPLORE_DELTA_WORK configurations computed.
+EXPLORE_DELTA_STARTS = 12
+EXPLORE_DELTA_DEPTH = 2
+EXPLORE_DELTA_WORK = 10_000
 
 
 def explore_both(
@@ -48,25 +57,48 @@ def explore_both(
 ) -> CheckResult:
     """The exhaustive search of ``verify check``: rigid moves to EXPLORE_DEPTH rounds, then
     moves that may also stop at EXPLORE_STOPS to EXPLORE_STOPS_DEPTH rounds (``bounds``: a
-    robogram of yours may have others). ``user``: a robogram of yours (its id) and its
-    model, instead of the claim's algorithm."""
-    guard = work_bound(budget)  # the rounds bound, not the clock, ends these searches (but a quick look)
+    robogram of yours may have others), then moves that may also stop at exactly delta
+    travelled, from fewer starts to fewer rounds (EXPLORE_DELTA_STARTS, EXPLORE_DELTA_DEPTH,
+    EXPLORE_DELTA_WORK). ``user``: a robogram of yours (its id) and its model, instead of
+    the claim's algorithm."""
+    t_end = time.monotonic() + budget  # the work bounds end both searches; ``budget`` seconds cap them together
     depth = bounds.max_depth
-    rigid = explore_verdict(claim, variant, guard, seed, folder, save, cmd, depth, reading, (), user)
+    rigid = explore_verdict(claim, variant, budget, seed, folder, save, cmd, depth, reading, (), user)
     if rigid.verdict is not Verdict.NOT_REFUTED or reading[2] or (user is not None and user[1].rigid):
         return rigid  # a rigid model has no stops
     if not bounds.stops:
         return rigid
+    left = max(0.0, t_end - time.monotonic())
     stops = explore_verdict(
-        claim, variant, guard, seed, folder, save, cmd, min(depth, EXPLORE_STOPS_DEPTH), reading, bounds.stops, user
+        claim, variant, left, seed, folder, save, cmd, min(depth, EXPLORE_STOPS_DEPTH), reading, bounds.stops, user
     )
     if stops.verdict is not Verdict.NOT_REFUTED:
         return stops
+    left = max(0.0, t_end - time.monotonic())
+    exactly = explore_verdict(
+        claim,
+        variant,
+        left,
+        seed,
+        folder,
+        save,
+        cmd,
+        min(depth, EXPLORE_DELTA_DEPTH),
+        reading,
+        bounds.stops,
+        user,
+        at_delta=True,
+        starts=EXPLORE_DELTA_STARTS,
+        work=EXPLORE_DELTA_WORK,
+    )
+    if exactly.verdict is not Verdict.NOT_REFUTED:
+        return exactly
     fractions = ", ".join(map(format_number, bounds.stops))
     return combined(
         [
             dataclasses.replace(rigid, method="exhaustive search, rigid moves (bounded)"),
             dataclasses.replace(stops, method=f"exhaustive search, stops at {fractions} (bounded)"),
+            dataclasses.replace(exactly, method=f"exhaustive search, stops at {fractions} and at delta (bounded)"),
         ]
     )
 
@@ -153,14 +185,21 @@ def explore_verdict(
     reading: tuple[str, str, bool] = ("fsync", "others", False),
     stops: tuple[QSqrt3, ...] = EXPLORE_STOPS,
     user: tuple[str, Model] | None = None,
+    at_delta: bool = False,
+    starts: int | None = None,
+    work: int | None = None,
 ) -> CheckResult:
-    """Every legal adversary choice of each round (views, destinations, stops at the given
-    fractions, global axes), depth first from EXPLORE_STARTS generated configurations, all of
-    them to one round, then all to two, and so on up to ``depth`` rounds or the work bound:
-    for an eventual claim a lasso that never gathers, for any other claim a round that
-    breaks it. ``reading``: the (scheduler, view rule) played.
-    ``user``: a robogram of yours (its id) and its model: its scheduler (ASYNC played as
-    SSYNC rounds), robots, K, agreement and delta; rigid when no stops are given."""
+    """Every legal adversary choice of each round (views, destinations, each robot's frame
+    the global axes or a probe frame of the model's group where it gives another destination,
+    stops at the given fractions, and with ``at_delta`` at exactly delta travelled), depth
+    first from ``starts`` (default EXPLORE_STARTS) generated configurations, all of them to
+    one round, then all to two, and so on up to ``depth`` rounds or the work bound (``work``
+    configurations computed, default EXPLORE_WORK): for an eventual claim a lasso that never
+    gathers, for any other claim a round that breaks it. ``reading``: the (scheduler, view
+    rule) played. ``user``: a robogram of yours (its id) and its model: its scheduler (ASYNC
+    played as SSYNC rounds), robots, K, agreement and delta; rigid when no stops are given."""
+    count = EXPLORE_STARTS if starts is None else starts
+    bound = EXPLORE_WORK if work is None else work
     rng = random.Random(f"{claim.id}/{seed}")
     if user is not None:
         algorithm, given = user
@@ -176,9 +215,10 @@ def explore_verdict(
     shapes = shapes_for(claim.id) or SHAPES
     t_end = time.monotonic() + budget
     n = 4 if user is None else model.n
-    initial = [configuration(rng, n, shapes) for _ in range(EXPLORE_STARTS)]
+    initial = [configuration(rng, n, shapes) for _ in range(count)]
     if within_delta(claim.id) and model.delta is not None:  # Lemma 6's premise: all within delta
         initial = [shrink_within(c, model.delta) for c in initial]
+    frames = probe_frames(model)
     classes: set[IntKey] = set()
     states = computed = 0
     premise = PREMISES.get(claim.id)
@@ -195,13 +235,13 @@ def explore_verdict(
     # whole tree ended before the depth bound (reached: the bound).
     reached = [0] * len(initial)
     finished: set[int] = set()
-    out_of_work = False
+    out_of_work = by_clock = False
     for d in range(1, depth + 1):
         for i, start in enumerate(initial):
             if i in finished:
                 continue
-            if time.monotonic() > t_end or computed >= EXPLORE_WORK:
-                out_of_work = True
+            if computed >= bound or time.monotonic() > t_end:
+                out_of_work, by_clock = True, computed < bound
                 break
             out = explore(
                 algorithm,
@@ -212,12 +252,14 @@ def explore_verdict(
                 t_end,
                 claim.id,
                 step_breaks_as(claim.id, reading[1] if as_events else None),
-                max_work=EXPLORE_WORK - computed,
+                max_work=bound - computed,
                 stops=stops,
                 accept=lasso_breaks(claim.id, reading[1] if as_events else None),
                 prune=claim.id not in RELATIVE_TO_START,
                 classes=classes,
                 visit=visit if premise is not None and not premise.start_only else None,
+                frames=frames,
+                at_delta=at_delta,
             )
             states += out.states
             computed += out.computed
@@ -237,8 +279,9 @@ def explore_verdict(
                     user,
                     algorithm,
                 )
-            if time.monotonic() > t_end or computed >= EXPLORE_WORK:
-                out_of_work = True  # this start's search to depth d was cut short
+            if computed >= bound or time.monotonic() > t_end:
+                # this start's search to depth d was cut short, by the work bound or by the clock
+                out_of_work, by_clock = True, computed < bound
                 break
             reached[i] = d
             if out.complete:  # its whole tree: as good as searched to any depth
@@ -256,6 +299,7 @@ def explore_verdict(
         "depth": depth,
         "depth_of_every_start": full,
         "starts_one_round_deeper": deeper,
+        **({"budget_exhausted": True} if by_clock else {}),  # the clock, not the work bound, stopped it
     }
     note = ""
     if premise is not None:
@@ -266,12 +310,19 @@ def explore_verdict(
             met = len(premise_classes)
             note = "; " + premise_note(claim.id, met, len(classes), "distinct configurations")
         stats["premise_met"] = met
+    delta = format_number(model.delta) if model.delta is not None else ""
     moves = (
         "rigid moves"
         if model.rigid
         else "moves that reach their destination or stop at "
         + ", ".join(format_number(f) for f in stops)
-        + " of the way (when that travels at least delta = 1/10)"
+        + f" of the way (when that travels at least delta = {delta})"
+        + (
+            " or at exactly delta travelled (by one robot of one round of an execution at most, when that "
+            "adjoins a square root)"
+            if at_delta
+            else ""
+        )
     )
     return CheckResult(
         claim.id,
@@ -281,10 +332,15 @@ def explore_verdict(
         ("no explored round breaks the claim " if claim.id not in EVENTUAL else "no lasso that breaks the claim ")
         + f"within {depth} rounds of {len(initial)} generated configurations, searched a round deeper at a "
         f"time: {_reach(full, deeper, len(finished))}"
-        + f": every view assignment and destination, {moves}, global axes; configurations identified modulo "
+        + f": every view assignment and destination, {moves}, {frame_words(model, frames)}; "
+        "configurations identified modulo "
         f"{'y-preserving similarities' if model.agreement == 'y-axis' else 'similarity'} and relabelling "
         f"({states} rounds applied, {computed} configurations computed, {len(classes)} distinct configurations"
-        + (f"; cut short by the bound of {EXPLORE_WORK} configurations computed, or by time" if out_of_work else "")
+        + (
+            f"; cut short by {'the clock' if by_clock else f'the bound of {bound} configurations computed'}"
+            if out_of_work
+            else ""
+        )
         + ")"
         + (" (SSYNC rounds, which are ASYNC executions)" if as_events else "")
         + note,

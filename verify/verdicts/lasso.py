@@ -21,11 +21,6 @@ report.
 from __future__ import annotations
 
 import dataclasses
-import importlib.util
-import json
-import os
-import subprocess
-import sys
 import tempfile
 from dataclasses import dataclass
 from fractions import Fraction
@@ -45,6 +40,7 @@ from verify.proofs.lasso_results import FRAMES, STOPS, LassoBudget, LassoResult,
 from verify.proofs.lasso_synthesis import synthesize_lasso
 from verify.searches.findings import finding_name, save_finding
 from verify.verdicts.evidence import committed
+from verify.verdicts.fresh import fresh_replay
 
 __all__ = ["CHECK_PLAN", "LassoPlan", "fresh_replay", "lasso_model", "lasso_verdict"]
 
@@ -86,8 +82,9 @@ class LassoPlan:
 #: The lasso search of ``verify check`` and ``verify all``: lassos of one and two rounds,
 #: rigid moves in the common frames, z3 alone (1,000,000 units a query), at most 5,000
 #: queries and 3,000,000 z3 units in all (Theorem 2's prose lasso takes 368 queries and
-#: 351,689 units; Algorithm 1's rigid FSYNC lasso 191 queries and 2,345,542). The guard
-#: per query (600 s) only protects: z3 keeps to its limit well within it.
+#: 351,689 units; Algorithm 1's, the paper's Figure 10, 22 queries and 1,328,435 units
+#: under every reading but the distance rule's, 22 and 2,284,657 there). The guard per
+#: query (600 s) only protects: z3 keeps to its limit well within it.
 CHECK_PLAN = LassoPlan(
     2,
     "common",
@@ -115,48 +112,6 @@ def lasso_model(algorithm: str, reading: tuple[str, str, bool]) -> Model:
 def _users_model(given: Model) -> Model:
     """A robogram of yours: its own model, ASYNC played as SSYNC rounds (saved as events)."""
     return dataclasses.replace(given, scheduler="ssync") if given.scheduler == "async" else given
-
-
-def fresh_replay(path: Path, claim: str, algorithm: str | None = None) -> tuple[bool | None, str]:
-    """``verify replay --json FILE`` in a fresh Python process (nothing of this one
-    carried over but the import path): True if the file is valid, its loop valid and
-    never gathering, and ``claim`` among what it breaks; False, and why, otherwise; None
-    when the robogram cannot be loaded in another process (a function registered in this
-    one under a name that is no importable ``module:function``)."""
-    cmd = [sys.executable, "-m", "verify", "replay", "--json", str(path)]
-    if algorithm is not None:
-        module = algorithm.split(":", 1)[0] if ":" in algorithm else ""
-        try:
-            importable = bool(module) and module != "__main__" and importlib.util.find_spec(module) is not None
-        except (ImportError, ValueError):
-            importable = False
-        if not importable:
-            return None, f"the robogram {algorithm} is registered in this process only"
-        cmd += ["--algorithm", algorithm]
-    if claim in USER_CLAIMS:
-        cmd += ["--claim", claim]
-    paths = [p for p in sys.path if p and os.path.isdir(p)]
-    env = dict(os.environ, PYTHONPATH=os.pathsep.join(paths))
-    try:  # a guard against a hung process only: a one-file replay takes a second or two
-        done = subprocess.run(cmd, capture_output=True, text=True, env=env, timeout=600, check=False)
-    except (OSError, subprocess.TimeoutExpired) as e:
-        return False, f"the fresh replay did not finish ({type(e).__name__})"
-    lines = [ln for ln in done.stdout.splitlines() if ln.strip()]
-    if not lines:
-        why = (done.stderr.strip().splitlines() or [f"exit code {done.returncode}"])[-1]
-        if algorithm is not None and "import" in why:
-            return None, why
-        return False, why
-    data = json.loads(lines[-1])
-    loop = data.get("loop") or {}
-    broken = {v.get("claim") for v in data.get("violations", [])}
-    if not data.get("valid"):
-        return False, f"invalid in a fresh process: {data.get('error')}"
-    if not (loop.get("valid") and loop.get("never_gathers")):
-        return False, "the loop is not a valid never-gathering loop in a fresh process"
-    if claim not in broken:
-        return False, f"in a fresh process the file does not break {claim}"
-    return True, "replayed again in a fresh process"
 
 
 def lasso_verdict(

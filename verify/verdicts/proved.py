@@ -111,9 +111,10 @@ def smt_check(
     claim: Claim, variant: str | None, budget: float, cmd: str, folder: Path | None = None, save: bool = True
 ) -> CheckResult:
     """Lemma 2, or Lemma 4 (scalene), by z3 and cvc5 on a complete case split
-    (verify/proofs/smt.py); for Lemma 4, first the split's premise, decided from the
-    robogram's code (verify/proofs/code_premises.py). A failing premise gives z3's round,
-    replayed (saved under ``folder`` when one is given and ``save``), or an unknown verdict."""
+    (verify/proofs/smt.py, in a child process killed after ``budget`` seconds); for Lemma 4,
+    first the split's premise, decided from the robogram's code (verify/proofs/code_premises.py).
+    A failing premise gives z3's round, replayed (saved under ``folder`` when one is given and
+    ``save``), or an unknown verdict."""
     lemma4 = claim.method != "smt:lemma-2"
     premise = prove_scalene_premise(claim.algorithm or "gather42", variant, default_model()) if lemma4 else None
     if premise is not None and premise.status != "proved":
@@ -134,8 +135,10 @@ def smt_check(
             stats,
         )
     prover = lemma2 if claim.method == "smt:lemma-2" else lemma4_scalene
-    out = prover(max(budget, 60.0))
+    out = prover(budget)  # a child process killed after ``budget`` seconds (its caller's guard or cap)
     stats = {"queries": out.queries}
+    if out.status == "unknown" and out.detail.startswith("timeout after"):
+        stats["budget_exhausted"] = True  # the clock stopped it, not the solvers
     if out.status == "proved":
         split = "choice of the longest side of each of the 4 triangles"
         if lemma4:

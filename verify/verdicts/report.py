@@ -102,6 +102,15 @@ def render(results: Sequence[CheckResult]) -> str:
 
     lines.append("")
     stated = [r for r in results if r.model == "stated"]
+    cut = [r for r in results if r.cut_short_by is not None]
+    if cut:
+        lines.append(
+            f"**{len(cut)} of {len(results)} cells were cut short by the clock** "
+            f"({', '.join(sorted({r.cut_short_by or '' for r in cut}))}): a search or proof of each was stopped "
+            "before its work bound, so its verdict is not the one the work bounds give; `verify all` without "
+            "`--budget` gives those."
+        )
+        lines.append("")
     lines.append(
         f"Totals under the paper's models: {totals(stated)}; under every reading: {totals(results)}. "
         f"A total counts cells: under the paper's models one per claim and variant of its algorithm's "
@@ -137,7 +146,10 @@ def refutes_text(cells: Sequence[tuple[str | None, str]]) -> str:
 
 
 def _shown(r: CheckResult) -> str:
-    return _SHOW[r.verdict].format(max_n=r.stats.get("max_n", "?"))
+    text = _SHOW[r.verdict].format(max_n=r.stats.get("max_n", "?"))
+    if r.cut_short_by is not None:
+        text += f", **cut short by the clock** ({r.cut_short_by})"
+    return text
 
 
 def _short(r: CheckResult) -> str:

@@ -156,7 +156,7 @@ def strongest(claim: Claim, variant: str | None, reading: str, folder: Path) -> 
         breaks_intended = any((v or "").startswith("intended") for v, _ in refutes)
         step, detail, coincidence = here.broken[claim.id]
         own = _is_own(trace, claim, cell)
-        key = (intended and not breaks_intended, -len(refutes), coincidence is not None, here.length, not own, p.name)
+        key = (intended and not breaks_intended, coincidence is not None, -len(refutes), here.length, not own, p.name)
         ranked.append((key, path, here, step, detail, coincidence, refutes, own, breaks_intended))
     if not ranked:
         return None
