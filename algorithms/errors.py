@@ -6,11 +6,24 @@ command-line front end can catch one class and print one line.
 
 from __future__ import annotations
 
-__all__ = ["ExactnessError", "FieldError", "FieldSizeError", "GeometryError", "NumberFormatError", "ToolkitError"]
+__all__ = [
+    "ExactnessError",
+    "FieldError",
+    "FieldSizeError",
+    "GeometryError",
+    "NumberFormatError",
+    "SettingError",
+    "ToolkitError",
+]
 
 
 class ToolkitError(Exception):
     """Root of every error raised on purpose by ``algorithms`` and ``verify``."""
+
+
+class SettingError(ToolkitError, ImportError):
+    """An environment variable of the toolkit (``VERIFY_KERNEL``) asks for what cannot be
+    had; raised while the toolkit is imported, so it is also an ImportError."""
 
 
 class NumberFormatError(ToolkitError, ValueError):

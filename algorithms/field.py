@@ -27,10 +27,11 @@ from typing import TYPE_CHECKING, Union
 
 from gmpy2 import mpq, mpz
 
-from algorithms.errors import ExactnessError, NumberFormatError
+from algorithms.errors import ExactnessError, NumberFormatError, SettingError
 
 __all__ = [
     "KERNEL",
+    "KERNEL_REASON",
     "MAX_NUMBER_CHARS",
     "SQRT3",
     "QSqrt3",
@@ -53,24 +54,34 @@ _MPQ = type(mpq(0))
 _MPZ = type(mpz(0))
 
 
-def _load_kernel() -> ModuleType:
+def _load_kernel() -> tuple[ModuleType, str]:
     """The arithmetic kernel ``VERIFY_KERNEL`` names: ``c`` (the compiled one, built by
-    ``pip install``), ``python`` (the pure-Python reference), or, unset, the compiled one
-    where it was built and the pure-Python one otherwise. Both compute the same triples."""
-    choice = os.environ.get("VERIFY_KERNEL", "").strip().lower()
+    ``pip install``), ``python`` (the pure-Python reference), or, unset or empty, the
+    compiled one where it was built and the pure-Python one otherwise; with why that one
+    runs. Both compute the same triples. Any other value, or ``c`` where the compiled kernel
+    cannot be loaded, is a :class:`SettingError` naming the variable."""
+    raw = os.environ.get("VERIFY_KERNEL", "")
+    choice = raw.strip().lower()
     if choice not in ("", "c", "python"):
-        raise ImportError(f"VERIFY_KERNEL must be 'c' or 'python', not {choice!r}")
-    if choice != "python":
-        try:
-            return importlib.import_module("algorithms._qsqrt3")
-        except ImportError:
-            if choice == "c":
-                raise
-    return importlib.import_module("algorithms._qsqrt3_py")
+        shown = raw if len(raw) <= 40 else raw[:40] + "..."
+        raise SettingError(f"VERIFY_KERNEL must be 'c', 'python' or unset, not {shown!r}")
+    if choice == "python":
+        return importlib.import_module("algorithms._qsqrt3_py"), "VERIFY_KERNEL=python"
+    try:
+        return importlib.import_module("algorithms._qsqrt3"), "built by pip install"
+    except ImportError as e:
+        unbuilt = isinstance(e, ModuleNotFoundError) and e.name == "algorithms._qsqrt3"
+        why = "pip install did not build it: no C compiler or Python headers?" if unbuilt else str(e)
+        if choice == "c":
+            raise SettingError(
+                f"VERIFY_KERNEL=c asks for the compiled kernel, which cannot be loaded ({why}); install with a C "
+                "compiler and the Python headers (pip install -e .), or unset VERIFY_KERNEL for the pure-Python one"
+            ) from None
+        return importlib.import_module("algorithms._qsqrt3_py"), f"the compiled kernel cannot be loaded: {why}"
 
 
-_kernel = _load_kernel()
-#: Which kernel does the arithmetic: "c" or "python".
+_kernel, KERNEL_REASON = _load_kernel()
+#: Which kernel does the arithmetic: "c" or "python"; KERNEL_REASON says why that one.
 KERNEL = "python" if _kernel.__name__.endswith("_py") else "c"
 _make = _kernel.make
 integer_sign = _kernel.integer_sign

@@ -13,7 +13,7 @@ from pathlib import Path
 import pytest
 
 import verify
-from algorithms.field import KERNEL
+from algorithms.field import KERNEL, KERNEL_REASON
 from verify.claims.verdict import CheckResult, Verdict
 from verify.cli.checking import result_line
 from verify.cli.main import main
@@ -35,7 +35,7 @@ def golden(name: str, text: str) -> None:
 
 def test_version():
     code, out, _ = run("--version")
-    kernel = {"c": "compiled", "python": "pure Python"}[KERNEL]
+    kernel = {"c": "compiled", "python": f"pure Python: {KERNEL_REASON}"}[KERNEL]  # and why not the compiled one
     assert code == 0 and out == f"verify {verify.__version__} (Q(sqrt3) kernel: {kernel})\n"
     assert verify.__version__[0].isdigit()
 

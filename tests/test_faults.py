@@ -258,3 +258,392 @@ def test_excerpt_keeps_short_messages_and_cuts_long_ones():
     assert excerpt("x " + "7" * 41) == "x 777777777777...777777777777 (41 digits)"
     cut = excerpt("a" * 5000, limit=100)
     assert cut.startswith("a" * 50 + " ... (4,900 characters) ... ") and cut.endswith("a" * 50)
+
+
+# ===========================================================================================
+# Faults of the environment (issue #29, point 4) and one rule for files (point 7): a write the
+# system refuses, a bad environment variable, Ctrl-C at any moment, child processes stopped
+# with their parent, and no command replacing a file of yours without --force.
+# ===========================================================================================
+import errno  # noqa: E402 - this section's own imports
+import resource  # noqa: E402
+import signal  # noqa: E402
+import stat  # noqa: E402
+
+from verify import files as files_module  # noqa: E402
+from verify.cli import main as main_module  # noqa: E402
+from verify.cli.resumable import REPORT_HINT, locked, writable  # noqa: E402
+from verify.errors import FileWriteError, UsageError  # noqa: E402
+from verify.model.trace import save_trace  # noqa: E402
+from verify.model.trace_reader import load_trace  # noqa: E402
+from verify.project import make_folder  # noqa: E402
+
+
+def _child_env(**extra: str) -> dict[str, str]:
+    env = {k: v for k, v in os.environ.items() if k != "VERIFY_KERNEL"}
+    return {**env, "PYTHONPATH": str(ROOT), **extra}
+
+
+def _refuse(code: int, calls: list[str] | None = None):
+    """A replacement for an os function that fails as a full disk (or another fault) would."""
+
+    def refuse(*args, **kwargs):
+        if calls is not None:
+            calls.append("called")
+        raise OSError(code, os.strerror(code))
+
+    return refuse
+
+
+def _no_temporary_left(folder: Path) -> None:
+    assert [p.name for p in folder.iterdir() if p.name.endswith(".tmp")] == []
+
+
+# -- a full disk, a size limit, a read-only folder: one line, exit 2, the file kept ----------
+@pytest.mark.parametrize("where", ["write", "fsync", "replace"])
+@pytest.mark.parametrize("code", [errno.ENOSPC, errno.EFBIG, errno.EROFS, errno.EACCES])
+def test_a_refused_write_names_the_file_and_keeps_the_old_one(tmp_path, monkeypatch, where, code):
+    out = tmp_path / "picture.svg"
+    out.write_text("the user's picture")
+    if where == "write":
+        real_fdopen = os.fdopen
+
+        def fdopen(fd, *args, **kwargs):
+            fh = real_fdopen(fd, *args, **kwargs)
+
+            class Full:
+                def __enter__(self):
+                    return self
+
+                def __exit__(self, *exc):
+                    fh.close()
+
+                def write(self, data):
+                    raise OSError(code, os.strerror(code))
+
+                def __getattr__(self, name):
+                    return getattr(fh, name)
+
+            return Full()
+
+        monkeypatch.setattr(files_module.os, "fdopen", fdopen)
+    else:
+        monkeypatch.setattr(files_module.os, where, _refuse(code))
+    rc, stdout, err = run("show", str(FIG10), "--out", str(out), "--force")
+    assert rc == 2 and stdout == ""
+    assert one_line(err) == f"verify: error: cannot write {out}: {os.strerror(code)}"
+    assert out.read_text() == "the user's picture"
+    _no_temporary_left(tmp_path)
+
+
+def test_a_full_disk_is_one_line_for_every_writer(tmp_path, monkeypatch):
+    """simulate --out, export --csv, a trace saved by the API, a finding, a checkpoint, the report."""
+    monkeypatch.setattr(files_module.os, "replace", _refuse(errno.ENOSPC))
+    monkeypatch.setattr(files_module.os, "link", _refuse(errno.ENOSPC))
+    nospace = os.strerror(errno.ENOSPC)
+    rc, _, err = run("simulate", "--algorithm", "gather42", "--steps", "2", "--out", str(tmp_path / "t.json"))
+    assert rc == 2 and one_line(err) == f"verify: error: cannot write {tmp_path / 't.json'}: {nospace}"
+    rc, _, err = run("export", str(FIG10), "--csv", str(tmp_path / "t.csv"))
+    assert rc == 2 and one_line(err) == f"verify: error: cannot write {tmp_path / 't.csv'}: {nospace}"
+    with pytest.raises(FileWriteError, match=f"^cannot write {tmp_path / 'copy.json'}: {nospace}$") as caught:
+        save_trace(load_trace(FIG10), tmp_path / "copy.json")
+    assert isinstance(caught.value, OSError) and caught.value.errno == errno.ENOSPC  # still an OSError
+    from verify.scale.checkpoint import write_checkpoint
+    from verify.searches.findings import save_finding
+    from verify.verdicts.report import write_report
+
+    with pytest.raises(FileWriteError, match="^cannot write .*theorem-1-.*json: No space left"):
+        save_finding(load_trace(FIG10), tmp_path)
+    with pytest.raises(FileWriteError, match="^cannot write .*c.checkpoint: No space left"):
+        write_checkpoint(tmp_path / "c.checkpoint", {}, {})
+    with pytest.raises(FileWriteError, match="^cannot write .*paper_checks.json: No space left"):
+        write_report([], tmp_path)
+    assert sorted(p.name for p in tmp_path.iterdir()) == []
+
+
+def test_a_file_in_place_of_the_folder_is_one_line(tmp_path):
+    """A read-only folder cannot be made for root (who writes anyway): a file where the
+    folder should be is refused by the system for everyone."""
+    blocker = tmp_path / "not-a-folder"
+    blocker.write_text("")
+    rc, _, err = run("simulate", "--algorithm", "gather42", "--steps", "2", "--out", str(blocker / "t.json"))
+    assert rc == 2 and one_line(err) == f"verify: error: cannot write {blocker / 't.json'}: Not a directory"
+    rc, _, err = run("show", str(FIG10), "--out", str(blocker / "p.svg"))
+    assert rc == 2 and one_line(err) == f"verify: error: no such folder: {blocker}"
+
+
+@pytest.mark.skipif(os.geteuid() == 0, reason="root writes into a read-only folder")
+def test_a_read_only_folder_is_one_line(tmp_path):
+    folder = tmp_path / "ro"
+    folder.mkdir()
+    folder.chmod(0o555)
+    try:
+        rc, _, err = run("show", str(FIG10), "--out", str(folder / "p.svg"))
+    finally:
+        folder.chmod(0o755)
+    assert rc == 2 and one_line(err) == f"verify: error: cannot write {folder / 'p.svg'}: Permission denied"
+
+
+def test_the_read_only_hint_names_what_works(tmp_path, monkeypatch):
+    import verify.cli.resumable as resumable
+
+    monkeypatch.setattr(resumable.tempfile, "mkstemp", _refuse(errno.EROFS))
+    with pytest.raises(UsageError) as caught:
+        writable(tmp_path)
+    assert "--dir DIR" in str(caught.value) and "--report DIR" in str(caught.value)
+    (tmp_path / "paper_checks.json").write_text((ROOT / "paper_checks.json").read_text())
+    rc, _, err = run("report", "--report", str(tmp_path))
+    assert rc == 2 and one_line(err).endswith(REPORT_HINT) and "Read-only file system" in err
+    assert "--dir" not in err  # verify report has no --dir
+
+
+def test_a_size_limit_in_a_child_process_is_one_line(tmp_path):
+    """``ulimit -f``: the system refuses to grow a file past the limit (EFBIG; SIGXFSZ, which
+    would kill the process, ignored as Python does)."""
+
+    def limit():
+        signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
+        resource.setrlimit(resource.RLIMIT_FSIZE, (4096, 4096))
+
+    out = tmp_path / "big.html"
+    cmd = [sys.executable, "-m", "verify", "show", str(FIG10), "--out", str(out)]
+    done = subprocess.run(
+        cmd, cwd=ROOT, capture_output=True, text=True, timeout=GUARD, env=_child_env(), preexec_fn=limit
+    )
+    assert done.returncode == 2, done.stderr
+    assert one_line(done.stderr) == f"verify: error: cannot write {out}: File too large"
+    assert not out.exists()
+    _no_temporary_left(tmp_path)
+
+
+@pytest.mark.skipif(not os.path.exists("/dev/full"), reason="no /dev/full here")
+@pytest.mark.parametrize("argv", [["list"], ["--version"], ["replay", str(FIG10)]])
+def test_a_full_standard_output_is_one_line(argv):
+    with open("/dev/full", "w") as full:
+        done = subprocess.run(
+            [sys.executable, "-m", "verify", *argv],
+            cwd=ROOT,
+            stdout=full,
+            stderr=subprocess.PIPE,
+            text=True,
+            timeout=GUARD,
+            env=_child_env(),
+        )
+    assert done.returncode == 2
+    assert one_line(done.stderr) == "verify: error: cannot write standard output: No space left on device"
+
+
+def test_a_closed_standard_output_is_a_quiet_stop():
+    """``verify list | head -1``: the reader is gone before the first write (deterministic:
+    the pipe's read end is closed before the child starts)."""
+    read, write = os.pipe()
+    os.close(read)
+    try:
+        done = subprocess.run(
+            [sys.executable, "-m", "verify", "list"],
+            cwd=ROOT,
+            stdout=write,
+            stderr=subprocess.PIPE,
+            text=True,
+            timeout=GUARD,
+            env=_child_env(),
+        )
+    finally:
+        os.close(write)
+    assert done.returncode == 141 and done.stderr == ""
+
+
+# -- environment variables --------------------------------------------------------------------
+@pytest.mark.parametrize("value", ["bogus", "C++", "pyhton"])
+def test_a_bad_kernel_choice_is_one_line(value):
+    done = subprocess.run(
+        [sys.executable, "-m", "verify", "list"],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        timeout=GUARD,
+        env=_child_env(VERIFY_KERNEL=value),
+    )
+    assert done.returncode == 2 and done.stdout == ""
+    assert one_line(done.stderr) == f"verify: error: VERIFY_KERNEL must be 'c', 'python' or unset, not {value!r}"
+
+
+_NO_COMPILED_KERNEL = """
+import sys
+sys.modules["algorithms._qsqrt3"] = None  # as if pip install could not build it
+sys.argv = ["verify", *sys.argv[1:]]
+from verify.cli.main import console_main
+console_main()
+"""
+
+
+def test_asking_for_a_compiled_kernel_that_is_not_built_is_one_line():
+    done = subprocess.run(
+        [sys.executable, "-c", _NO_COMPILED_KERNEL, "list"],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        timeout=GUARD,
+        env=_child_env(VERIFY_KERNEL="c"),
+    )
+    assert done.returncode == 2 and done.stdout == ""
+    line = one_line(done.stderr)
+    assert line.startswith("verify: error: VERIFY_KERNEL=c asks for the compiled kernel, which cannot be loaded")
+    assert "unset VERIFY_KERNEL" in line
+
+
+@pytest.mark.parametrize(
+    "env, why",
+    [({}, "pip install did not build it"), ({"VERIFY_KERNEL": "python"}, "VERIFY_KERNEL=python")],
+)
+def test_the_version_says_why_the_pure_kernel_runs(env, why):
+    done = subprocess.run(
+        [sys.executable, "-c", _NO_COMPILED_KERNEL, "--version"],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        timeout=GUARD,
+        env=_child_env(**env),
+    )
+    assert done.returncode == 0 and done.stderr == ""
+    assert "(Q(sqrt3) kernel: pure Python: " in done.stdout and why in done.stdout
+
+
+@pytest.mark.parametrize("value", ["lots", "-5", "0", "1e6"])
+def test_a_bad_solver_limit_is_one_line(tmp_path, value):
+    done = subprocess.run(
+        [sys.executable, "-m", "verify", "check", "lemma-2"],
+        cwd=tmp_path,
+        capture_output=True,
+        text=True,
+        timeout=GUARD,
+        env=_child_env(VERIFY_Z3_RLIMIT=value),
+    )
+    assert done.returncode == 2 and done.stdout == ""
+    assert one_line(done.stderr) == f"verify: error: VERIFY_Z3_RLIMIT must be a positive whole number, not {value!r}"
+
+
+# -- Ctrl-C at any moment -----------------------------------------------------------------------
+def test_ctrl_c_while_the_command_is_imported_is_130_and_one_line(monkeypatch):
+    import builtins
+
+    real_import = builtins.__import__
+
+    def interrupted_import(name, *args, **kwargs):
+        if name == "verify.cli.listing":  # the command's module, imported by its options
+            raise KeyboardInterrupt
+        return real_import(name, *args, **kwargs)
+
+    monkeypatch.setattr(builtins, "__import__", interrupted_import)
+    rc, out, err = run("list")
+    assert rc == 130 and out == "" and one_line(err) == "verify: interrupted"
+
+
+def test_ctrl_c_while_the_parser_is_built_is_130_from_the_console_script(monkeypatch, capsys):
+    import verify.cli.parser as parser
+
+    def interrupted(*args, **kwargs):
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(parser, "build_parser", interrupted)
+    monkeypatch.setattr(sys, "argv", ["verify", "list"])
+    with pytest.raises(SystemExit) as stopped:
+        main_module.console_main()
+    assert stopped.value.code == 130
+    assert one_line(capsys.readouterr().err) == "verify: interrupted"
+
+
+def test_ctrl_c_while_a_command_runs_is_130(monkeypatch):
+    import verify.cli.listing as listing
+
+    def interrupted(*args, **kwargs):
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(listing, "cmd_list", interrupted)
+    rc, _, err = run("list")
+    assert rc == 130 and one_line(err) == "verify: interrupted"
+
+
+# -- child processes end quietly with their parent ----------------------------------------------
+_QUIET_CHILD = """
+import multiprocessing as mp, os, signal, sys, time
+from verify.processes import quiet_child
+
+def interrupt(signum, frame):  # as verify all's stoppable() does
+    raise KeyboardInterrupt
+
+def child(ready):
+    quiet_child()
+    ready.set()
+    time.sleep(60)
+
+signal.signal(signal.SIGTERM, interrupt)
+ctx = mp.get_context("fork")
+ready = ctx.Event()
+proc = ctx.Process(target=child, args=(ready,), daemon=True)
+proc.start()
+assert ready.wait(60)
+os.kill(proc.pid, signal.SIGTERM)
+proc.join(60)
+print(proc.exitcode)
+"""
+
+
+def test_a_forked_child_stopped_by_sigterm_prints_nothing():
+    done = subprocess.run(
+        [sys.executable, "-c", _QUIET_CHILD], cwd=ROOT, capture_output=True, text=True, timeout=GUARD, env=_child_env()
+    )
+    assert done.stderr == "" and done.stdout.strip() == str(-signal.SIGTERM)
+
+
+# -- one rule for files ----------------------------------------------------------------------
+@pytest.mark.parametrize(
+    "argv",
+    [
+        ["show", str(FIG10), "--out", "{out}.svg"],
+        ["simulate", "--algorithm", "gather42", "--steps", "2", "--out", "{out}.json"],
+        ["export", str(FIG10), "--csv", "{out}.csv"],
+    ],
+)
+def test_no_command_replaces_a_file_without_force(tmp_path, argv):
+    args = [a.format(out=tmp_path / "mine") for a in argv]
+    target = Path(args[-1])
+    target.write_text("the user's file")
+    rc, _, err = run(*args)
+    assert rc == 2 and one_line(err) == f"verify: error: {target} exists; pass --force to replace it"
+    assert target.read_text() == "the user's file"
+    rc, _, err = run(*args, "--force")
+    assert rc == 0, err
+    assert target.read_text() != "the user's file"
+
+
+def test_verify_report_takes_the_lock_of_verify_all(tmp_path):
+    (tmp_path / "paper_checks.json").write_text((ROOT / "paper_checks.json").read_text())
+    with locked(tmp_path):
+        rc, _, err = run("report", "--report", str(tmp_path))
+    assert rc == 2 and "another verify all is running" in one_line(err)
+    assert not (tmp_path / "paper_checks.md").exists()
+    rc, _, err = run("report", "--report", str(tmp_path))
+    assert rc == 0 and (tmp_path / "paper_checks.md").exists()
+
+
+def test_made_folders_follow_the_umask(tmp_path):
+    old = os.umask(0o027)
+    try:
+        folder = make_folder(tmp_path, "x.")
+    finally:
+        os.umask(old)
+    assert stat.S_IMODE(folder.stat().st_mode) == 0o750
+
+
+def test_a_new_file_is_placed_without_hard_links_too(tmp_path, monkeypatch):
+    """Where the file system has no hard links (os.link fails), a new file is still written,
+    and an existing one still kept."""
+    monkeypatch.setattr(files_module.os, "link", _refuse(errno.EPERM))
+    target = tmp_path / "new.json"
+    files_module.write_json_atomic(target, {"a": 1})
+    assert json.loads(target.read_text()) == {"a": 1}
+    with pytest.raises(FileExistsError):
+        files_module.write_json_atomic(target, {"a": 2})
+    assert json.loads(target.read_text()) == {"a": 1}
+    _no_temporary_left(tmp_path)

@@ -14,7 +14,7 @@ FORBIDDEN_IN_ALGORITHMS = {"verify", "hypothesis", "z3", "sympy", "numpy", "rand
 #: The wings of verify/, lowest first: a module may import its own wing and those before it.
 WINGS = ("model", "claims", "searches", "proofs", "pictures", "experiments", "verdicts", "scale", "cli")
 #: Modules at the top of verify/ that every wing may use; they import no wing.
-SHARED = {"errors", "files", "installation", "project", "version"}
+SHARED = {"errors", "files", "installation", "processes", "project", "version"}
 #: The public façade, which re-exports from the wings.
 FACADE = {"__init__", "__main__"}
 

@@ -11,8 +11,10 @@ import pytest
 from algorithms.field import exact
 from algorithms.geometry import Point
 from tests.test_custom import run
-from verify.claims.premises import PREMISES, premise_note
+from verify.claims.premises import PREMISES, judged, premise_note
+from verify.claims.records import move_records
 from verify.claims.replay import replay_file
+from verify.model.execution import run_steps
 from verify.model.generators import configuration, longest_sides, shrink_within
 from verify.searches.random_search import random_search, shapes_for
 
@@ -39,7 +41,10 @@ def test_every_committed_violation_of_a_conditional_claim_meets_its_premise(clai
         result = replay_file(path)
         delta = result.trace.model.delta
         states = (result.trace.initial, *result.states)  # state k: after k steps
-        if premise.start_only:
+        if premise.cycle is not None:  # the cycle that breaks it is one the premise speaks of
+            records = move_records(result.trace, run_steps(result.trace))
+            assert any(premise.cycle(states[0], r) for r in records if r.step == step), (path, step)
+        elif premise.start_only:
             assert premise.holds(states[0], delta), path
         elif step is not None and step < len(states):
             # a step claim fails in step k (from state k - 1); a state claim at state k
@@ -95,3 +100,19 @@ def test_lemma_6_four_longest_is_decided_from_no_files(tmp_path, monkeypatch):
     k = next(v.step for v in replayed.violations if v.claim == "lemma-6/four-longest")
     state = (replayed.trace.initial, *replayed.states)[k]
     assert PREMISES["lemma-6/four-longest"].holds(state, replayed.trace.model.delta)
+
+
+def test_a_premise_about_cycles_is_counted_in_cycles_and_never_asked_of_a_state():
+    """Lemma 9's extremal-apex claim judges the cycles that compute the apex (B(1.2)(ii)) of
+    a robot on exactly one extremal line: the searches count those cycles."""
+    premise = PREMISES["lemma-9/extremal-apex"]
+    assert premise.unit == "cycles"
+    with pytest.raises(TypeError, match="speaks of cycles"):
+        premise.holds((Point(exact(0), exact(0)),), None)
+    [path] = [p for p in sorted((ROOT / "counterexamples").glob("lemma-9-extremal-apex-*.json"))][:1]
+    trace = replay_file(path).trace
+    run = run_steps(trace)
+    met, seen = judged(premise, trace, run, trace.model.delta)
+    records = move_records(trace, run)
+    assert seen == len(records) and 0 < met < seen
+    assert "of the 7 cycles searched" in premise_note("lemma-9/extremal-apex", 3, 7)

@@ -86,7 +86,7 @@ def test_another_distribution_with_our_import_names_is_named(monkeypatch, tmp_pa
     from verify.cli.main import main
     from verify.errors import UsageError
 
-    def stop(*_):
+    def stop(*_, **__):
         raise UsageError("stopped here")
 
     monkeypatch.setattr(checking, "name_clashes", lambda: [line])

@@ -105,10 +105,12 @@ def test_the_step_drawn_changes_the_still(tmp_path):
     assert a != b.read_bytes()
 
 
-def test_overwrites_the_named_output_atomically(tmp_path):
+def test_overwrites_the_named_output_atomically_with_force_only(tmp_path):
     out = tmp_path / "x.png"
     out.write_bytes(b"old")
     code, _, err = run("show", ROUND, "--out", out)
+    assert code == 2 and "exists; pass --force to replace it" in err and out.read_bytes() == b"old"
+    code, _, err = run("show", ROUND, "--out", out, "--force")
     assert code == 0, err
     assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     assert sorted(p.name for p in tmp_path.iterdir()) == ["x.png"]

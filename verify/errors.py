@@ -10,6 +10,7 @@ from algorithms.errors import ToolkitError
 
 __all__ = [
     "CheckpointError",
+    "FileWriteError",
     "IllegalChoice",
     "Interrupted",
     "ModelError",
@@ -42,6 +43,18 @@ class ModelError(ToolkitError, ValueError):
 
 class UsageError(ToolkitError):
     """The command line asked for something that cannot be done."""
+
+
+class FileWriteError(UsageError, OSError):
+    """A file, or the standard output, could not be written: a full disk, a file size
+    limit, a read-only or forbidden folder. One line naming the path and the reason (exit
+    code 2); still an OSError, with its ``errno``, ``strerror`` and ``filename``."""
+
+    def __init__(self, path: object, error: OSError) -> None:
+        super().__init__(error.errno, error.strerror or str(error), str(path))
+
+    def __str__(self) -> str:
+        return f"cannot write {self.filename}: {self.strerror}"
 
 
 class CheckpointError(ToolkitError, ValueError):

@@ -7,12 +7,15 @@ unless asked to.
 
 from __future__ import annotations
 
+import contextlib
 import json
 import os
 import tempfile
 from collections.abc import Callable
 from pathlib import Path
 from typing import Any, BinaryIO
+
+from verify.errors import FileWriteError
 
 
 def _flat(v: Any) -> bool:
@@ -55,9 +58,16 @@ def write_atomic(path: str | os.PathLike[str], write: Callable[[BinaryIO], objec
     """Write a file atomically: ``write`` fills a temporary file in the same folder, which
     is flushed to disk and then renamed onto ``path``; the file gets the usual permissions
     (the umask's), not the temporary file's private ones. Without ``overwrite``, an
-    existing file is never replaced (FileExistsError)."""
+    existing file is never replaced (FileExistsError).
+
+    A write the system refuses (a full disk, a file size limit, a read-only or forbidden
+    folder) raises :class:`~verify.errors.FileWriteError`, naming ``path`` and the reason;
+    the temporary file is removed and a file already at ``path`` is left as it was."""
     p = Path(path)
-    fd, tmp = tempfile.mkstemp(prefix=f".{p.name}.", suffix=".tmp", dir=p.parent or ".")
+    try:
+        fd, tmp = tempfile.mkstemp(prefix=f".{p.name}.", suffix=".tmp", dir=p.parent or ".")
+    except OSError as e:
+        raise FileWriteError(p, e) from None
     try:
         os.chmod(tmp, 0o666 & ~_umask())
         with os.fdopen(fd, "wb") as fh:
@@ -67,12 +77,31 @@ def write_atomic(path: str | os.PathLike[str], write: Callable[[BinaryIO], objec
         if overwrite:
             os.replace(tmp, p)
         else:
-            os.link(tmp, p)  # fails if p exists; never clobbers a user's file
+            _place_new(tmp, p)
+    except BaseException as e:
+        with contextlib.suppress(OSError):
             os.unlink(tmp)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
+        if isinstance(e, OSError) and not isinstance(e, (FileExistsError, FileWriteError)):
+            raise FileWriteError(p, e) from None
         raise
+
+
+def _place_new(tmp: str, p: Path) -> None:
+    """Rename ``tmp`` to ``p`` only if ``p`` does not exist (FileExistsError otherwise)."""
+    try:
+        os.link(tmp, p)  # fails if p exists; never clobbers a user's file
+    except FileExistsError:
+        raise
+    except OSError:  # a file system without hard links: reserve the name, then fill it
+        os.close(os.open(p, os.O_CREAT | os.O_EXCL | os.O_WRONLY, 0o600))  # FileExistsError if p exists
+        try:
+            os.replace(tmp, p)
+        except BaseException:
+            with contextlib.suppress(OSError):
+                os.unlink(p)
+            raise
+        return
+    os.unlink(tmp)
 
 
 def write_json_atomic(path: str | os.PathLike[str], data: Any, overwrite: bool = False) -> None:

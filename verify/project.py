@@ -13,10 +13,13 @@ import shutil
 import tempfile
 from pathlib import Path
 
+from verify.errors import FileWriteError
+
 __all__ = [
     "bundled",
     "counterexamples_dir",
     "findings_to_read",
+    "make_folder",
     "project_root",
     "relative",
     "reproduction_dir",
@@ -69,6 +72,14 @@ def _umask() -> int:
     return mask
 
 
+def make_folder(parent: Path | None, prefix: str) -> Path:
+    """A new folder of a unique name (``tempfile.mkdtemp``), with the permissions ``mkdir``
+    gives (the umask's), not mkdtemp's private 0700: the folder is the user's."""
+    folder = Path(tempfile.mkdtemp(prefix=prefix, dir=parent))
+    os.chmod(folder, 0o777 & ~_umask())
+    return folder
+
+
 def seed_counterexamples() -> int:
     """Start the project's ``counterexamples/`` from the findings that come with the toolkit,
     when it has none; returns the number of files copied (0 when there was nothing to do)."""
@@ -78,17 +89,19 @@ def seed_counterexamples() -> int:
         return 0
     # copied into a temporary folder beside it, then renamed into place: an interrupted copy
     # leaves no half-filled folder, and of two runs starting at once one seeds it
-    staging = Path(tempfile.mkdtemp(prefix=".counterexamples.", dir=target.parent))
-    os.chmod(staging, 0o777 & ~_umask())  # mkdtemp makes it 0700: the folder is the user's, as mkdir would make it
+    try:
+        staging = make_folder(target.parent, ".counterexamples.")
+    except OSError as e:
+        raise FileWriteError(target, e) from None
     files = sorted(p for p in source.glob("*.json") if not p.name.startswith("."))
     try:
         for f in files:
             shutil.copyfile(f, staging / f.name)
         os.rename(staging, target)
-    except OSError:
+    except OSError as e:
         shutil.rmtree(staging, ignore_errors=True)
         if not target.is_dir():
-            raise
+            raise FileWriteError(target, e) from None
         return 0
     return len(files)
 

@@ -18,21 +18,47 @@ from __future__ import annotations
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
+from algorithms import golines
 from algorithms.geometry import Point, convex_hull, cross, diameter2
 from verify.claims.paper import all_collinear, convex_position_no_isosceles, triangles_of, two_equal_sides
+from verify.claims.records import MoveRecord, extremal_lines, move_records, on_extremal_lines
+from verify.model.execution import Run
 from verify.model.generators import inside_isosceles, longest_sides
+from verify.model.trace import Trace
 
-__all__ = ["PREMISES", "Premise", "premise_note"]
+__all__ = ["PREMISES", "Premise", "judged", "premise_note"]
+
+
+def _about_cycles() -> bool:
+    raise TypeError("this premise speaks of cycles, not states: count it with judged()")
 
 
 @dataclass(frozen=True, slots=True)
 class Premise:
     """``holds(config, delta)``: whether a state meets the premise; ``start_only``: the
-    claim speaks of the initial state only (an execution claim)."""
+    claim speaks of the initial state only (an execution claim); ``cycle(initial, record)``:
+    for a claim about cycles, whether a completed cycle meets it (then ``holds`` is None and
+    the searches count cycles, not states: ``holds`` refuses to be asked)."""
 
     words: str
-    holds: Callable[[Sequence[Point], object], bool]
+    holds: Callable[[Sequence[Point], object], bool] = lambda config, delta: _about_cycles()
     start_only: bool = False
+    cycle: Callable[[Sequence[Point], MoveRecord], bool] | None = None
+
+    @property
+    def unit(self) -> str:
+        """What the searches count: cycles, starts or states."""
+        return "cycles" if self.cycle is not None else "starts" if self.start_only else "states"
+
+
+def judged(premise: Premise, trace: Trace, run: Run, delta: object) -> tuple[int, int]:
+    """(met, seen): of what ``premise`` speaks about in a run (its completed cycles; its
+    start; or each step's first state, as the claim's checker judges them), how many met it."""
+    if premise.cycle is not None:
+        records = move_records(trace, run)
+        return sum(1 for r in records if premise.cycle(run.positions[0], r)), len(records)
+    states = run.positions[:1] if premise.start_only else run.positions[:-1] or run.positions
+    return sum(1 for c in states if premise.holds(c, delta)), len(states)
 
 
 def _singles(config: Sequence[Point]) -> bool:
@@ -66,6 +92,14 @@ def _longest(lines: int) -> Callable[[Sequence[Point], object], bool]:
     return holds
 
 
+def _apex_cycle(initial: Sequence[Point], record: MoveRecord) -> bool:
+    """A cycle Lemma 9's proof speaks of: a robot on exactly one extremal line of the start
+    computes the equilateral triangle (case B(1.2)(ii)), as its checker judges it."""
+    on = on_extremal_lines(record.start, extremal_lines(initial))
+    others = [q for q in record.seen if q != record.start]
+    return len(on) == 1 and golines.case(record.start, others) == golines.APEX
+
+
 PREMISES: dict[str, Premise] = {
     "lemma-1/same-midpoint": Premise("4 collinear robots, not all on one point", _collinear_apart),
     "lemma-1/gathers": Premise("the robots start collinear, not all on one point", _collinear_apart, True),
@@ -86,6 +120,10 @@ PREMISES: dict[str, Premise] = {
         "triangle of the others",
         _longest(4),
     ),
+    "lemma-9/extremal-apex": Premise(
+        "a robot on exactly one extremal line of the start computes the equilateral triangle, case B(1.2)(ii)",
+        cycle=_apex_cycle,
+    ),
 }
 
 
@@ -94,7 +132,7 @@ def premise_note(claim: str, met: int, seen: int, unit: str | None = None) -> st
     states (``unit``; by default states, or starts for a claim about the start) met the
     claim's premise (none: the search was vacuous, and says so)."""
     words = PREMISES[claim].words
-    unit = unit or ("starts" if PREMISES[claim].start_only else "states")
+    unit = unit or PREMISES[claim].unit
     if not met:
         return f"vacuous: the premise ({words}) held in none of the {seen} {unit} searched"
     return f"the premise ({words}) held in {met} of the {seen} {unit} searched"

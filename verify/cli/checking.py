@@ -17,8 +17,8 @@ from verify.claims.verdict import CheckResult, Verdict
 from verify.cli.exit_codes import EXIT_CLOCK, EXIT_ERROR, EXIT_FOUND, EXIT_OK
 from verify.cli.progress import colour_on, progress, wanted
 from verify.cli.proofs import recheck_proofs, write_proofs
-from verify.cli.replay import replay_summary
-from verify.cli.resumable import Partial, Stop, locked, stoppable, writable
+from verify.cli.replay import replay_summary, summary_counts
+from verify.cli.resumable import REPORT_HINT, Partial, Stop, locked, stoppable, writable
 from verify.errors import Interrupted, UsageError
 from verify.installation import name_clashes
 from verify.model.model import Model
@@ -144,7 +144,7 @@ def run_checks(
                     partial.add(c.id, found)
             for r in found:
                 results.append(r)
-                print(json.dumps(r.to_json()) if args.json else result_line(r, colour), file=stdout, flush=True)
+                report.say(json.dumps(r.to_json()) if args.json else result_line(r, colour), stdout)
         report("checked", units, units)
     return results
 
@@ -195,7 +195,7 @@ def cmd_check(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
     if args.recheck:
         if args.claims:
             raise UsageError("--recheck DIR re-runs the proof files in DIR: name no claim with it")
-        return recheck_proofs(Path(args.recheck), stdout)
+        return recheck_proofs(Path(args.recheck), stderr if args.json else stdout)
     claims = named_and_yours(args)
     if not claims:
         raise UsageError(
@@ -203,7 +203,7 @@ def cmd_check(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
         )
     results = run_checks(claims, args, stdout, stderr)
     if args.proof_dir:
-        write_proofs(claims, results, Path(args.proof_dir), stdout)
+        write_proofs(claims, results, Path(args.proof_dir), stderr if args.json else stdout)  # --json: notes
     note = clock_note(results, args.allow_clock)
     if note is not None:
         print(f"verify: {note}", file=stderr)
@@ -218,13 +218,14 @@ def cmd_all(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
     seeding = not args.dir and not folder.exists()
     writable(project_root() if seeding else folder)  # new findings are saved here
     writable(keep)
+    notes = stderr if args.json else stdout  # with --json stdout holds only JSON objects
     for clash in name_clashes():
         print(f"verify: warning: {clash}", file=stderr)
     with locked(keep), stoppable() as stop:
         if seeding:
             seeded = seed_counterexamples()
             if seeded:
-                print(f"Started {folder} with the {seeded} findings that come with the toolkit", file=stdout)
+                print(f"Started {folder} with the {seeded} findings that come with the toolkit", file=notes)
         if not folder.is_dir():
             raise UsageError(f"no such folder: {folder}")
         partial = Partial(keep, {"budget": args.budget, "seed": args.seed, "dir": str(folder.resolve())})
@@ -232,9 +233,9 @@ def cmd_all(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
             partial.load()
         else:
             partial.save()  # from the start, so that even a run stopped at once can be resumed
-        replays = replay_summary(folder, stdout)
+        replays = replay_summary(folder, stdout, as_json=args.json)
         cap = "every search to its work bound" if args.budget is None else f"at most {args.budget:g} s per claim"
-        print(f"Checking {len(CLAIMS)} claims ({cap}, seed {args.seed})", file=stdout)
+        print(f"Checking {len(CLAIMS)} claims ({cap}, seed {args.seed})", file=notes)
         args.every_reading = True
         try:
             results = run_checks(CLAIMS, args, stdout, stderr, partial, stop)
@@ -245,13 +246,22 @@ def cmd_all(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
             ) from None
         if target is not None:
             write_report(results, target)
-            print(f"Wrote {target / 'paper_checks.md'}", file=stdout)
+            print(f"Wrote {target / 'paper_checks.md'}", file=notes)
         partial.remove()
     counts = {v: sum(r.verdict is v for r in results) for v in Verdict}
-    print("Verdicts: " + ", ".join(f"{v.value} {n}" for v, n in counts.items()), file=stdout)
     note = clock_note(results, args.allow_clock)
-    if note is not None:
-        print(f"Cut short: {note}", file=stdout)
+    if args.json:
+        summary = {
+            "replays": summary_counts(replays),
+            "verdicts": {v.value: n for v, n in counts.items()},
+            "cut_short": note,
+            "report": None if target is None else str(target / "paper_checks.md"),
+        }
+        print(json.dumps({"summary": summary}), file=stdout)
+    else:
+        print("Verdicts: " + ", ".join(f"{v.value} {n}" for v, n in counts.items()), file=stdout)
+        if note is not None:
+            print(f"Cut short: {note}", file=stdout)
     if any(not r.valid for r in replays):
         return EXIT_ERROR
     return verdict_code(results, args.strict, args.allow_clock)
@@ -263,7 +273,8 @@ def cmd_report(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
         results = load_results(target)
     except (OSError, ValueError, KeyError) as e:
         raise UsageError(f"no stored results to report ({e}); run `verify all` first") from None
-    writable(target)
-    write_report(results, target)
+    writable(target, REPORT_HINT)
+    with locked(target):  # the lock of verify all: never two writers of one report
+        write_report(results, target)
     print(f"Wrote {target / 'paper_checks.md'} from {len(results)} stored results", file=stdout)
     return EXIT_OK

@@ -10,7 +10,7 @@ import argparse
 from collections.abc import Callable, Collection
 from typing import Any
 
-from algorithms.field import KERNEL
+from algorithms.field import KERNEL, KERNEL_REASON
 from verify.cli.exit_codes import EXIT_CODES
 from verify.version import __version__
 
@@ -151,7 +151,12 @@ def checking_options(p: argparse.ArgumentParser) -> None:
         "process); the verdict still says so",
     )
     p.add_argument("--seed", type=int, default=0, help="seed of the random searches (default 0)")
-    p.add_argument("--json", action="store_true", help="one JSON object per claim and variant")
+    p.add_argument(
+        "--json",
+        action="store_true",
+        help="only JSON objects on stdout, one a line: one per claim and variant (verify all: first one per "
+        "file it replays, last a summary); notes on stderr",
+    )
     p.add_argument("--strict", action="store_true", help="exit 1 when a claim is refuted")
     p.add_argument("--dir", help="folder of counterexample files (default: counterexamples/ of the project folder)")
 
@@ -285,6 +290,7 @@ def _show(p: argparse.ArgumentParser) -> Callable[..., int]:
     p.add_argument("file", metavar="FILE")
     p.add_argument("--out", required=True, metavar="PATH", help="the picture to write (.png, .svg, .gif or .html)")
     p.add_argument("--step", type=int, metavar="I", help="the state drawn (0 = initial; PNG and SVG) or shown first")
+    p.add_argument("--force", action="store_true", help="replace PATH if it exists")
     p.add_argument(
         "--algorithm", metavar="MODULE:FUNCTION", help="load this robogram of yours, for traces that name it"
     )
@@ -346,6 +352,7 @@ def _simulate(p: argparse.ArgumentParser) -> Callable[..., int]:
     )
     p.add_argument("--side", type=int, default=10, help="initial positions in [0, SIDE]^2 (default 10)")
     p.add_argument("--out", metavar="FILE", help="write the trace (exact) or the float run here")
+    p.add_argument("--force", action="store_true", help="replace FILE if it exists")
     return cmd_simulate
 
 
@@ -379,7 +386,7 @@ def build_parser(commands: Collection[str] | None = None) -> argparse.ArgumentPa
         epilog=EXIT_CODES,
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
-    kernel = "compiled" if KERNEL == "c" else "pure Python"
+    kernel = "compiled" if KERNEL == "c" else f"pure Python: {KERNEL_REASON}"  # why it is not the compiled one
     parser.add_argument("--version", action="version", version=f"verify {__version__} (Q(sqrt3) kernel: {kernel})")
     add_common_options(parser, False)
     sub = parser.add_subparsers(dest="command", metavar="COMMAND")

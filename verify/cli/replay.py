@@ -86,8 +86,11 @@ def cmd_replay(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
             print(json.dumps(_json(r)), file=stdout)
         else:
             print(describe(r), file=stdout if r.valid else stderr)
-    if not args.json and any(Path(name).is_dir() for name in args.files):
-        print(summary_line(results), file=stdout)
+    if any(Path(name).is_dir() for name in args.files):
+        if args.json:  # the summary line as a last object: stdout holds only JSON objects
+            print(json.dumps({"summary": summary_counts(results)}), file=stdout)
+        else:
+            print(summary_line(results), file=stdout)
     return exit_code(results)
 
 
@@ -137,19 +140,34 @@ def _replay(path: Path, variant: str | None, reading: str | None) -> ReplayResul
     return replay_trace(moved, str(path))
 
 
+def summary_counts(results: Sequence[ReplayResult]) -> dict[str, int]:
+    """The counts of the summary line: files, valid ones, non-gathering infinite executions
+    and expectations not met."""
+    return {
+        "files": len(results),
+        "valid": sum(r.valid for r in results),
+        "never_gathers": sum(bool(r.loop and r.loop.valid and r.loop.never_gathers) for r in results),
+        "expectations_not_met": sum(r.expect_met is False for r in results),
+    }
+
+
 def summary_line(results: Sequence[ReplayResult]) -> str:
-    n_valid = sum(r.valid for r in results)
-    n_never = sum(bool(r.loop and r.loop.valid and r.loop.never_gathers) for r in results)
-    n_unmet = sum(r.expect_met is False for r in results)
+    n = summary_counts(results)
     return (
-        f"Summary: {n_valid}/{len(results)} valid, {n_never} non-gathering infinite "
-        f"execution(s), {n_unmet} expectation(s) not met"
+        f"Summary: {n['valid']}/{n['files']} valid, {n['never_gathers']} non-gathering infinite "
+        f"execution(s), {n['expectations_not_met']} expectation(s) not met"
     )
 
 
-def replay_summary(folder: Path, stdout: TextIO) -> list[ReplayResult]:
+def replay_summary(folder: Path, stdout: TextIO, as_json: bool = False) -> list[ReplayResult]:
+    """Replay every file of ``folder``: one line each and a summary line, or with ``as_json``
+    one object each (as ``verify replay --json``'s), the caller summing them up."""
     files = trace_files(folder)
     results = [replay_file(f) for f in files]
+    if as_json:
+        for r in results:
+            print(json.dumps(_json(r)), file=stdout, flush=True)
+        return results
     print(f"Replaying {len(files)} counterexample file(s) in {folder}", file=stdout)
     for r in results:
         print("  " + describe(r).replace(str(folder) + "/", ""), file=stdout)

@@ -25,14 +25,27 @@ from verify.claims.verdict import CheckResult
 from verify.errors import UsageError
 from verify.files import write_json_atomic
 
-__all__ = ["LOCK", "PARTIAL", "Partial", "Stop", "locked", "stoppable", "writable"]
+__all__ = ["ALL_HINT", "LOCK", "PARTIAL", "REPORT_HINT", "Partial", "Stop", "locked", "stoppable", "writable"]
 
 PARTIAL = ".verify-all.partial"
 LOCK = ".verify-all.lock"
 
 
-def writable(folder: Path) -> None:
-    """UsageError, before any work, unless a file can be created in ``folder``."""
+#: What works when ``verify all`` cannot write a folder it needs: new findings are saved in
+#: the findings folder, the report and the run's bookkeeping in the report folder.
+ALL_HINT = (
+    "verify all saves new findings in the folder of findings and the report in the project folder: "
+    "--dir DIR names a writable folder of findings (a copy of counterexamples/), --report DIR a writable "
+    "folder for the report"
+)
+
+#: What works when ``verify report`` cannot write the report's folder.
+REPORT_HINT = "--report DIR rewrites the report in a writable folder holding a copy of paper_checks.json"
+
+
+def writable(folder: Path, hint: str = ALL_HINT) -> None:
+    """UsageError, before any work, unless a file can be created in ``folder``; the message
+    ends with ``hint``, what the user can do instead."""
     if not folder.is_dir():
         raise UsageError(f"no such folder: {folder}")
     try:
@@ -40,22 +53,22 @@ def writable(folder: Path) -> None:
         os.close(fd)
         os.unlink(probe)
     except OSError as e:
-        raise UsageError(
-            f"cannot write to {folder} ({e.strerror or e}); nothing was checked. --report DIR writes the report "
-            "elsewhere, --dir DIR names another folder of findings"
-        ) from None
+        raise UsageError(f"cannot write to {folder} ({e.strerror or e}); nothing was done. {hint}") from None
 
 
 @contextlib.contextmanager
 def locked(folder: Path) -> Iterator[None]:
-    """Hold the folder's lock for the run; a second run gets one clear line instead."""
+    """Hold the folder's lock for the run (``verify all``, ``verify report``: the one writing
+    its report); a second run gets one clear line instead."""
     path = folder / LOCK
     fd = os.open(path, os.O_CREAT | os.O_RDWR, 0o644)
     try:
         fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
     except BlockingIOError:
         os.close(fd)
-        raise UsageError(f"another verify all is running in {folder} (it holds {path}); wait for it to end") from None
+        raise UsageError(
+            f"another verify all is running in {folder} (or a verify report: it holds {path}); wait for it to end"
+        ) from None
     except OSError as e:
         os.close(fd)
         raise UsageError(f"cannot lock {path} ({e.strerror or e})") from None

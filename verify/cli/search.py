@@ -59,7 +59,9 @@ def only_variant(claims: Sequence[Claim], variant: str | None) -> list[str] | No
     return [variant]
 
 
-def _search_yours(claims: list[Claim], methods: Sequence[str], args: argparse.Namespace, stdout: TextIO) -> int:
+def _search_yours(
+    claims: list[Claim], methods: Sequence[str], args: argparse.Namespace, stdout: TextIO, stderr: TextIO
+) -> int:
     """The searches of a robogram of yours (the generic claims), on this machine."""
     only_generic(claims, "with --algorithm")
     load_user_algorithm(args.algorithm)
@@ -72,8 +74,11 @@ def _search_yours(claims: list[Claim], methods: Sequence[str], args: argparse.Na
     results = []
     for c in claims:
         usable = [m for m in methods if applicable_to_yours(c, m)]
-        if not usable:
-            print(f"{c.id:<24} {'-':<11} {'-':<12} no {args.method} search applies to this claim", file=stdout)
+        if not usable:  # a note, on stderr with --json (stdout holds only JSON objects)
+            print(
+                f"{c.id:<24} {'-':<11} {'-':<12} no {args.method} search applies to this claim",
+                file=stderr if args.json else stdout,
+            )
         for m in usable:
             runs = (args.runs, args.rounds, args.events)
             r = search_yours(
@@ -115,7 +120,7 @@ def cmd_search(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
     if args.algorithm:
         if args.variant:
             raise UsageError("--variant names a variant of the paper's algorithms; a robogram of yours has one")
-        return _search_yours(claims, methods, args, stdout)
+        return _search_yours(claims, methods, args, stdout, stderr)
     variants = only_variant(claims, args.variant)
     folder = Path(args.dir) if args.dir else counterexamples_dir()
     for c in claims:
@@ -128,9 +133,9 @@ def cmd_search(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
     with progress(stderr, wanted(args, stderr) and not args.json) as report:
         for c in claims:
             if not any(pc is c for pc, _ in plan):
-                print(
+                report.say(  # a note, on stderr with --json (stdout holds only JSON objects)
                     f"{c.id:<24} {'-':<11} {'-':<12} no {args.method} search applies to this claim ({c.method})",
-                    file=stdout,
+                    stderr if args.json else stdout,
                 )
         for done, (c, m) in enumerate(plan):
             report(f"searching ({len(plan)} claim and method pairs)", done, len(plan))
@@ -151,7 +156,7 @@ def cmd_search(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
                 )
             for r in found:
                 results.append(r)
-                print(json.dumps(r.to_json()) if args.json else result_line(r), file=stdout)
+                report.say(json.dumps(r.to_json()) if args.json else result_line(r), stdout)
         report(f"searching ({len(plan)} claim and method pairs)", len(plan), len(plan))
     counts = {v: sum(r.verdict is v for r in results) for v in Verdict}
     if not args.json:

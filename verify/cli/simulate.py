@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import argparse
-import tempfile
 from pathlib import Path
 from typing import TextIO
 
@@ -15,7 +14,7 @@ from verify.model.gathering import stays_gathered
 from verify.model.limits import MAX_STEPS, replay_limit_problem
 from verify.model.trace import Trace, encode_trace
 from verify.model.user_robograms import load_user_algorithm
-from verify.project import reproduction_dir
+from verify.project import make_folder, reproduction_dir
 
 
 def cmd_simulate(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> int:
@@ -43,6 +42,8 @@ def cmd_simulate(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> in
     )
     alg, model, initial = setup.algorithm, setup.model, setup.initial
     mode = "float" if args.float else "exact"
+    if args.out and not args.force and Path(args.out).exists():  # before the run; the write checks again
+        raise UsageError(f"{args.out} exists; pass --force to replace it")
     if args.out and mode == "exact":  # refuse now what verify replay could not read
         events = model.scheduler == "async"
         problem = replay_limit_problem(model.n, args.steps) if events else None
@@ -85,8 +86,10 @@ def cmd_simulate(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> in
             if problem:
                 raise UsageError(f"not written: verify replay could not read it ({problem}); ask for fewer --steps")
         try:
-            write_atomic(args.out, lambda fh: fh.write(text))
-        except (OSError, TraceFormatError) as e:
+            write_atomic(args.out, lambda fh: fh.write(text), overwrite=args.force)
+        except FileExistsError:
+            raise UsageError(f"{args.out} exists; pass --force to replace it") from None
+        except TraceFormatError as e:
             raise UsageError(f"cannot write {args.out}: {e}") from None
         if trace is not None:
             flag = f"--algorithm {args.algorithm} " if ":" in args.algorithm else ""
@@ -111,7 +114,7 @@ def cmd_reproduce(args: argparse.Namespace, stdout: TextIO, stderr: TextIO) -> i
     if args.out:
         out = Path(args.out)
     elif args.quick:  # a smaller experiment never replaces the committed results
-        out = Path(tempfile.mkdtemp(prefix="verify-reproduce-quick-"))
+        out = make_folder(None, "verify-reproduce-quick-")  # the umask's permissions, as mkdir gives
     else:
         out = reproduction_dir()
     if out.exists() and not out.is_dir():

@@ -22,6 +22,7 @@ from algorithms.registry import get_algorithm
 from verify.experiments.simulation import Divergence, SimulationRun, float_divergence, hull_area, simulate_steps
 from verify.model.model import Model
 from verify.model.semantics import Configuration, is_gathered
+from verify.processes import quiet_child
 
 
 @dataclass(frozen=True, slots=True)
@@ -255,7 +256,7 @@ def results(ex: Experiment = FULL, progress: Progress | None = None) -> Results:
     tasks = [(ex, v, n, s) for v in ex.variants for n in ex.ns for s in range(ex.seeds)]
     rows: list[SweepRow] = []
     if ex.processes > 1:
-        with ProcessPoolExecutor(ex.processes) as pool:
+        with ProcessPoolExecutor(ex.processes, initializer=quiet_child) as pool:  # Ctrl-C: no tracebacks
             for row in pool.map(_sweep_one, tasks, chunksize=4):
                 rows.append(row)
                 tell("(N,K) sweep, float", len(rows), len(tasks))

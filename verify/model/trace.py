@@ -319,7 +319,9 @@ def encode_trace(t: Trace) -> dict[str, Any]:
 
 def save_trace(trace: Trace, path: str | os.PathLike[str], overwrite: bool = False) -> None:
     """Write ``trace`` to ``path`` as a trace file, atomically; an existing file is kept
-    (FileExistsError) unless ``overwrite``.
+    (FileExistsError) unless ``overwrite``. A write the system refuses (a full disk, a
+    read-only folder) is a :class:`~verify.errors.FileWriteError` naming ``path``; a file
+    already there is left as it was.
 
     >>> import tempfile, pathlib
     >>> from verify.model.trace_reader import load_trace

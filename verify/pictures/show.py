@@ -21,13 +21,14 @@ from verify.pictures.scene import MAX_FRAMES, Execution, build_execution, load_e
 FORMATS = ("png", "svg", "gif", "html")
 
 
-def write_atomic(path: str | os.PathLike[str], write: Callable[[BinaryIO], object]) -> None:
-    """Write a picture atomically (verify.files.write_atomic), into a folder that exists."""
+def write_atomic(path: str | os.PathLike[str], write: Callable[[BinaryIO], object], overwrite: bool = True) -> None:
+    """Write a picture atomically (verify.files.write_atomic), into a folder that exists;
+    without ``overwrite`` an existing file is kept (FileExistsError)."""
     p = Path(path)
     folder = p.parent if str(p.parent) else Path(".")
     if not folder.is_dir():
         raise UsageError(f"no such folder: {folder}")
-    write_file_atomic(p, write)
+    write_file_atomic(p, write, overwrite)
 
 
 def output_format(path: str | os.PathLike[str]) -> str:
@@ -41,8 +42,11 @@ def output_format(path: str | os.PathLike[str]) -> str:
     return suffix
 
 
-def write_picture(execution: Execution, path: str | os.PathLike[str], step: int | None = None) -> str:
+def write_picture(
+    execution: Execution, path: str | os.PathLike[str], step: int | None = None, overwrite: bool = True
+) -> str:
     """Draw ``execution`` to ``path`` in the format of its suffix; returns the format.
+    Without ``overwrite`` an existing file is kept (FileExistsError).
 
     PNG and SVG show one state (``step``, default 0: the initial configuration with the
     first step's views and destinations) over the whole trajectories; GIF and HTML show
@@ -61,14 +65,14 @@ def write_picture(execution: Execution, path: str | os.PathLike[str], step: int 
         from verify.pictures.html_view import render_html
 
         text = render_html(execution, step or 0).encode("utf-8")
-        write_atomic(path, lambda fh: fh.write(text))
+        write_atomic(path, lambda fh: fh.write(text), overwrite)
     else:
         from verify.pictures import drawing
 
         if fmt == "gif":
-            write_atomic(path, lambda fh: drawing.write_gif(execution, fh))
+            write_atomic(path, lambda fh: drawing.write_gif(execution, fh), overwrite)
         else:
-            write_atomic(path, lambda fh: drawing.write_still(execution, step or 0, fh, fmt))
+            write_atomic(path, lambda fh: drawing.write_still(execution, step or 0, fh, fmt), overwrite)
     return fmt
 
 

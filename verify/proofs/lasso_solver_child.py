@@ -230,6 +230,11 @@ def _die_with_parent() -> None:  # pragma: no cover - runs in the child process
 
 
 def main() -> None:  # pragma: no cover - runs in the child process
+    import signal
+
+    # a script of its own (no import of the toolkit): verify.processes.quiet_child, inline
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the parent's; it stops us
+    signal.signal(signal.SIGPIPE, signal.SIG_DFL)  # a parent gone: end without a traceback
     _die_with_parent()
     for line in sys.stdin:
         if not line.strip():

@@ -25,6 +25,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
+from verify.processes import quiet_child
 from verify.proofs.solvers import SOLVERS, Decision, decide, summary
 
 __all__ = ["PROOFS", "SmtOutcome", "lemma2", "lemma4_scalene", "run_with_deadline"]
@@ -133,6 +134,7 @@ def _lemma4_choices() -> list[Choice]:
 
 
 def _worker(kind: str, queue: Any) -> None:
+    quiet_child()
     choices = _lemma2_choices() if kind == "lemma-2" else _lemma4_choices()
     what = "Lemma 2" if kind == "lemma-2" else "Lemma 4 under the hypothesis of Lemma 3's proof"
     queue.put(_solve(choices, what))

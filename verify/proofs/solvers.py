@@ -18,6 +18,7 @@ from dataclasses import dataclass
 from typing import Any
 
 from verify.errors import ToolkitError
+from verify.processes import quiet_child
 
 __all__ = ["SOLVERS", "Decision", "decide", "decide_all", "decide_within", "summary"]
 
@@ -85,6 +86,7 @@ def decide_within(text: str, solver: str, seconds: float, rlimit: int | None = N
     pid = os.fork()
     if pid == 0:  # the child: answer, then leave without running any cleanup of the parent's
         try:
+            quiet_child()
             os.close(read)
             os.write(write, decide(text, solver, seconds, rlimit).encode())
         finally:

@@ -28,6 +28,7 @@ from collections.abc import Iterator, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
+from algorithms.errors import SettingError
 from algorithms.field import exact
 from algorithms.geometry import Point, point
 from algorithms.registry import get_algorithm
@@ -35,6 +36,7 @@ from verify.model.model import Model
 from verify.model.semantics import Move, Step
 from verify.model.trace import Trace
 from verify.model.views import legal_views
+from verify.processes import quiet_child
 from verify.proofs.paths_z3 import algebraic_value, condition_z3, constant_facts, path_polys, sqrt3_facts, to_z3
 from verify.proofs.solvers import decide_within
 from verify.proofs.symbolic import NotSymbolic, Path, Poly, robogram_paths
@@ -50,11 +52,22 @@ SYNTHESIZERS = {
 
 # z3's resource limits per query (incremental, then nlsat): counted in z3's own steps, so
 # the same query gets the same answer on any machine; the child process has the deadline.
-FAST_RLIMIT = int(os.environ.get("VERIFY_Z3_FAST_RLIMIT", 400_000))
-QUERY_RLIMIT = int(os.environ.get("VERIFY_Z3_RLIMIT", 300_000))
+def _setting(name: str, default: int) -> int:
+    """A positive whole number from the environment variable ``name`` (``default`` when it is
+    unset or empty); anything else is one line naming the variable (SettingError, exit 2)."""
+    raw = os.environ.get(name, "").strip()
+    if not raw:
+        return default
+    if not raw.isdigit() or int(raw) < 1:
+        raise SettingError(f"{name} must be a positive whole number, not {raw[:40]!r}")
+    return int(raw)
+
+
+FAST_RLIMIT = _setting("VERIFY_Z3_FAST_RLIMIT", 400_000)
+QUERY_RLIMIT = _setting("VERIFY_Z3_RLIMIT", 300_000)
 #: cvc5 on a query z3 leaves unknown: its resource limit (deterministic units; the queries
 #: it decides here take about 0.06 s), and the seconds after which its process is killed.
-CVC5_RLIMIT = int(os.environ.get("VERIFY_CVC5_RLIMIT", 100_000))
+CVC5_RLIMIT = _setting("VERIFY_CVC5_RLIMIT", 100_000)
 CVC5_SECONDS = 1.0
 
 
@@ -276,6 +289,7 @@ def _trace(
 
 
 def _child(algorithm: str, variant: str | None, model: Model, claim: str, queue: Any) -> None:
+    quiet_child()
     try:
         _span_search(algorithm, variant, model, claim, queue)
     except NotSymbolic as e:  # a square root of a coordinate, say: nothing for z3 to search

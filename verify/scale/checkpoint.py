@@ -15,7 +15,7 @@ import os
 from pathlib import Path
 from typing import Any
 
-from verify.errors import CheckpointError, ToolkitError
+from verify.errors import CheckpointError, FileWriteError, ToolkitError
 from verify.files import write_json_atomic
 from verify.model.trace_reader import decode_trace, load_json
 from verify.scale.tasks import TaskResult
@@ -58,8 +58,11 @@ def write_checkpoint(path: str | os.PathLike[str], signature: dict[str, Any], do
         "search": signature,
         "done": [done[k] for k in sorted(done)],
     }
-    Path(path).parent.mkdir(parents=True, exist_ok=True)
-    write_json_atomic(path, data, overwrite=True)
+    try:
+        Path(path).parent.mkdir(parents=True, exist_ok=True)
+    except OSError as e:
+        raise FileWriteError(path, e) from None
+    write_json_atomic(path, data, overwrite=True)  # FileWriteError (a full disk, ...) names the file
 
 
 def validate_result(res: Any, task_ids: set[str], where: str = "result") -> TaskResult:

@@ -25,6 +25,7 @@ from multiprocessing.connection import Connection, wait
 from typing import Any, Protocol
 
 from verify.errors import ToolkitError, UsageError
+from verify.processes import quiet_child
 from verify.scale.tasks import Task, TaskResult, run_task
 
 __all__ = ["DaskExecutor", "Executor", "LocalExecutor", "TaskFailed", "default_workers"]
@@ -64,7 +65,7 @@ def _ignore(note: str) -> None:
 # -- local processes -----------------------------------------------------------------
 def _worker_main(conn: Connection, fn: TaskFn) -> None:
     """A worker process: run the tasks it is sent until told to stop (None)."""
-    signal.signal(signal.SIGINT, signal.SIG_IGN)  # the driver handles Ctrl-C and stops us
+    quiet_child()  # the driver handles Ctrl-C and stops us; we end with it, without a word
     while True:
         try:
             msg = conn.recv()

@@ -188,7 +188,8 @@ def _explore_task(task: Task, deadline: float | None) -> TaskResult:
     t_end = time.monotonic() + _left(deadline)
     rule = reading[1] if as_events else None
     breaks = step_breaks_as(g.claim, rule)
-    premise = PREMISES.get(g.claim)
+    premise = PREMISES.get(g.claim)  # a premise about states (one about cycles is counted where cycles are kept)
+    premise = premise if premise is not None and premise.cycle is None else None
     met: set[object] = set()  # the classes reached that meet the claim's premise
 
     def visit(config: tuple[Point, ...]) -> None:

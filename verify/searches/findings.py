@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import hashlib
 import json
@@ -57,7 +58,8 @@ def finding_name(trace: Trace, states: Sequence[Configuration] | None = None) ->
 def save_finding(trace: Trace, folder: str | Path) -> Path:
     """Replay ``trace`` (it must be valid and meet its expectation), record its states,
     and write it under ``folder``. A file of the same name (an equivalent execution) is
-    kept as it is."""
+    kept as it is. A folder the system refuses to write is a
+    :class:`~verify.errors.FileWriteError` naming the file."""
     result = replay_trace(trace)
     if not result.valid:
         raise TraceFormatError(f"refusing to save an invalid trace: {result.error}")
@@ -66,5 +68,6 @@ def save_finding(trace: Trace, folder: str | Path) -> Path:
     recorded = dataclasses.replace(trace, states=result.states)
     path = Path(folder) / finding_name(recorded, result.states)
     if not path.exists():
-        write_json_atomic(path, encode_trace(recorded))
+        with contextlib.suppress(FileExistsError):  # saved meanwhile by another run: the same execution
+            write_json_atomic(path, encode_trace(recorded))
     return path

@@ -31,7 +31,7 @@ from hypothesis.errors import NoSuchExample, Unsatisfiable
 
 from algorithms.field import exact, format_number
 from verify.claims.breaks import EVENTUAL
-from verify.claims.premises import PREMISES
+from verify.claims.premises import PREMISES, judged
 from verify.claims.properties import violations
 from verify.model.execution import run_steps
 from verify.model.model import Model
@@ -120,14 +120,14 @@ def hypothesis_search(
     # configuration similar to an earlier one of its own is made a lasso and replayed
     loops = claim in EVENTUAL or claim in LASSO_CLAIMS
     premise = PREMISES.get(claim)
-    judged = {"met": 0, "seen": 0}  # the states the claim judged, and those that met its premise
+    counted = {"met": 0, "seen": 0}  # what the claim judged, and how much of it met its premise
 
     def broken(trace: Trace) -> bool:
         run = run_steps(trace)
-        if premise is not None:  # each step's first state (or the start), as the random search counts
-            states = run.positions[:1] if premise.start_only else run.positions[:-1] or run.positions
-            judged["seen"] += len(states)
-            judged["met"] += sum(1 for c in states if premise.holds(c, trace.model.delta))
+        if premise is not None:  # what the claim judges, as the random search counts it
+            met, seen = judged(premise, trace, run, trace.model.delta)
+            counted["met"] += met
+            counted["seen"] += seen
         return bool(violations(trace, run, None, [claim])) or (loops and run_lasso(trace, run, claim) is not None)
 
     failing: list[Trace] = []  # the failing inputs so far, the last the most shrunk
@@ -172,6 +172,6 @@ def hypothesis_search(
         "budget_exhausted": out_of_time,
         "seconds": round(time.perf_counter() - t0, 2),
         **({"constants": [format_number(c) for c in constants]} if constants else {}),
-        **({"premise_states": judged["met"], "states": judged["seen"]} if premise is not None else {}),
+        **({"premise_states": counted["met"], "states": counted["seen"]} if premise is not None else {}),
     }
     return HypothesisOutcome(found, stats)

@@ -18,7 +18,7 @@ from algorithms.field import exact, format_number
 from algorithms.geometry import Point
 from algorithms.registry import get_algorithm
 from verify.claims.breaks import EVENTUAL
-from verify.claims.premises import PREMISES
+from verify.claims.premises import PREMISES, judged
 from verify.claims.properties import violations
 from verify.claims.readings import reading_model
 from verify.claims.records import top_line
@@ -196,10 +196,9 @@ def random_search(
             trace, run = simulate_async(alg, variant, run_model, config, events_per_run, run_seed)
             steps += len(trace.events or ())
         runs += 1
-        if premise is not None:  # the states the claim judges: each step's first (or the start)
-            judged = run.positions[:1] if premise.start_only else run.positions[:-1] or run.positions
-            seen += len(judged)
-            met += sum(1 for c in judged if premise.holds(c, model_used.delta if rounds else run_model.delta))
+        if premise is not None:  # what the claim judges: cycles, or each step's first state (or the start)
+            met_here, seen_here = judged(premise, trace, run, model_used.delta if rounds else run_model.delta)
+            met, seen = met + met_here, seen + seen_here
         if run.gathered_at() is not None:  # for good, not a meeting the robots leave
             gathered += 1
         lasso = run_lasso(trace, run, claim) if claim in EVENTUAL or claim in LASSO_CLAIMS else None

@@ -221,7 +221,8 @@ def explore_verdict(
     frames = probe_frames(model)
     classes: set[IntKey] = set()
     states = computed = 0
-    premise = PREMISES.get(claim.id)
+    premise = PREMISES.get(claim.id)  # a premise about states (one about cycles is counted where cycles are kept)
+    premise = premise if premise is not None and premise.cycle is None else None
     premise_classes: set[object] = set()  # the classes reached that meet the claim's premise
 
     def visit(config: Configuration) -> None:
