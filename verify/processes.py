@@ -10,9 +10,11 @@ ends when its parent does.
 
 from __future__ import annotations
 
+import os
 import signal
+import sys
 
-__all__ = ["die_with_parent", "quiet_child"]
+__all__ = ["die_with_parent", "fresh_environment", "quiet_child"]
 
 
 def die_with_parent() -> None:  # pragma: no cover - depends on the platform
@@ -32,3 +34,10 @@ def quiet_child() -> None:
     if hasattr(signal, "SIGPIPE"):
         signal.signal(signal.SIGPIPE, signal.SIG_DFL)
     die_with_parent()
+
+
+def fresh_environment() -> dict[str, str]:
+    """The environment of a fresh interpreter that imports what this one imports: this
+    one's environment, with its import path (the folders of ``sys.path``) as PYTHONPATH."""
+    paths = [p for p in sys.path if p and os.path.isdir(p)]
+    return dict(os.environ, PYTHONPATH=os.pathsep.join(paths))

@@ -27,7 +27,6 @@ from __future__ import annotations
 import importlib.util
 import itertools
 import json
-import os
 import random
 import subprocess
 import sys
@@ -39,6 +38,7 @@ from algorithms.algebraic_text import canonical_text
 from algorithms.field import SQRT3, QSqrt3, exact, format_number
 from algorithms.geometry.point import Point
 from verify.errors import UsageError
+from verify.processes import fresh_environment
 
 __all__ = ["SAMPLE_SHAPES", "check_contract", "importable", "sample_observations"]
 
@@ -134,8 +134,7 @@ def importable(spec: str) -> bool:
 
 def _fresh_answers(spec: str, sample: list[tuple[Point, tuple[Point, ...]]]) -> list[Answer]:
     """The answers of a fresh interpreter, asked in the reverse order."""
-    paths = [p for p in sys.path if p and os.path.isdir(p)]
-    env = dict(os.environ, PYTHONPATH=os.pathsep.join(paths))
+    env = fresh_environment()
     data = json.dumps([_text(o) for o in reversed(sample)])
     try:
         done = subprocess.run(

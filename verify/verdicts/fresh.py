@@ -8,28 +8,20 @@ synthesized lasso (:mod:`verify.verdicts.lasso`) are cited only if that process 
 
 from __future__ import annotations
 
-import importlib.util
 import json
-import os
 import subprocess
 import sys
 from pathlib import Path
 
 from verify.claims.breaks import EVENTUAL
 from verify.claims.registry import USER_CLAIMS
+from verify.model.contract import importable
+from verify.processes import fresh_environment
 
 __all__ = ["fresh_replay"]
 
 #: A guard against a hung process only: a one-file replay takes a second or two.
 GUARD = 600
-
-
-def _importable(algorithm: str) -> bool:
-    module = algorithm.split(":", 1)[0] if ":" in algorithm else ""
-    try:
-        return bool(module) and module != "__main__" and importlib.util.find_spec(module) is not None
-    except (ImportError, ValueError):
-        return False
 
 
 def fresh_replay(path: Path, claim: str, algorithm: str | None = None) -> tuple[bool | None, str]:
@@ -40,13 +32,12 @@ def fresh_replay(path: Path, claim: str, algorithm: str | None = None) -> tuple[
     (a function registered in this one under a name that is no importable ``module:function``)."""
     cmd = [sys.executable, "-m", "verify", "replay", "--json", str(path)]
     if algorithm is not None:
-        if not _importable(algorithm):
+        if ":" not in algorithm or not importable(algorithm):
             return None, f"the robogram {algorithm} is registered in this process only"
         cmd += ["--algorithm", algorithm]
     if claim in USER_CLAIMS:
         cmd += ["--claim", claim]
-    paths = [p for p in sys.path if p and os.path.isdir(p)]
-    env = dict(os.environ, PYTHONPATH=os.pathsep.join(paths))
+    env = fresh_environment()
     try:
         done = subprocess.run(cmd, capture_output=True, text=True, env=env, timeout=GUARD, check=False)
     except (OSError, subprocess.TimeoutExpired) as e:
